@@ -1,0 +1,11 @@
+# The host CLI `couplet`. Everything but host/cli/ is a library the tests link against;
+# host/cli/ holds one file per command, each registering itself with the dispatcher.
+file(GLOB_RECURSE COUPLET_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER COUPLET_HOST_SOURCES EXCLUDE REGEX "/host/cli/")
+add_library(couplet_host STATIC ${COUPLET_HOST_SOURCES})
+target_link_libraries(couplet_host PUBLIC couplet_shared Eigen3::Eigen nlohmann_json::nlohmann_json
+                                          Boost::boost Threads::Threads)
+
+file(GLOB COUPLET_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(couplet ${COUPLET_CLI_SOURCES})
+target_link_libraries(couplet PRIVATE couplet_host Boost::program_options)

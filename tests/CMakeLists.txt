@@ -1,0 +1,38 @@
+# One doctest executable per test folder (tests/<area>/<module>/), registered with CTest.
+# Folders mirror the source tree, so a module's tests are one step away from its code.
+add_library(couplet_doctest_main OBJECT doctest_main.cpp)
+target_link_libraries(couplet_doctest_main PUBLIC doctest::doctest)
+
+file(GLOB_RECURSE COUPLET_TEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+set(COUPLET_TEST_DIRS "")
+foreach(f ${COUPLET_TEST_FILES})
+  get_filename_component(d ${f} DIRECTORY)
+  list(APPEND COUPLET_TEST_DIRS ${d})
+endforeach()
+list(REMOVE_DUPLICATES COUPLET_TEST_DIRS)
+
+foreach(d ${COUPLET_TEST_DIRS})
+  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${d})
+  string(REPLACE "/" "_" name ${rel})
+  set(target test_${name})
+  file(GLOB srcs CONFIGURE_DEPENDS ${d}/*_test.cpp)
+  add_executable(${target} ${srcs} $<TARGET_OBJECTS:couplet_doctest_main>)
+  target_link_libraries(${target} PRIVATE doctest::doctest couplet_host couplet_firmware)
+  target_compile_definitions(${target} PRIVATE
+    COUPLET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    COUPLET_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    COUPLET_CLI="$<TARGET_FILE:couplet>"
+    COUPLET_AGENT="$<TARGET_FILE:couplet-agent>")
+  add_dependencies(${target} couplet couplet-agent)
+  # A folder may ask for a label (e.g. integration, browser) with a LABEL file.
+  set(label unit)
+  if(EXISTS ${d}/LABEL)
+    file(READ ${d}/LABEL label)
+    string(STRIP "${label}" label)
+  endif()
+  add_test(NAME ${name} COMMAND ${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS "${label}" TIMEOUT 900)
+endforeach()
+
+# Extra CTest entries (scripts, browser tests) live in tests/extra.cmake when present.
+include(${CMAKE_CURRENT_SOURCE_DIR}/extra.cmake OPTIONAL)
