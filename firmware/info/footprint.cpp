@@ -22,8 +22,12 @@ std::size_t total_footprint() {
   return total;
 }
 
-std::size_t footprint_count() { return g_count; }
+std::size_t footprint_count() {
+  return g_count;
+}
 
-FootprintEntry footprint_entry(std::size_t i) { return i < g_count ? g_entries[i] : FootprintEntry{"", 0}; }
+FootprintEntry footprint_entry(std::size_t i) {
+  return i < g_count ? g_entries[i] : FootprintEntry{"", 0};
+}
 
 }  // namespace couplet::firmware

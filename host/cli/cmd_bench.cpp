@@ -31,7 +31,8 @@ int run_bench(const Args& args) {
   throw UserError("unknown benchmark '" + args[0] + "' (see couplet bench --help)");
 }
 
-const bool registered = register_command({"bench", "run a benchmark and print medians", &run_bench});
+const bool registered =
+    register_command({"bench", "run a benchmark and print medians", &run_bench});
 }  // namespace
 
 bool register_benchmark(const Benchmark& b) {

@@ -18,7 +18,9 @@ bool register_command(const Command& command) {
   return true;
 }
 
-const std::vector<Command>& commands() { return registry(); }
+const std::vector<Command>& commands() {
+  return registry();
+}
 
 std::optional<po::variables_map> parse_args(const std::string& usage, const std::string& about,
                                             po::options_description& options,

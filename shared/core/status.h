@@ -30,22 +30,38 @@ enum class Status : std::uint8_t {
 
 [[nodiscard]] constexpr const char* to_string(Status s) {
   switch (s) {
-    case Status::kOk: return "ok";
-    case Status::kInvalidArgument: return "invalid argument";
-    case Status::kOutOfRange: return "out of range";
-    case Status::kCapacityExceeded: return "capacity exceeded";
-    case Status::kNotFound: return "not found";
-    case Status::kTruncated: return "truncated";
-    case Status::kBadMagic: return "bad magic";
-    case Status::kBadVersion: return "unsupported version";
-    case Status::kBadChecksum: return "checksum mismatch";
-    case Status::kCorrupt: return "corrupt";
-    case Status::kUnauthenticated: return "authentication failed";
-    case Status::kReplay: return "replayed sequence number";
-    case Status::kUnknownType: return "unknown type";
-    case Status::kOversized: return "oversized";
-    case Status::kUnavailable: return "unavailable";
-    case Status::kInternal: return "internal error";
+    case Status::kOk:
+      return "ok";
+    case Status::kInvalidArgument:
+      return "invalid argument";
+    case Status::kOutOfRange:
+      return "out of range";
+    case Status::kCapacityExceeded:
+      return "capacity exceeded";
+    case Status::kNotFound:
+      return "not found";
+    case Status::kTruncated:
+      return "truncated";
+    case Status::kBadMagic:
+      return "bad magic";
+    case Status::kBadVersion:
+      return "unsupported version";
+    case Status::kBadChecksum:
+      return "checksum mismatch";
+    case Status::kCorrupt:
+      return "corrupt";
+    case Status::kUnauthenticated:
+      return "authentication failed";
+    case Status::kReplay:
+      return "replayed sequence number";
+    case Status::kUnknownType:
+      return "unknown type";
+    case Status::kOversized:
+      return "oversized";
+    case Status::kUnavailable:
+      return "unavailable";
+    case Status::kInternal:
+      return "internal error";
   }
   return "unknown status";
 }
@@ -54,9 +70,9 @@ enum class Status : std::uint8_t {
 template <class T>
 class [[nodiscard]] Result {
  public:
-  Result(const T& value) : ok_(true) { new (&storage_) T(value); }                // NOLINT
-  Result(T&& value) : ok_(true) { new (&storage_) T(std::move(value)); }          // NOLINT
-  Result(Status status) : ok_(false), status_(status) {}                         // NOLINT
+  Result(const T& value) : ok_(true) { new (&storage_) T(value); }        // NOLINT
+  Result(T&& value) : ok_(true) { new (&storage_) T(std::move(value)); }  // NOLINT
+  Result(Status status) : ok_(false), status_(status) {}                  // NOLINT
   Result(const Result& o) : ok_(o.ok_), status_(o.status_) {
     if (ok_) new (&storage_) T(*o.ptr());
   }
@@ -109,8 +125,8 @@ class [[nodiscard]] Result {
 }  // namespace couplet
 
 // Returns the Status of an expression from the enclosing function when it is not ok.
-#define COUPLET_TRY(expr)                                        \
-  do {                                                           \
-    const ::couplet::Status couplet_try_status_ = (expr);        \
+#define COUPLET_TRY(expr)                                                          \
+  do {                                                                             \
+    const ::couplet::Status couplet_try_status_ = (expr);                          \
     if (couplet_try_status_ != ::couplet::Status::kOk) return couplet_try_status_; \
   } while (false)

@@ -1,5 +1,6 @@
 // Proposition sets and Büchi guards: a set of up to 64 propositions is one bitmask; a cube is a
-// conjunction of literals (must-be-true and must-be-false masks); a guard is a disjunction of cubes.
+// conjunction of literals (must-be-true and must-be-false masks); a guard is a disjunction of
+// cubes.
 #pragma once
 
 #include <bit>
@@ -44,14 +45,14 @@ struct Requirement {
   PropSet props = 0;
 };
 [[nodiscard]] constexpr Requirement smallest_requirement(std::span<const Cube> guard, PropSet label,
-                                                          PropSet remote) {
+                                                         PropSet remote) {
   Requirement best;
   int best_count = 65;
   for (const Cube& c : guard) {
     if (c.is_false()) continue;
-    if ((c.neg & label) != 0) continue;           // a local literal fails
-    const PropSet missing = c.pos & ~label;       // what the label does not give
-    if ((missing & ~remote) != 0) continue;       // a local proposition is missing
+    if ((c.neg & label) != 0) continue;      // a local literal fails
+    const PropSet missing = c.pos & ~label;  // what the label does not give
+    if ((missing & ~remote) != 0) continue;  // a local proposition is missing
     const int n = std::popcount(missing);
     if (n < best_count) {
       best_count = n;
