@@ -1,0 +1,123 @@
+#include <doctest/doctest.h>
+
+#include "host/verify/verifier.h"
+
+using namespace couplet;
+using nlohmann::json;
+
+namespace {
+
+// Regions: 0 p, 1 d (door), 2 n, 3 o (switch), 4 o2 (switch), 5 x, 6 y (helpers' parking spots).
+scenario::Scenario door_scenario() {
+  scenario::Scenario s;
+  s.name = "door";
+  const char* ids[] = {"p", "d", "n", "o", "o2", "x", "y"};
+  for (int i = 0; i < 7; ++i) {
+    scenario::Region r;
+    r.id = ids[i];
+    r.pos = {static_cast<double>(i), 0.0};
+    s.workspace.index[r.id] = static_cast<scenario::RegionId>(i);
+    s.workspace.regions.push_back(r);
+  }
+  s.workspace.regions[1].labels = {"d"};
+  s.workspace.regions[3].labels = {"o"};
+  s.workspace.regions[4].labels = {"o2"};
+  s.workspace.edges = {
+      {0, 1, 1.0, false}, {1, 2, 1.0, false}, {3, 5, 1.0, false}, {4, 6, 1.0, false}};
+  scenario::Group c{"collectors", {0, 1, 2}, "[](!d U (o && o2))", 1.0, 3, {}, {{"c1", 0}}, ""};
+  scenario::Group h1{"belt_t", {3, 5}, "[]<> o", 1.0, 1, {}, {{"b1", 5}}, ""};
+  scenario::Group h2{"belt_m", {4, 6}, "[]<> o2", 1.0, 1, {}, {{"m1", 6}}, ""};
+  s.groups = {c, h1, h2};
+  return s;
+}
+
+// q0 accepting; q0 -(!d)-> q0, q0 -(o & o2)-> q0. Props: d=0, o=1, o2=2.
+automata::Buchi door_nba() {
+  automata::Buchi b;
+  b.props = {"d", "o", "o2"};
+  b.initial = 0;
+  b.accepting = {true};
+  b.edges = {{{0, {Cube{0, 1}, Cube{0b110, 0}}}}};
+  return b;
+}
+
+automata::Buchi always_true(const std::string& p) {
+  automata::Buchi b;
+  b.props = {p};
+  b.accepting = {true};
+  b.edges = {{{0, {Cube{}}}}};
+  return b;
+}
+
+json ev(double t, const std::string& agent, const std::string& event, const std::string& region,
+        int q = 0) {
+  return {{"t", t}, {"agent", agent}, {"event", event}, {"region", region}, {"q", q}};
+}
+
+std::vector<json> crossing(double helper_o2_leaves) {
+  return {ev(0, "c1", "boot", "p"),
+          ev(0, "b1", "boot", "x"),
+          ev(0, "m1", "boot", "y"),
+          ev(1, "b1", "arrive", "o"),
+          ev(1, "m1", "arrive", "o2"),
+          ev(2, "c1", "arrive", "d"),
+          ev(4, "c1", "arrive", "n"),
+          ev(5, "b1", "arrive", "x"),
+          ev(helper_o2_leaves, "m1", "arrive", "y")};
+}
+
+}  // namespace
+
+TEST_CASE("a door crossing covered by both switches for the whole stay verifies") {
+  const auto s = door_scenario();
+  const std::vector<automata::Buchi> nbas = {door_nba(), always_true("o"), always_true("o2")};
+  auto events = crossing(5.0);
+  std::sort(events.begin(), events.end(), [](const json& a, const json& b) {
+    return a["t"].get<double>() < b["t"].get<double>();
+  });
+  const auto r = verify::verify_trace(s, nbas, events);
+  CHECK(r.ok);
+  CHECK(r.violations.empty());
+  CHECK(r.agents[0].transitions == 2);
+  CHECK(r.agents[0].accepting_visits == 3);
+}
+
+TEST_CASE(
+    "a switch released while the requester is still in the door is a violation at that time") {
+  const auto s = door_scenario();
+  const std::vector<automata::Buchi> nbas = {door_nba(), always_true("o"), always_true("o2")};
+  auto events = crossing(3.0);
+  std::stable_sort(events.begin(), events.end(), [](const json& a, const json& b) {
+    return a["t"].get<double>() < b["t"].get<double>();
+  });
+  const auto r = verify::verify_trace(s, nbas, events);
+  REQUIRE_FALSE(r.ok);
+  REQUIRE(r.violations.size() == 1);
+  CHECK(r.violations[0].agent == "c1");
+  CHECK(r.violations[0].kind == "guard");
+  CHECK(r.violations[0].t == doctest::Approx(3.0));
+  CHECK(r.violations[0].held.find("o2") == std::string::npos);
+}
+
+TEST_CASE("a move along a non-edge or outside the partial workspace is a violation") {
+  const auto s = door_scenario();
+  const std::vector<automata::Buchi> nbas = {door_nba(), always_true("o"), always_true("o2")};
+  std::vector<json> events = {ev(0, "c1", "boot", "p"), ev(0, "b1", "boot", "x"),
+                              ev(0, "m1", "boot", "y"), ev(1, "c1", "arrive", "n")};
+  const auto r = verify::verify_trace(s, nbas, events);
+  REQUIRE(r.violations.size() == 1);
+  CHECK(r.violations[0].kind == "edge");
+}
+
+TEST_CASE("a crashed helper no longer holds its switch") {
+  const auto s = door_scenario();
+  const std::vector<automata::Buchi> nbas = {door_nba(), always_true("o"), always_true("o2")};
+  auto events = crossing(5.0);
+  events.push_back({{"t", 3.0}, {"agent", "b1"}, {"event", "crash"}});
+  std::stable_sort(events.begin(), events.end(), [](const json& a, const json& b) {
+    return a["t"].get<double>() < b["t"].get<double>();
+  });
+  const auto r = verify::verify_trace(s, nbas, events);
+  REQUIRE_FALSE(r.ok);
+  CHECK(r.violations[0].t == doctest::Approx(3.0));
+}
