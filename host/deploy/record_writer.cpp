@@ -79,6 +79,11 @@ std::vector<std::uint8_t> write_record(const RecordInput& in) {
   h.prop_count = static_cast<std::uint16_t>(in.props.size());
   h.image_count = static_cast<std::uint16_t>(in.images.size());
   h.control_port = in.control_port;
+  h.horizon = in.horizon;
+  h.ultimate_time = in.ultimate_time;
+  h.suffix_weight = in.suffix_weight;
+  h.help_weight = in.help_weight;
+  h.tick = in.tick;
   put_name(h.control_host, kHostBytes, in.control_host.empty() ? "127.0.0.1" : in.control_host,
            "control host");
   std::memcpy(h.key, in.key.data(), kKeyBytes);

@@ -35,6 +35,11 @@ struct RecordInput {
   std::uint16_t agent_index = 0;
   std::string control_host;
   std::uint16_t control_port = 0;
+  float horizon = 30.0f;
+  float ultimate_time = 60.0f;
+  float suffix_weight = 1.0f;
+  float help_weight = 1.0f;
+  float tick = 0.5f;
   std::array<std::uint8_t, kKeyBytes> key{};
   std::vector<PeerInput> peers;
   std::vector<PropInput> props;

@@ -58,6 +58,9 @@ Result<DeploymentView> DeploymentView::from_bytes(std::span<const std::uint8_t> 
       !range_ok(h->images_offset, h->image_count, sizeof(ImageEntry), total))
     return Status::kOutOfRange;
   if (std::memchr(h->control_host, '\0', kHostBytes) == nullptr) return Status::kCorrupt;
+  if (!(h->horizon > 0.0f) || !(h->ultimate_time > 0.0f) || !(h->tick > 0.0f) ||
+      !(h->suffix_weight >= 0.0f) || !(h->help_weight >= 0.0f))
+    return Status::kCorrupt;
 
   DeploymentView v;
   v.base_ = record.data();

@@ -69,6 +69,12 @@ struct Header {
   std::uint16_t prop_count;
   std::uint16_t image_count;
   std::uint16_t control_port;  // host control/trace port (0 = none)
+  // Run parameters of the scenario (seconds, except the two weights).
+  float horizon;        // T_H
+  float ultimate_time;  // T_u
+  float suffix_weight;  // α
+  float help_weight;    // β
+  float tick;           // lockstep tick length
   char control_host[kHostBytes];
   std::uint8_t key[kKeyBytes];
   std::uint32_t peers_offset;   // agent_count PeerEntry
