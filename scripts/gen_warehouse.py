@@ -4,21 +4,22 @@
   gen_warehouse.py            print the scenario JSON (configs/warehouse.json is exactly this)
   gen_warehouse.py --stats    also print counts, bordering pairs and tour figures to stderr
   gen_warehouse.py --ascii    print the ASCII picture of the layout instead of the JSON
+  gen_warehouse.py --doc      print docs/depot.md (description, picture, figures, parameters)
 
 Every run checks the layout against the constraints the planner relies on and fails loudly.
 Standard library only.
 """
 
-import itertools
 import json
-import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import depot_checks  # noqa: E402
 import scenario_lint  # noqa: E402
 
 PITCH = 1.0  # metres between neighbouring cell centres
+PAPER_SIZES = {"collectors": 38, "belt_t": 17, "belt_m": 30}  # Sec. VIII-E
 
 # One character per 1 m cell; x = column, y = row (y grows downward, as in the picture and in
 # MovingAI maps). Region position = [x * PITCH, y * PITCH].
@@ -216,107 +217,17 @@ def dumps(scn):
     return "\n".join(out) + "\n"
 
 
-def require(cond, msg):
-    if not cond:
-        raise SystemExit(f"gen_warehouse: constraint violated: {msg}")
-
-
-def tour_length(model, ws, stops):
-    """Cheapest closed walk visiting all stops, never passing through a belt cell."""
-    floor = {r for r in ws if "b" not in model.labels_of(r)}
-    dist = {s: model.distances(s, floor) for s in stops}
-    for s in stops:
-        require(all(t in dist[s] for t in stops), f"{s} cannot reach every stop off the belts")
-    first, rest = stops[0], stops[1:]
-    best = math.inf
-    for perm in itertools.permutations(rest):
-        seq = (first,) + perm + (first,)
-        best = min(best, sum(dist[a][b] for a, b in zip(seq, seq[1:])))
-    return best
-
-
 def check_layout(scn):
-    """Asserts the depot's design constraints on top of the format checks."""
-    model = scenario_lint.lint(scn, os.path.dirname(os.path.abspath(__file__)),
-                               warn=lambda m: require(False, m))
-    groups = {g["name"]: g for g in model.groups}
-    col, bt, bm = groups["collectors"], groups["belt_t"], groups["belt_m"]
-    facts = {"groups": {}}
-    require(abs(len(model.regions) - 108) <= 5, f"{len(model.regions)} regions, want about 108")
-    for g, want in ((col, 38), (bt, 17), (bm, 30)):
-        ws = g["ws"]
-        require(abs(len(ws) - want) <= 3, f"{g['name']}: {len(ws)} regions, want about {want}")
-        require(len(model.components(ws)) == 1, f"{g['name']}: partial workspace not connected")
-        for prop in g["props"]:
-            if prop not in ("o", "o2"):
-                require(prop in g["local"], f"{g['name']}: {prop} does not label its workspace")
-        belts = model.regions_with("b", ws)
-        require(belts, f"{g['name']}: no belt cell in its workspace")
-        for b in belts:
-            require(any("b" not in model.labels_of(n) for n in model.adj[b] if n in ws),
-                    f"{g['name']}: belt cell {b} is not beside one of its aisles")
-        starts = [a["start"] for a in g["agents"]]
-        for s in starts:
-            require(not ({"b", "d"} & set(model.labels_of(s))), f"start {s} on a belt or door")
-    all_starts = [a["start"] for g in model.groups for a in g["agents"]]
-    require(len(set(all_starts)) == len(all_starts), "two agents share a start region")
-    require(len(all_starts) == 14, f"{len(all_starts)} agents, want 14")
+    """Lints the scenario and asserts the depot's design constraints."""
+    def fail(msg):
+        raise SystemExit(f"gen_warehouse: {msg}")
 
-    # Switches are remote to the collectors, the collectors' labels stay out of belt areas.
-    require(col["remote"] == {"o", "o2"}, f"collectors' remote set is {sorted(col['remote'])}")
-    require(not model.regions_with("o", col["ws"]) and not model.regions_with("o2", col["ws"]),
-            "a switch lies in the collectors' workspace")
-    require(model.regions_with("o", bt["ws"]) and model.regions_with("o2", bm["ws"]),
-            "o must lie in belt_t's workspace and o2 in belt_m's")
-    for g in (bt, bm):
-        for prop in ("g", "r", "d"):
-            require(not model.regions_with(prop, g["ws"]), f"{prop} lies in {g['name']}")
-        require(not g["remote"], f"{g['name']} has remote propositions {sorted(g['remote'])}")
-
-    # Every delivery crosses the door: without d, g and r fall apart (in the collectors'
-    # workspace and, so no inheritor can route around it, in the whole depot too).
-    g_id, r_id, d_id = "g", "r", "d"
-    require(r_id in model.reachable(g_id, col["ws"]), "r unreachable from g")
-    require(r_id not in model.reachable(g_id, col["ws"] - {d_id}), "a way from g to r avoids d")
-    require(r_id not in model.reachable(g_id, set(model.index) - {d_id}),
-            "the depot has a way from g to r that avoids d")
-
-    # Borders between the collectors' and each belt workspace (for the union model), counting
-    # only aisle-to-aisle pairs: a belt cell is never a place to step across.
-    facts["borders"] = {}
-    for g in (bt, bm):
-        pairs = model.borders(col["ws"], g["ws"])
-        aisle = [(u, v) for u, v in pairs
-                 if "b" not in model.labels_of(u) and "b" not in model.labels_of(v)]
-        require(len(aisle) >= 3, f"only {len(aisle)} aisle borders with {g['name']}")
-        facts["borders"][g["name"]] = aisle
-    require(not (col["ws"] & bt["ws"]) and not (col["ws"] & bm["ws"]) and
-            not (bt["ws"] & bm["ws"]), "partial workspaces overlap")
-
-    # Switches: reachable, off the cheapest checkpoint tour by a modest detour.
-    for g, switch, stops in ((bt, "o", [f"t{i}" for i in range(1, 7)]),
-                             (bm, "o2", [f"m{i}" for i in range(1, 7)])):
-        base = tour_length(model, g["ws"], stops)
-        with_switch = tour_length(model, g["ws"], stops + [switch])
-        detour = with_switch - base
-        require(0 < detour <= 0.4 * base and detour <= 4.0 * PITCH,
-                f"{switch}: detour {detour} m off a {base} m tour is not modest")
-        floor = {r for r in g["ws"] if "b" not in model.labels_of(r)}
-        far = max(model.distances(switch, floor).values())
-        facts["groups"][g["name"]] = {"tour": base, "switch": switch, "detour": detour,
-                                      "farthest_to_switch": far,
-                                      "walk_time": far / g["speed"]}
-    walk = max(f["walk_time"] for f in facts["groups"].values())
-    require(RUN["horizon"] >= walk + 2 * RUN["tick"],
-            f"horizon {RUN['horizon']} s is shorter than the slowest helper walk {walk} s")
-    require(RUN["ultimate_time"] > RUN["horizon"] + walk, "ultimate_time too short")
-    for g in GROUPS:
-        edge_time = PITCH / g["speed"]
-        require(abs(edge_time / RUN["tick"] - round(edge_time / RUN["tick"])) < 1e-9,
-                f"tick {RUN['tick']} does not divide the {g['name']} edge time {edge_time}")
-    floor_c = {r for r in col["ws"] if "b" not in model.labels_of(r)}
-    cycle = 2 * (model.distances(g_id, floor_c)[d_id] + model.distances(d_id, floor_c)[r_id])
-    facts["delivery_cycle"] = cycle
+    try:
+        model = scenario_lint.lint(scn, os.path.dirname(os.path.abspath(__file__)), warn=fail)
+        facts = depot_checks.check_depot(model, PITCH, sizes=PAPER_SIZES, total_regions=108,
+                                         agents=14)
+    except (scenario_lint.LintError, depot_checks.ConstraintError) as e:
+        fail(f"constraint violated: {e}")
     return model, facts
 
 
@@ -366,11 +277,91 @@ def ascii_picture():
     return "\n".join(lines) + "\n"
 
 
+DOC = """# The depot (`configs/warehouse.json`)
+
+The depot rebuilds the case study of the paper's Sec. VIII (Fig. 1) on a 1 m grid of {n_regions} regions
+and {n_edges} edges. Four goods collectors (1.0 m/s, importance 3) work a grey zone of {n_collectors} regions: they
+pick up goods at `g`, between the ends of the two m belts, and carry them through the door `d` to
+the cargo collection point `r` in the room behind it; `d` is the only way into that room, and
+they may cross it only while switches `o` and `o2` (the paper's o and o') are both held
+(`[](!d U (o && o2))`). Five belt-t checkers (0.8 m/s, importance 1) patrol checkpoints `t1`–`t6`
+on the ring around belt t in a {n_belt_t}-region zone that also holds switch `o`, {spur_t:g} m off the ring; five
+belt-m checkers patrol `m1`–`m6` around the two m belts in a {n_belt_m}-region zone, with switch `o2` one
+step into the aisle between the belts. Belt cells are regions labelled `b` that every task
+forbids (`[] !b`); each zone holds the belt cells beside its own aisles (the collectors' are the
+two m belt ends in the hall), and no edge joins two belt cells. The collectors' zone borders each
+belt zone at three aisle cells, so a belt agent can step across to inherit a broken collector's
+task (both belt groups list `"inherits": ["collectors"]`). The {n_dock} regions of the unloading dock
+in the east belong to no group, like the uncoloured regions of the paper's figure.
+
+## Layout
+
+Generated by `scripts/gen_warehouse.py --ascii`; x is the column, y the row (y grows downward, as
+in grid maps), and a region's position is `[x, y]` in metres. Unlabelled regions are named
+`c<x>_<y>`; labelled ones by their proposition (`g`, `r`, `d`, `o`, `o2`, `t1`…`t6`, `m1`…`m6`).
+
+```text
+{picture}```
+
+| group | partial workspace | regions (belt cells) | edges inside | agents (start) |
+|---|---|---|---|---|
+| `collectors` | tags `collection_room`, `door`, `hall` | {n_collectors} ({b_collectors}) | {e_collectors} | c1 (`r`), c2, c3, c4 |
+| `belt_t` | tag `belt_t_area` | {n_belt_t} ({b_belt_t}) | {e_belt_t} | bt1…bt5 on the ring |
+| `belt_m` | tag `belt_m_area` | {n_belt_m} ({b_belt_m}) | {e_belt_m} | bm1…bm5 in the aisles |
+
+Bordering pairs (collector region, belt region), aisle to aisle: with `belt_t`
+{borders_t}; with `belt_m` {borders_m}.
+
+Figures the generator checks (`--stats`): the cheapest closed tour of `t1`…`t6` is {tour_t:g} m and
+visiting `o` as well adds {detour_t:g} m; the tour of `m1`…`m6` is {tour_m:g} m and `o2` adds {detour_m:g} m; no aisle cell of
+a belt zone is more than {far:g} m ({walk:g} s at 0.8 m/s) from its switch; a delivery cycle `g`→`d`→`r`→`d`→`g`
+is {cycle:g} m.
+
+## Run parameters
+
+| parameter | value | why |
+|---|---|---|
+| `horizon` (T_H) | 12 s | covers the slowest helper's walk to a switch (10 s) plus two ticks of bidding, so a request goes out before the collector has to wait long |
+| `ultimate_time` (T_u) | 30 s | longer than the horizon plus that walk, so a request is re-sent only when help is really overdue |
+| `suffix_weight` (α) | 10 | the suffix cycle repeats forever while the prefix is paid once, so the planner should favour the shortest cycle |
+| `help_weight` (β) | 1 | in Eq. 1 a metre of detour weighs like a second of waiting; the switch detours (2–4 m) stay comparable to typical waits |
+| `tick` | 0.25 s | divides both edge times (1 m at 1.0 m/s = 1 s, at 0.8 m/s = 1.25 s), so arrivals fall on ticks |
+| `self_loop_weight` | 0 | waiting costs time, not distance |
+
+Regenerate with `scripts/gen_configs.sh`; `scripts/gen_configs.sh --check` fails if a committed
+config differs from what its generator prints.
+"""
+
+
+def doc_text(model, facts):
+    groups = {g["name"]: g for g in model.groups}
+    in_ws = set().union(*(g["ws"] for g in model.groups))
+    fields = {"picture": ascii_picture(), "n_regions": len(model.regions),
+              "n_edges": len(model.edges), "n_dock": len(model.index) - len(in_ws),
+              "cycle": facts["delivery_cycle"]}
+    for name, g in groups.items():
+        fields[f"n_{name}"] = len(g["ws"])
+        fields[f"b_{name}"] = len(model.regions_with("b", g["ws"]))
+        fields[f"e_{name}"] = len(model.induced_edges(g["ws"]))
+    for key, name in (("t", "belt_t"), ("m", "belt_m")):
+        f = facts["groups"][name]
+        fields[f"tour_{key}"] = f["tour"]
+        fields[f"detour_{key}"] = f["detour"]
+        fields[f"borders_{key}"] = ", ".join(f"`{u}–{v}`" for u, v in facts["borders"][name])
+    fields["spur_t"] = facts["groups"]["belt_t"]["detour"] / 2
+    fields["far"] = max(f["farthest_to_switch"] for f in facts["groups"].values())
+    fields["walk"] = max(f["walk_time"] for f in facts["groups"].values())
+    return DOC.format(**fields)
+
+
 def main(argv):
     scn = scenario()
     model, facts = check_layout(scn)
     if "--ascii" in argv:
         sys.stdout.write(ascii_picture())
+        return 0
+    if "--doc" in argv:
+        sys.stdout.write(doc_text(model, facts))
         return 0
     text = dumps(scn)
     assert json.loads(text) == scn
