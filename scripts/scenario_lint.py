@@ -535,6 +535,24 @@ def lint(scn, base_dir, warn=None):
     return model
 
 
+def dumps(value, width=100, indent=0, lead=0):
+    """JSON text: containers that fit on one line stay on it, others open one item a line.
+
+    lead is how many characters precede the value on its first line (indent and key)."""
+    flat = json.dumps(value, ensure_ascii=False)
+    if lead + len(flat) <= width or not isinstance(value, (list, dict)) or not value:
+        return flat
+    pad = " " * (indent + 2)
+    if isinstance(value, dict):
+        items = []
+        for k, v in value.items():
+            key = f"{pad}{json.dumps(k)}: "
+            items.append(key + dumps(v, width, indent + 2, len(key)))
+        return "{\n" + ",\n".join(items) + "\n" + " " * indent + "}"
+    items = [pad + dumps(v, width, indent + 2, len(pad)) for v in value]
+    return "[\n" + ",\n".join(items) + "\n" + " " * indent + "]"
+
+
 def lint_file(path, warn=None):
     try:
         with open(path, encoding="utf-8") as f:
