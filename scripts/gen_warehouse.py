@@ -321,12 +321,21 @@ is {cycle:g} m.
 
 | parameter | value | why |
 |---|---|---|
-| `horizon` (T_H) | 12 s | covers the slowest helper's walk to a switch (10 s) plus two ticks of bidding, so a request goes out before the collector has to wait long |
-| `ultimate_time` (T_u) | 30 s | longer than the horizon plus that walk, so a request is re-sent only when help is really overdue |
-| `suffix_weight` (α) | 10 | the suffix cycle repeats forever while the prefix is paid once, so the planner should favour the shortest cycle |
-| `help_weight` (β) | 1 | in Eq. 1 a metre of detour weighs like a second of waiting; the switch detours (2–4 m) stay comparable to typical waits |
-| `tick` | 0.25 s | divides both edge times (1 m at 1.0 m/s = 1 s, at 0.8 m/s = 1.25 s), so arrivals fall on ticks |
-| `self_loop_weight` | 0 | waiting costs time, not distance |
+| `horizon` (T_H) | {horizon:g} s | covers the slowest helper's walk to a switch ({walk:g} s) plus two ticks of bidding, so a request goes out before the collector has to wait long |
+| `ultimate_time` (T_u) | {ultimate_time:g} s | longer than the horizon plus that walk, so a request is re-sent only when help is really overdue |
+| `suffix_weight` (α) | {suffix_weight:g} | the suffix cycle repeats forever while the prefix is paid once, so the planner should favour the shortest cycle |
+| `help_weight` (β) | {help_weight:g} | in Eq. 1 a metre of detour weighs like a second of waiting; the switch detours ({detour_m:g}–{detour_t:g} m) stay comparable to typical waits |
+| `tick` | {tick:g} s | divides both edge times (1 m at 1.0 m/s = 1 s, at 0.8 m/s = 1.25 s), so arrivals fall on ticks |
+| `self_loop_weight` | {self_loop_weight:g} | waiting costs time, not distance |
+
+## Related configs
+
+`configs/warehouse-grid.json` puts the same three groups and tasks (two agents each) on the
+24 x 16 MovingAI map `configs/maps/depot-grid.map`, written by `scripts/gen_depot_grid.py`: belt
+cells are free cells labelled `b` there, walls `@` and pallet racks `T` are blocked, and the
+partial workspaces are rectangles in metres. `configs/grid-10k.json` (one group of two agents,
+`[]<> a && []<> b && [] !w`) on the 100 x 100 map `configs/maps/open-100.map`, written by
+`scripts/gen_open_map.py`, is the planner benchmark's product of about 10,000 regions.
 
 Regenerate with `scripts/gen_configs.sh`; `scripts/gen_configs.sh --check` fails if a committed
 config differs from what its generator prints.
@@ -351,6 +360,7 @@ def doc_text(model, facts):
     fields["spur_t"] = facts["groups"]["belt_t"]["detour"] / 2
     fields["far"] = max(f["farthest_to_switch"] for f in facts["groups"].values())
     fields["walk"] = max(f["walk_time"] for f in facts["groups"].values())
+    fields.update(RUN)
     return DOC.format(**fields)
 
 
