@@ -20,6 +20,18 @@ struct Column {
   std::uint8_t width = 1;
 };
 
+// A name for a message: a NUL would cut the message short, so it shows as \0.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '\0')
+      out += "\\0";
+    else
+      out += c;
+  }
+  return out;
+}
+
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("model image: " + what);
 }
@@ -27,8 +39,8 @@ void require(bool ok, const std::string& what) {
 void check_capacity(const ModelData& m, std::string_view table, std::size_t size,
                     std::string_view unit, std::size_t limit, std::string_view limit_name) {
   if (size <= limit) return;
-  throw UserError("group " + m.group + ": " + std::string(table) + " has " + std::to_string(size) +
-                  " " + std::string(unit) + "; the firmware holds at most " +
+  throw UserError("group " + printable(m.group) + ": " + std::string(table) + " has " +
+                  std::to_string(size) + " " + std::string(unit) + "; the firmware holds at most " +
                   std::to_string(limit) + " (" + std::string(limit_name) + ")");
 }
 
@@ -52,8 +64,8 @@ void check_capacities(const ModelData& m) {
   check_capacity(m, "the group", m.starts.size(), "agents", kMaxAgents, "kMaxAgents");
   for (const StartData& s : m.starts)
     if (s.agent_index >= kMaxAgents)
-      throw UserError("group " + m.group + ": agent " + s.agent + " has index " +
-                      std::to_string(s.agent_index) +
+      throw UserError("group " + printable(m.group) + ": agent " + printable(s.agent) +
+                      " has index " + std::to_string(s.agent_index) +
                       " in the deployment; the firmware holds at most " +
                       std::to_string(kMaxAgents) + " agents (kMaxAgents)");
 }
@@ -183,7 +195,7 @@ std::vector<std::uint8_t> write_image(const ModelData& m) {
   auto& string_offsets = col(Section::kStringOffsets);
   auto add_string = [&](const std::string& s, const std::string& what) {
     if (s.find('\0') != std::string::npos)
-      throw UserError("group " + m.group + ": " + what +
+      throw UserError("group " + printable(m.group) + ": " + what +
                       " contains a NUL character, which a model image cannot hold");
     string_offsets.push_back(blob.size());
     blob += s;
@@ -191,9 +203,9 @@ std::vector<std::uint8_t> write_image(const ModelData& m) {
   };
   add_string(m.group, "the group name");
   add_string(m.task, "the task");
-  for (const std::string& p : m.props) add_string(p, "proposition '" + p + "'");
-  for (const RegionData& r : m.regions) add_string(r.name, "region '" + r.name + "'");
-  for (const StartData& s : m.starts) add_string(s.agent, "agent '" + s.agent + "'");
+  for (const std::string& p : m.props) add_string(p, "proposition '" + printable(p) + "'");
+  for (const RegionData& r : m.regions) add_string(r.name, "region '" + printable(r.name) + "'");
+  for (const StartData& s : m.starts) add_string(s.agent, "agent '" + printable(s.agent) + "'");
   string_offsets.push_back(blob.size());
   for (char c : blob) col(Section::kStringBytes).push_back(static_cast<unsigned char>(c));
 
@@ -269,7 +281,7 @@ std::vector<std::uint8_t> write_image(const ModelData& m) {
   set(Count::kStarts, m.starts.size());
   set(Count::kStrings, string_offsets.size() - 1);
   if (blob.size() > std::numeric_limits<std::uint32_t>::max())
-    throw UserError("group " + m.group + ": the model's names and task take " +
+    throw UserError("group " + printable(m.group) + ": the model's names and task take " +
                     std::to_string(blob.size()) + " bytes; the format holds at most 4 GiB");
   set(Count::kStringBytes, blob.size());
 
@@ -303,8 +315,8 @@ std::vector<std::uint8_t> write_image(const ModelData& m) {
   }
   const std::size_t total = align(cursor);
   if (total > std::numeric_limits<std::uint32_t>::max())
-    throw UserError("group " + m.group + ": the model image would take " + std::to_string(total) +
-                    " bytes; the format holds at most 4 GiB");
+    throw UserError("group " + printable(m.group) + ": the model image would take " +
+                    std::to_string(total) + " bytes; the format holds at most 4 GiB");
 
   std::vector<std::uint8_t> out(total, 0);
   std::copy(kMagic.begin(), kMagic.end(), out.begin());
