@@ -312,3 +312,20 @@ TEST_CASE("declared_size lets a reader slice an image out of a larger buffer") {
   const std::vector<std::uint8_t> junk = {'n', 'o', 't', ' ', 'a', 'n', ' ', 'i', 'm', 'g'};
   CHECK(ImageView::declared_size(junk).status() == Status::kBadMagic);
 }
+
+TEST_CASE("a model with no regions, no product and no agents round-trips") {
+  ModelData m;
+  m.group = "";
+  m.task = "true";
+  m.buchi_states = 1;
+  m.buchi_accepting = {true};
+  m.buchi_edges = {{0, 0, {Cube{}}}};
+  const std::vector<std::uint8_t> bytes = write_image(m);
+  CHECK(spec_violation(bytes) == "");
+  const ImageView v = view_of(bytes);
+  CHECK(read_model_data(v) == m);
+  CHECK(v.group_name().empty());
+  CHECK(v.section(Section::kProductOffsets).count() == 1);
+  CHECK(v.section(Section::kAccepting).length == 0);
+  CHECK(v.section(Section::kRegionXy).length == 0);
+}
