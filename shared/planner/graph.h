@@ -1,10 +1,15 @@
 // The planner's graph: a weighted digraph in CSR form over spans, so the algorithms work on any
 // storage. StaticGraph<V, E> owns fixed-capacity arrays (static storage in the firmware; one
-// heap block at setup on the host) and fills them from an edge list without allocating.
+// heap block at setup on the host) and fills them from an edge list without allocating;
+// ReverseGraph<V, E> holds the transposed CSR for searches towards a target.
+//
+// Memory: StaticGraph and ReverseGraph each take 4 bytes per state (+4) and 9 bytes per edge
+// (target 4, weight 4, requirement 1).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 
 #include "shared/core/status.h"
@@ -13,6 +18,7 @@ namespace couplet::planner {
 
 using StateId = std::uint32_t;
 inline constexpr std::uint8_t kNoRequirement = 0xFF;  // edge is not a couple-edge
+inline constexpr StateId kNoState = 0xFFFFFFFFu;      // only inside arrays (no predecessor)
 
 // Read-only CSR view: the out-edges of v are [offsets[v], offsets[v+1]).
 struct GraphView {
@@ -37,6 +43,36 @@ struct EdgeInput {
   std::uint8_t requirement = kNoRequirement;
 };
 
+// Checks what the algorithms rely on: offsets non-decreasing from 0 and within the arrays,
+// targets in range, weights finite and ≥ 0. kCorrupt otherwise. O(V + E).
+[[nodiscard]] Status validate_graph(const GraphView& g);
+
+// The edge u → v a path through u, v takes: least weight, then an ordinary edge before a
+// couple-edge, then the lower edge index. Empty when there is none. O(out-degree of u).
+[[nodiscard]] std::optional<std::uint32_t> edge_between(const GraphView& g, StateId u, StateId v);
+
+// An ordinary (not coupled) self-loop at v: the agent can wait in v without anyone's help.
+[[nodiscard]] bool has_waiting_loop(const GraphView& g, StateId v);
+
+namespace detail {
+// Counting-sort scatter shared by the graph builders: out-degrees into offsets[from + 1], prefix
+// sums, then each edge into offsets[from]++ (which leaves offsets shifted by one), then a shift
+// back. Keeps input order per source and needs no cursor array.
+template <class EdgeSource, class Emit>
+void scatter_csr(std::uint32_t state_count, std::uint32_t* offsets, const EdgeSource& for_each_edge,
+                 const Emit& emit) {
+  for (std::uint32_t v = 0; v <= state_count; ++v) offsets[v] = 0;
+  for_each_edge([&](StateId from, StateId, float, std::uint8_t) { ++offsets[from + 1]; });
+  for (std::uint32_t v = 0; v < state_count; ++v) offsets[v + 1] += offsets[v];
+  // offsets[v] is now the start of v; use it as v's cursor.
+  for_each_edge(
+      [&](StateId from, StateId to, float w, std::uint8_t r) { emit(offsets[from]++, to, w, r); });
+  // offsets[v] is now the end of v = the start of v + 1.
+  for (std::uint32_t v = state_count; v > 0; --v) offsets[v] = offsets[v - 1];
+  offsets[0] = 0;
+}
+}  // namespace detail
+
 // Fixed-capacity CSR storage. build() sorts nothing and allocates nothing: it counts out-degrees,
 // prefix-sums them and scatters the edges, keeping their input order per source.
 template <std::size_t kV, std::size_t kE>
@@ -44,24 +80,74 @@ class StaticGraph {
  public:
   [[nodiscard]] static constexpr std::size_t state_capacity() { return kV; }
   [[nodiscard]] static constexpr std::size_t edge_capacity() { return kE; }
+  [[nodiscard]] static constexpr std::size_t bytes() { return sizeof(StaticGraph); }
 
+  // kCapacityExceeded when the states or edges do not fit; kInvalidArgument for an endpoint out
+  // of range or a weight that is negative, infinite or NaN. On error the graph keeps its contents.
   [[nodiscard]] Status build(std::uint32_t state_count, std::span<const EdgeInput> edges) {
     if (state_count > kV) return Status::kCapacityExceeded;
     if (edges.size() > kE) return Status::kCapacityExceeded;
     for (const EdgeInput& e : edges)
-      if (e.from >= state_count || e.to >= state_count || !(e.weight >= 0.0f))
+      if (e.from >= state_count || e.to >= state_count || !(e.weight >= 0.0f) ||
+          !(e.weight <= kMaxWeight))
         return Status::kInvalidArgument;
     state_count_ = state_count;
-    for (std::uint32_t v = 0; v <= state_count; ++v) offsets_[v] = 0;
-    for (const EdgeInput& e : edges) ++offsets_[e.from + 1];
-    for (std::uint32_t v = 0; v < state_count; ++v) offsets_[v + 1] += offsets_[v];
-    for (std::uint32_t v = 0; v < state_count; ++v) cursor_[v] = offsets_[v];
-    for (const EdgeInput& e : edges) {
-      const std::uint32_t i = cursor_[e.from]++;
-      targets_[i] = e.to;
-      weights_[i] = e.weight;
-      requirement_[i] = e.requirement;
-    }
+    detail::scatter_csr(
+        state_count, offsets_,
+        [&](const auto& f) {
+          for (const EdgeInput& e : edges) f(e.from, e.to, e.weight, e.requirement);
+        },
+        [&](std::uint32_t i, StateId to, float w, std::uint8_t r) {
+          targets_[i] = to;
+          weights_[i] = w;
+          requirement_[i] = r;
+        });
+    return Status::kOk;
+  }
+
+  [[nodiscard]] GraphView view() const {
+    const std::uint32_t n = state_count_;
+    const std::uint32_t m = offsets_[n];
+    return {n, std::span<const std::uint32_t>(offsets_, n + 1),
+            std::span<const StateId>(targets_, m), std::span<const float>(weights_, m),
+            std::span<const std::uint8_t>(requirement_, m)};
+  }
+
+ private:
+  static constexpr float kMaxWeight = 3.0e38f;
+  std::uint32_t state_count_ = 0;
+  std::uint32_t offsets_[kV + 1] = {};
+  StateId targets_[kE] = {};
+  float weights_[kE] = {};
+  std::uint8_t requirement_[kE] = {};
+};
+
+// The transpose of a graph: the out-edges of v here are the in-edges of v there, with the same
+// weight and requirement, listed by ascending source (then the source's edge order). A search on
+// view() from t gives every state's cost *to* t. build() allocates nothing.
+template <std::size_t kV, std::size_t kE>
+class ReverseGraph {
+ public:
+  [[nodiscard]] static constexpr std::size_t state_capacity() { return kV; }
+  [[nodiscard]] static constexpr std::size_t edge_capacity() { return kE; }
+  [[nodiscard]] static constexpr std::size_t bytes() { return sizeof(ReverseGraph); }
+
+  // kCapacityExceeded when g does not fit. g must be valid (validate_graph).
+  [[nodiscard]] Status build(const GraphView& g) {
+    if (g.state_count > kV || g.edge_count() > kE) return Status::kCapacityExceeded;
+    state_count_ = g.state_count;
+    detail::scatter_csr(
+        g.state_count, offsets_,
+        [&](const auto& f) {
+          for (StateId u = 0; u < g.state_count; ++u)
+            for (std::uint32_t i = g.begin(u); i < g.end(u); ++i)
+              f(g.targets[i], u, g.weights[i], g.requirement[i]);
+        },
+        [&](std::uint32_t i, StateId to, float w, std::uint8_t r) {
+          targets_[i] = to;
+          weights_[i] = w;
+          requirement_[i] = r;
+        });
     return Status::kOk;
   }
 
@@ -76,7 +162,6 @@ class StaticGraph {
  private:
   std::uint32_t state_count_ = 0;
   std::uint32_t offsets_[kV + 1] = {};
-  std::uint32_t cursor_[kV] = {};
   StateId targets_[kE] = {};
   float weights_[kE] = {};
   std::uint8_t requirement_[kE] = {};
