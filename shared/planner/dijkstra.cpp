@@ -74,12 +74,28 @@ class Search {
       ++out.settled;
       if ((s_.flags[u] & kTargetFlag) != 0) {
         out.target = u;
-        if (stop == StopWhen::kFirstTarget) break;
+        if (stop == StopWhen::kFirstTarget) {
+          if (target_count > 1) settle_tie(out);
+          break;
+        }
         if (stop == StopWhen::kAllTargets && --remaining == 0) break;
       }
       expand(u);
     }
     return out;
+  }
+
+  // The first target popped is the nearest, but an equally near one with a lower id may still be
+  // behind zero-weight edges: settle the whole level of its cost and keep the lowest id.
+  void settle_tie(SearchOutcome& out) {
+    const double level = s_.dist[*out.target];
+    expand(*out.target);
+    while (!heap_.empty() && s_.dist[heap_.top()] <= level) {
+      const StateId u = heap_.pop();
+      ++out.settled;
+      if ((s_.flags[u] & kTargetFlag) != 0 && u < *out.target) out.target = u;
+      expand(u);
+    }
   }
 
  private:

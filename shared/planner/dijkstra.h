@@ -26,7 +26,7 @@ struct Source {
 
 enum class StopWhen : std::uint8_t {
   kExhausted,    // settle everything reachable (within cost_limit)
-  kFirstTarget,  // stop at the first target settled: the nearest one
+  kFirstTarget,  // stop at the nearest target (of equally near ones, the lowest id)
   kAllTargets,   // stop once every target is settled
 };
 
@@ -38,7 +38,7 @@ struct SearchRequest {
 };
 
 struct SearchOutcome {
-  std::optional<StateId> target;  // the last target settled (kFirstTarget: the nearest)
+  std::optional<StateId> target;  // kFirstTarget: the nearest; otherwise the last settled
   std::uint32_t settled = 0;      // states settled
   bool stopped_at_limit = false;  // the frontier still held states costlier than cost_limit
 };
