@@ -460,3 +460,12 @@ TEST_CASE("searches refuse bad arguments and too small storage with error values
   CHECK(p2.push_back(1) == Status::kOk);
   CHECK(p2.push_back(2) == Status::kCapacityExceeded);
 }
+
+TEST_CASE("storage sizes are the documented bytes per state and per edge") {
+  CHECK(PlannerStorage<1024>::bytes_per_state() == 46);
+  CHECK(sizeof(PlannerStorage<1024>) == 1024 * 46);
+  CHECK(sizeof(SearchBuffer<1024>) == 1024 * 21);
+  CHECK(sizeof(StaticGraph<1024, 8192>) == 4 + 4 * 1025 + 8192 * 9);
+  CHECK(sizeof(ReverseGraph<1024, 8192>) == 4 + 4 * 1025 + 8192 * 9);
+  CHECK(sizeof(PlanBuffer<1024>) - sizeof(Plan) == 1024 * 9);
+}
