@@ -1,0 +1,2 @@
+# Extra CTest entries that are not doctest folders.
+include(${CMAKE_CURRENT_LIST_DIR}/fuzz/fuzz.cmake)
