@@ -57,6 +57,8 @@ enum class StreamEvent : std::uint8_t {
 // A candidate has a valid header and all its bytes; authenticating it is the caller's job, and a
 // candidate that fails is rejected, which resumes the search one byte later, so a false header in
 // garbage cannot swallow the real frames behind it. Bytes that cannot start a header are skipped.
+// (A false header still holds back the frames behind it until its announced length has arrived;
+// garbage only appears on a broken or hostile connection, never on a healthy TCP stream.)
 class StreamReassembler {
  public:
   // A ring smaller than kMaxFrameSize could never hold a frame: the reassembler reports kClose.
