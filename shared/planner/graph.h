@@ -105,6 +105,36 @@ class StaticGraph {
     return Status::kOk;
   }
 
+  // Copies a graph that is already in CSR form (a model image's product), edge by edge through
+  // the accessors, without a scratch edge list: offset(v) for v in [0, n], target(e), weight(e),
+  // requirement(e). Same errors as build(), plus kCorrupt for offsets that are not monotone or
+  // do not end at m. On error the graph is empty.
+  template <class Offset, class Target, class Weight, class Requirement>
+  [[nodiscard]] Status assign_csr(std::uint32_t n, std::uint32_t m, const Offset& offset,
+                                  const Target& target, const Weight& weight,
+                                  const Requirement& requirement) {
+    if (n > kV || m > kE) return Status::kCapacityExceeded;
+    state_count_ = 0;
+    offsets_[0] = 0;
+    if (offset(0) != 0 || offset(n) != m) return Status::kCorrupt;
+    for (std::uint32_t v = 0; v < n; ++v) {
+      const std::uint32_t a = offset(v), b = offset(v + 1);
+      if (b < a || b > m) return Status::kCorrupt;
+      offsets_[v] = a;
+    }
+    offsets_[n] = m;
+    for (std::uint32_t e = 0; e < m; ++e) {
+      const StateId t = target(e);
+      const float w = weight(e);
+      if (t >= n || !(w >= 0.0f) || !(w <= kMaxWeight)) return Status::kInvalidArgument;
+      targets_[e] = t;
+      weights_[e] = w;
+      requirement_[e] = requirement(e);
+    }
+    state_count_ = n;
+    return Status::kOk;
+  }
+
   [[nodiscard]] GraphView view() const {
     const std::uint32_t n = state_count_;
     const std::uint32_t m = offsets_[n];

@@ -464,6 +464,10 @@ const char* to_string(TraceEvent event) {
       return "frame_dropped";
     case TraceEvent::kStop:
       return "stop";
+    case TraceEvent::kMode:
+      return "mode";
+    case TraceEvent::kStats:
+      return "stats";
     case TraceEvent::kCount:
       break;
   }

@@ -272,6 +272,8 @@ enum class TraceEvent : std::uint8_t {
   kPeerLost,
   kFrameDropped,
   kStop,
+  kMode,   // the agent's mode changed; value = new mode (firmware AgentMode)
+  kStats,  // end-of-run counter: other = counter id, value = count
   kCount,  // not an event: the number of kinds
 };
 [[nodiscard]] const char* to_string(TraceEvent event);
