@@ -42,6 +42,8 @@ struct Workspace {
   int grid_height = 0;
   double cell_size = 1.0;
   std::vector<std::vector<bool>> blocked;  // [row][col] for grid workspaces: true = obstacle
+  std::string map_path;  // the .map file as resolved at load time (grid workspaces only)
+  int connectivity = 0;  // 4 or 8 for grid workspaces, 0 for explicit regions
 
   [[nodiscard]] std::optional<RegionId> find(const std::string& id) const {
     auto it = index.find(id);
@@ -57,29 +59,29 @@ struct Agent {
 
 struct Group {
   std::string name;
-  std::vector<RegionId> regions;  // partial workspace, sorted ascending, no duplicates
-  std::string task;               // LTL, as written
-  double speed = 1.0;             // m/s
-  int importance = 0;             // the paper's virtual order O: larger = more important
+  std::vector<RegionId> regions;      // partial workspace, sorted ascending, no duplicates
+  std::string task;                   // LTL, as written
+  double speed = 1.0;                 // m/s
+  int importance = 0;                 // the paper's virtual order O: larger = more important
   std::vector<std::string> inherits;  // names of groups whose tasks its agents may take over
   std::vector<Agent> agents;
   std::string color;  // optional display colour (#rrggbb), empty = automatic
 };
 
 struct RunParams {
-  double horizon = 30.0;         // T_H, seconds
-  double ultimate_time = 60.0;   // T_u, seconds
-  double suffix_weight = 1.0;    // α
-  double help_weight = 1.0;      // β
-  double tick = 0.5;             // seconds of simulated time per lockstep tick
-  double self_loop_weight = 0.0; // cost of waiting one step in place
+  double horizon = 30.0;          // T_H, seconds
+  double ultimate_time = 60.0;    // T_u, seconds
+  double suffix_weight = 1.0;     // α
+  double help_weight = 1.0;       // β
+  double tick = 0.5;              // seconds of simulated time per lockstep tick
+  double self_loop_weight = 0.0;  // cost of waiting one step in place
 };
 
 enum class FailureKind { kBreak, kCrash };
 
 struct Failure {
   std::string agent;
-  double at = 0.0;                  // seconds
+  double at = 0.0;  // seconds
   FailureKind kind = FailureKind::kBreak;
   std::optional<double> repair_at;  // seconds
 };
@@ -92,6 +94,9 @@ struct Scenario {
   std::vector<Group> groups;
   RunParams run;
   std::vector<Failure> failures;
+  // Problems that do not stop loading (a disconnected partial workspace), one line each, already
+  // naming the file and JSON path; the CLI prints them to stderr as `warning: …`.
+  std::vector<std::string> warnings;
 
   [[nodiscard]] std::size_t agent_count() const {
     std::size_t n = 0;
