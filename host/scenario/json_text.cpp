@@ -1,5 +1,6 @@
 #include "host/scenario/json_text.h"
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -73,7 +74,8 @@ class Builder final : public nlohmann::json_sax<json> {
   std::string duplicate_key;
   bool failed = false;
   bool too_many_values = false;
-  std::size_t error_position = 0;
+  std::size_t error_position = 0;  // bytes read, the offending one included
+  std::string error_token;         // the token being read, as nlohmann renders it
   std::string error_message;
 
   bool null() override { return place(json(nullptr)); }
@@ -114,10 +116,11 @@ class Builder final : public nlohmann::json_sax<json> {
     frames_.pop_back();
     return true;
   }
-  bool parse_error(std::size_t position, const std::string&,
+  bool parse_error(std::size_t position, const std::string& last_token,
                    const nlohmann::detail::exception& ex) override {
     failed = true;
     error_position = position;
+    error_token = last_token;
     error_message = describe(ex.what());
     return false;
   }
@@ -207,8 +210,16 @@ json parse_json_text(const std::string& text, const std::string& path_for_messag
                     std::to_string(kMaxJsonValues) + " values (the limit for a config file)");
   }
   if (builder.failed || !ok) {
-    // nlohmann reports the count of bytes read, so the offending byte is the one before.
-    const std::size_t offset = builder.error_position > 0 ? builder.error_position - 1 : 0;
+    // nlohmann reports the count of bytes read, so the offending byte is the one before. A number
+    // too large is only known once read whole: point at its first digit. (The token string is
+    // not used otherwise, as it can include earlier tokens.)
+    const std::size_t read = std::min(builder.error_position, text.size());
+    const std::string& token = builder.error_token;
+    std::size_t offset = read > 0 ? read - 1 : 0;
+    if (builder.error_message.rfind("number overflow", 0) == 0 && token.size() <= read &&
+        text.compare(read - token.size(), token.size(), token) == 0) {
+      offset = read - token.size();
+    }
     fail_at(path_for_messages, text, offset, "JSON syntax error: " + builder.error_message);
   }
   return std::move(builder.root);

@@ -133,11 +133,12 @@ class Loader {
   // ---- messages and typed access ------------------------------------------------------------
 
   [[noreturn]] void fail(const std::string& ptr, const std::string& what) const {
-    throw UserError(file_ + ": " + (ptr.empty() ? std::string("/") : ptr) + ": " + what);
+    throw UserError(file_ + ": " + (ptr.empty() ? std::string("(top level)") : ptr) + ": " + what);
   }
 
   void warn(const std::string& ptr, const std::string& what) {
-    sc_.warnings.push_back(file_ + ": " + (ptr.empty() ? std::string("/") : ptr) + ": " + what);
+    sc_.warnings.push_back(file_ + ": " + (ptr.empty() ? std::string("(top level)") : ptr) + ": " +
+                           what);
   }
 
   // Checks that `v` is an object with all `required` keys and no key outside both lists.
@@ -639,7 +640,8 @@ class Loader {
     std::vector<RegionId> out;
     for (std::size_t r = 0; r < in.size(); ++r)
       if (in[r]) out.push_back(static_cast<RegionId>(r));
-    return out;  // not empty: every item selected at least one region or failed
+    if (out.empty()) fail(ptr, "the partial workspace selects no region");
+    return out;
   }
 
   void agents(const json& v, const std::string& ptr, Group& g) {
