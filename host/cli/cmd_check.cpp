@@ -108,7 +108,9 @@ void print_text(const sc::Scenario& s, const std::vector<GroupFacts>& facts,
     std::cout << " (grid " << ws.map_path << ", " << ws.grid_width << "x" << ws.grid_height << ", "
               << ws.connectivity << "-connected, cell " << format_number(ws.cell_size) << " m)";
   }
-  std::cout << "\n" << s.groups.size() << " groups, " << s.agent_count() << " agents\n";
+  std::cout << "\n"
+            << s.groups.size() << (s.groups.size() == 1 ? " group, " : " groups, ")
+            << s.agent_count() << (s.agent_count() == 1 ? " agent\n" : " agents\n");
   for (std::size_t i = 0; i < s.groups.size(); ++i) {
     const sc::Group& g = s.groups[i];
     std::vector<std::string> agents;

@@ -59,8 +59,38 @@ std::string describe(const json& v) {
   }
 }
 
+// A name from the input as a message shows it: control characters escaped (the message stays one
+// line), long names cut at a character boundary.
+std::string printable(const std::string& s, std::size_t max_bytes) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  std::size_t i = 0;
+  for (; i < s.size() && i < max_bytes; ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (i < s.size()) {
+    // Drop a UTF-8 sequence the cut left incomplete.
+    std::size_t lead = out.size();
+    while (lead > 0 && (static_cast<unsigned char>(out[lead - 1]) & 0xC0) == 0x80) --lead;
+    if (lead > 0) {
+      const auto c = static_cast<unsigned char>(out[lead - 1]);
+      const std::size_t need = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 1;
+      if (out.size() - (lead - 1) < need) out.resize(lead - 1);
+    }
+    out += "...";
+  }
+  return out;
+}
+
 std::string quote(const std::string& s) {
-  return "'" + s + "'";
+  return "'" + printable(s, 60) + "'";
 }
 
 bool is_region_id(const std::string& s) {
@@ -133,12 +163,16 @@ class Loader {
   // ---- messages and typed access ------------------------------------------------------------
 
   [[noreturn]] void fail(const std::string& ptr, const std::string& what) const {
-    throw UserError(file_ + ": " + (ptr.empty() ? std::string("(top level)") : ptr) + ": " + what);
+    throw UserError(file_ + ": " + where(ptr) + ": " + what);
   }
 
   void warn(const std::string& ptr, const std::string& what) {
-    sc_.warnings.push_back(file_ + ": " + (ptr.empty() ? std::string("(top level)") : ptr) + ": " +
-                           what);
+    sc_.warnings.push_back(file_ + ": " + where(ptr) + ": " + what);
+  }
+
+  // Pointers can hold keys from the input: keep them printable and of sane length.
+  static std::string where(const std::string& ptr) {
+    return ptr.empty() ? std::string("(top level)") : printable(ptr, 200);
   }
 
   // Checks that `v` is an object with all `required` keys and no key outside both lists.

@@ -309,3 +309,14 @@ TEST_CASE("a grid workspace checks its own keys") {
   CHECK(error_of(grid(R"({"map": "maps/small.map"})"))
             .find("/groups/0/agents/0/start: unknown region 'a'") != std::string::npos);
 }
+
+TEST_CASE("names quoted in messages stay on one line and short") {
+  const std::string text = R"({"name": "t", "workspace": {"regions": [{"id": "a", "pos": [0, 0]}]},
+    "groups": [{"name": "g", "workspace": [{"tag": "x\ny"}], "task": "t", "agents": []}]})";
+  const std::string err = error_of(text);
+  CHECK(err.find("no region has the tag 'x\\x0ay'") != std::string::npos);
+  CHECK(err.find('\n') == std::string::npos);
+  const std::string long_key = std::string(59, 'k') + "é" + std::string(100, 'k');
+  const std::string err2 = error_of(R"({")" + long_key + R"(": 1})");
+  CHECK(err2.find("unknown key '" + std::string(59, 'k') + "...'") != std::string::npos);
+}
