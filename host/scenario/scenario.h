@@ -59,29 +59,29 @@ struct Agent {
 
 struct Group {
   std::string name;
-  std::vector<RegionId> regions;      // partial workspace, sorted ascending, no duplicates
-  std::string task;                   // LTL, as written
-  double speed = 1.0;                 // m/s
-  int importance = 0;                 // the paper's virtual order O: larger = more important
+  std::vector<RegionId> regions;  // partial workspace, sorted ascending, no duplicates
+  std::string task;               // LTL, as written
+  double speed = 1.0;             // m/s
+  int importance = 0;             // the paper's virtual order O: larger = more important
   std::vector<std::string> inherits;  // names of groups whose tasks its agents may take over
   std::vector<Agent> agents;
   std::string color;  // optional display colour (#rrggbb), empty = automatic
 };
 
 struct RunParams {
-  double horizon = 30.0;          // T_H, seconds
-  double ultimate_time = 60.0;    // T_u, seconds
-  double suffix_weight = 1.0;     // α
-  double help_weight = 1.0;       // β
-  double tick = 0.5;              // seconds of simulated time per lockstep tick
-  double self_loop_weight = 0.0;  // cost of waiting one step in place
+  double horizon = 30.0;         // T_H, seconds
+  double ultimate_time = 60.0;   // T_u, seconds
+  double suffix_weight = 1.0;    // α
+  double help_weight = 1.0;      // β
+  double tick = 0.5;             // seconds of simulated time per lockstep tick
+  double self_loop_weight = 0.0; // cost of waiting one step in place
 };
 
 enum class FailureKind { kBreak, kCrash };
 
 struct Failure {
   std::string agent;
-  double at = 0.0;  // seconds
+  double at = 0.0;                  // seconds
   FailureKind kind = FailureKind::kBreak;
   std::optional<double> repair_at;  // seconds
 };

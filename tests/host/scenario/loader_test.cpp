@@ -320,3 +320,12 @@ TEST_CASE("names quoted in messages stay on one line and short") {
   const std::string err2 = error_of(R"({")" + long_key + R"(": 1})");
   CHECK(err2.find("unknown key '" + std::string(59, 'k') + "...'") != std::string::npos);
 }
+
+TEST_CASE("NaN and infinite positions cannot get in") {
+  for (const std::string bad : {"NaN", "Infinity", "-Infinity", "1e999"}) {
+    const std::string err =
+        error_of(scenario(R"({"id": "a", "pos": [)" + bad + ", 0]}", "", kGroup));
+    CHECK_MESSAGE(err.find("t.json:1:") == 0, err);
+    CHECK(err.find("JSON syntax error") != std::string::npos);
+  }
+}
