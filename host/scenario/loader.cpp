@@ -207,6 +207,7 @@ class Loader {
                              const std::string& of) const {
     if (!v.is_array()) fail(ptr, "expected an array of " + of + ", got " + describe(v));
     const auto& a = v.get_ref<const json::array_t&>();
+    if (a.size() < min_size && min_size == 1) fail(ptr, "expected a non-empty array of " + of);
     if (a.size() < min_size) {
       fail(ptr, "expected at least " + std::to_string(min_size) + " " + of + ", got " +
                     std::to_string(a.size()));
