@@ -42,6 +42,8 @@ struct Workspace {
   int grid_height = 0;
   double cell_size = 1.0;
   std::vector<std::vector<bool>> blocked;  // [row][col] for grid workspaces: true = obstacle
+  std::string map_path;  // the .map file as resolved at load time (grid workspaces only)
+  int connectivity = 0;  // 4 or 8 for grid workspaces, 0 for explicit regions
 
   [[nodiscard]] std::optional<RegionId> find(const std::string& id) const {
     auto it = index.find(id);
@@ -92,6 +94,9 @@ struct Scenario {
   std::vector<Group> groups;
   RunParams run;
   std::vector<Failure> failures;
+  // Problems that do not stop loading (a disconnected partial workspace), one line each, already
+  // naming the file and JSON path; the CLI prints them to stderr as `warning: …`.
+  std::vector<std::string> warnings;
 
   [[nodiscard]] std::size_t agent_count() const {
     std::size_t n = 0;
