@@ -1,0 +1,177 @@
+// `couplet bench translate`: automaton sizes and translation times on the standard pattern
+// formulas (with the sizes ltl2ba and Spot give), the depot tasks and the G F p1 & ... family.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "host/automata/translate.h"
+#include "host/cli/bench.h"
+#include "host/util/error.h"
+
+namespace couplet::cli {
+
+namespace {
+
+struct Entry {
+  std::string set;
+  std::string formula;
+  std::optional<int> ltl2ba;
+  std::optional<int> spot;
+  std::size_t states = 0;
+  std::size_t edges = 0;
+  double median_us = 0;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+// Repeats the translation until `budget_ms` has passed (at least 5 times) and keeps the median.
+void measure(Entry& e, double budget_ms) {
+  std::vector<double> times;
+  double total = 0;
+  while (times.size() < 5 || (total < budget_ms * 1000 && times.size() < 2000)) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const automata::Buchi b = automata::translate(e.formula);
+    const double us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    times.push_back(us);
+    total += us;
+    e.states = b.state_count();
+    e.edges = b.edge_count();
+  }
+  e.median_us = median(times);
+}
+
+std::vector<Entry> read_patterns(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw UserError("cannot read the pattern file '" + path +
+                    "' (run from the repository root, or pass --patterns FILE)");
+  std::vector<Entry> out;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cols;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, '\t');) cols.push_back(c);
+    if (n == 1 && !cols.empty() && cols[0] == "set") continue;  // header
+    if (cols.size() < 4)
+      throw UserError(path + ":" + std::to_string(n) +
+                      ": expected 4 tab-separated columns (set, formula, ltl2ba, spot)");
+    Entry e;
+    e.set = cols[0];
+    e.formula = cols[1];
+    try {
+      e.ltl2ba = std::stoi(cols[2]);
+      e.spot = std::stoi(cols[3]);
+    } catch (const std::exception&) {
+      throw UserError(path + ":" + std::to_string(n) + ": state counts must be integers");
+    }
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+const char* const kDepot[] = {
+    "[]<> g && [](g -> <> r) && [] !b",
+    "[]<> t1 && []<> t2 && []<> t3 && []<> t4 && []<> t5 && []<> t6 && [] !b",
+    "[]<> g && [](g -> <> r) && [] !b && [](!d U (o && o2))",
+};
+const int kDepotLtl2ba[] = {4, 7, 7};
+
+std::string cell(std::optional<int> v) {
+  return v ? std::to_string(*v) : "-";
+}
+
+void print_row(const std::string& name, const std::vector<const Entry*>& rows) {
+  std::size_t states = 0, edges = 0;
+  int over_ltl2ba = 0, over_spot = 0;
+  std::optional<int> ltl2ba = 0, spot = 0;
+  std::vector<double> times;
+  for (const Entry* e : rows) {
+    states += e->states;
+    edges += e->edges;
+    if (e->ltl2ba && static_cast<int>(e->states) > *e->ltl2ba) ++over_ltl2ba;
+    if (e->spot && static_cast<int>(e->states) > *e->spot) ++over_spot;
+    ltl2ba = (ltl2ba && e->ltl2ba) ? std::optional<int>(*ltl2ba + *e->ltl2ba) : std::nullopt;
+    spot = (spot && e->spot) ? std::optional<int>(*spot + *e->spot) : std::nullopt;
+    times.push_back(e->median_us);
+  }
+  const bool have_spot = spot.has_value();
+  std::printf("%-10s %8zu %7zu %7zu %8s %6s %7s %5s %10.1f\n", name.c_str(), rows.size(), states,
+              edges, cell(ltl2ba ? std::optional<int>(over_ltl2ba) : std::nullopt).c_str(),
+              have_spot ? std::to_string(over_spot).c_str() : "-", cell(ltl2ba).c_str(),
+              cell(spot).c_str(), median(times));
+}
+
+int run_bench_translate(const Args& args) {
+  po::options_description opts("options");
+  opts.add_options()("patterns",
+                     po::value<std::string>()->default_value("../shared/bench/ltl-patterns.tsv"),
+                     "the pattern table (set, formula, ltl2ba states, Spot states)")(
+      "budget-ms", po::value<double>()->default_value(20.0),
+      "time spent repeating each formula for its median")(
+      "verbose,v", "print every formula with its size and the reference sizes");
+  const auto vm = parse_args("couplet bench translate [--patterns FILE]",
+                             "Translates the pattern formulas, the depot tasks and G F p1 & ... & "
+                             "G F pn (n = 1..8); prints sizes against ltl2ba and Spot and median "
+                             "times per formula.",
+                             opts, {}, args);
+  if (!vm) return kExitOk;
+  const double budget = (*vm)["budget-ms"].as<double>();
+  std::vector<Entry> entries = read_patterns((*vm)["patterns"].as<std::string>());
+  for (int i = 0; i < 3; ++i) entries.push_back({"depot", kDepot[i], kDepotLtl2ba[i], {}, 0, 0, 0});
+  for (int n = 1; n <= 8; ++n) {
+    std::string f;
+    for (int i = 1; i <= n; ++i)
+      f += (i > 1 ? " && " : "") + std::string("G F p") + std::to_string(i);
+    entries.push_back({"gf", f, n + 1, {}, 0, 0, 0});
+  }
+  for (Entry& e : entries) measure(e, budget);
+
+  if (vm->count("verbose")) {
+    for (const Entry& e : entries)
+      std::printf("%-6s %4zu %4zu  ltl2ba %3s  spot %3s  %8.1f us  %s%s\n", e.set.c_str(), e.states,
+                  e.edges, cell(e.ltl2ba).c_str(), cell(e.spot).c_str(), e.median_us,
+                  e.formula.c_str(),
+                  e.ltl2ba && static_cast<int>(e.states) > *e.ltl2ba ? "   [> ltl2ba]" : "");
+    std::printf("\n");
+  }
+  std::printf("%-10s %8s %7s %7s %8s %6s %7s %5s %10s\n", "set", "formulas", "states", "edges",
+              ">ltl2ba", ">spot", "ltl2ba", "spot", "median_us");
+  std::map<std::string, std::vector<const Entry*>> by_set;
+  std::vector<const Entry*> patterns;
+  std::vector<std::string> order;
+  for (const Entry& e : entries) {
+    if (!by_set.count(e.set)) order.push_back(e.set);
+    by_set[e.set].push_back(&e);
+    if (e.set != "depot" && e.set != "gf") patterns.push_back(&e);
+  }
+  for (const std::string& s : order)
+    if (s != "depot" && s != "gf") print_row(s, by_set[s]);
+  print_row("patterns", patterns);
+  print_row("depot", by_set["depot"]);
+  print_row("gf", by_set["gf"]);
+  std::printf("\ndepot tasks:\n");
+  for (const Entry* e : by_set["depot"])
+    std::printf("  %2zu states %3zu edges (ltl2ba %s) %8.1f us  %s\n", e->states, e->edges,
+                cell(e->ltl2ba).c_str(), e->median_us, e->formula.c_str());
+  return kExitOk;
+}
+
+const bool registered = register_benchmark(
+    {"translate", "LTL to Büchi: sizes vs ltl2ba/Spot, median times", &run_bench_translate});
+
+}  // namespace
+
+}  // namespace couplet::cli
