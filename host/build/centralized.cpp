@@ -1,0 +1,641 @@
+#include "host/build/centralized.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "host/build/fts.h"
+#include "host/build/true_product.h"
+#include "host/util/error.h"
+#include "host/util/text.h"
+
+namespace couplet::build {
+
+namespace {
+
+using automata::Buchi;
+using scenario::Scenario;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+// Accepting visits are tracked per agent in a bitmask over the agents.
+constexpr std::size_t kMaxJointAgents = 16;
+// Bound on the (state in SCC, set of agents seen accepting) table of one cycle search.
+constexpr std::uint64_t kMaxCycleTable = std::uint64_t{1} << 27;
+
+// ---- exact decimal arithmetic, base 10^9 limbs, least significant first ----
+
+using Limbs = std::vector<std::uint32_t>;
+constexpr std::uint64_t kBase = 1'000'000'000;
+
+Limbs to_limbs(std::uint64_t v) {
+  Limbs out;
+  do {
+    out.push_back(static_cast<std::uint32_t>(v % kBase));
+    v /= kBase;
+  } while (v != 0);
+  return out;
+}
+
+Limbs multiply(const Limbs& a, const Limbs& b) {
+  std::vector<std::uint64_t> acc(a.size() + b.size() + 1, 0);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    std::uint64_t carry = 0;
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      // < 10^18 + 10^9 + 10^9: no overflow of 64 bits.
+      const std::uint64_t cur = acc[i + j] + std::uint64_t{a[i]} * b[j] + carry;
+      acc[i + j] = cur % kBase;
+      carry = cur / kBase;
+    }
+    std::size_t k = i + b.size();
+    while (carry != 0) {
+      const std::uint64_t cur = acc[k] + carry;
+      acc[k] = cur % kBase;
+      carry = cur / kBase;
+      ++k;
+    }
+  }
+  Limbs out(acc.begin(), acc.end());
+  while (out.size() > 1 && out.back() == 0) out.pop_back();
+  return out;
+}
+
+std::string to_decimal(const Limbs& v) {
+  std::string s = std::to_string(v.back());
+  for (std::size_t i = v.size() - 1; i-- > 0;) {
+    std::string part = std::to_string(v[i]);
+    s += std::string(9 - part.size(), '0') + part;
+  }
+  return s;
+}
+
+// ---- the joint model ----
+
+struct Move {
+  std::uint32_t target = 0;  // local state index region * |Q| + q
+  double weight = 0.0;
+  const std::vector<Cube>* guard = nullptr;
+};
+
+// What one group contributes: its FTS, NBA and the moves of each local state.
+struct GroupModel {
+  Fts fts;
+  const Buchi* nba = nullptr;
+  std::vector<std::vector<Move>> moves;  // per local state
+  std::vector<PropSet> region_label;     // per workspace region, over the task's propositions
+};
+
+struct JointAgent {
+  std::size_t group = 0;
+  std::string id;
+  std::uint32_t start = 0;  // local state
+  std::uint64_t radix = 1;  // local state count
+  std::uint64_t stride = 1;
+};
+
+struct JointGraph {
+  std::vector<std::uint64_t> codes;  // per joint state id
+  std::vector<std::uint64_t> offsets{0};
+  std::vector<std::uint32_t> targets;
+  std::vector<double> weights;
+  std::vector<std::uint32_t> accepting;  // per state: bit i = agent i's NBA state is accepting
+
+  [[nodiscard]] std::size_t size() const { return codes.size(); }
+};
+
+class JointModel {
+ public:
+  JointModel(const Scenario& scenario, const std::vector<Buchi>& per_group) {
+    for (std::size_t g = 0; g < scenario.groups.size(); ++g) {
+      GroupModel gm;
+      gm.nba = &per_group[g];
+      check_well_formed(*gm.nba);
+      gm.fts = build_fts(scenario, g, gm.nba->props);
+      const std::size_t q_count = gm.nba->state_count();
+      gm.moves.resize(gm.fts.region_count() * q_count);
+      for (std::uint32_t r = 0; r < gm.fts.region_count(); ++r)
+        for (std::uint32_t q = 0; q < q_count; ++q)
+          for (const FtsEdge& e : gm.fts.out[r])
+            for (const automata::BuchiEdge& be : gm.nba->edges[q])
+              gm.moves[r * q_count + q].push_back(
+                  {static_cast<std::uint32_t>(e.to * q_count + be.target), e.weight, &be.guard});
+      gm.region_label = region_labels(scenario.workspace, gm.nba->props);
+      groups_.push_back(std::move(gm));
+    }
+    std::uint64_t stride = 1;
+    for (std::size_t g = 0; g < scenario.groups.size(); ++g) {
+      const GroupModel& gm = groups_[g];
+      const std::uint64_t q_count = gm.nba->state_count();
+      for (std::size_t a = 0; a < scenario.groups[g].agents.size(); ++a) {
+        JointAgent ja;
+        ja.group = g;
+        ja.id = scenario.groups[g].agents[a].id;
+        ja.start = static_cast<std::uint32_t>(gm.fts.initial[a] * q_count + gm.nba->initial);
+        ja.radix = gm.fts.region_count() * q_count;
+        ja.stride = stride;
+        // The caller has bounded the product of the radices, so this does not overflow.
+        stride *= ja.radix;
+        agents_.push_back(std::move(ja));
+      }
+    }
+  }
+
+  [[nodiscard]] const std::vector<JointAgent>& agents() const { return agents_; }
+  [[nodiscard]] const GroupModel& group(std::size_t g) const { return groups_[g]; }
+
+  [[nodiscard]] std::uint32_t local(std::uint64_t code, std::size_t agent) const {
+    const JointAgent& a = agents_[agent];
+    return static_cast<std::uint32_t>((code / a.stride) % a.radix);
+  }
+  [[nodiscard]] std::uint32_t region(std::size_t agent, std::uint32_t local_state) const {
+    return local_state /
+           static_cast<std::uint32_t>(groups_[agents_[agent].group].nba->state_count());
+  }
+  [[nodiscard]] std::uint32_t buchi(std::size_t agent, std::uint32_t local_state) const {
+    return local_state %
+           static_cast<std::uint32_t>(groups_[agents_[agent].group].nba->state_count());
+  }
+  [[nodiscard]] scenario::RegionId global_region(std::size_t agent,
+                                                 std::uint32_t local_state) const {
+    return groups_[agents_[agent].group].fts.regions[region(agent, local_state)];
+  }
+
+  // Breadth-first over the reachable joint states, storing the graph in CSR form.
+  [[nodiscard]] JointGraph explore(std::uint64_t max_edges) const {
+    const std::size_t n = agents_.size();
+    JointGraph graph;
+    std::unordered_map<std::uint64_t, std::uint32_t> id;
+    auto intern = [&](std::uint64_t code) {
+      auto [it, fresh] = id.emplace(code, static_cast<std::uint32_t>(graph.codes.size()));
+      if (fresh) {
+        if (graph.codes.size() >= kNone)
+          throw UserError("centralized: more than 2^32 reachable joint states");
+        graph.codes.push_back(code);
+        std::uint32_t acc = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          const GroupModel& gm = groups_[agents_[i].group];
+          if (gm.nba->accepting[buchi(i, local(code, i))]) acc |= std::uint32_t{1} << i;
+        }
+        graph.accepting.push_back(acc);
+      }
+      return it->second;
+    };
+    std::uint64_t init = 0;
+    for (const JointAgent& a : agents_) init += a.start * a.stride;
+    intern(init);
+
+    std::vector<std::uint32_t> locals(n);
+    std::vector<scenario::RegionId> occupied(n);
+    std::vector<std::vector<const Move*>> enabled(n);
+    std::vector<std::size_t> choice(n);
+    for (std::uint32_t s = 0; s < graph.codes.size(); ++s) {
+      const std::uint64_t code = graph.codes[s];
+      for (std::size_t i = 0; i < n; ++i) {
+        locals[i] = local(code, i);
+        occupied[i] = global_region(i, locals[i]);
+      }
+      bool dead = false;
+      for (std::size_t i = 0; i < n && !dead; ++i) {
+        const GroupModel& gm = groups_[agents_[i].group];
+        // Semantics 4: the global label of the state being left, restricted to i's task.
+        PropSet label = 0;
+        for (scenario::RegionId r : occupied) label |= gm.region_label[r];
+        enabled[i].clear();
+        for (const Move& m : gm.moves[locals[i]])
+          if (guard_holds(*m.guard, label)) enabled[i].push_back(&m);
+        dead = enabled[i].empty();
+      }
+      if (!dead) {
+        // Every combination of the agents' enabled moves is one joint edge; since each agent's
+        // (local state, next local state) pair is one move, no two combinations share a target.
+        std::fill(choice.begin(), choice.end(), 0);
+        while (true) {
+          std::uint64_t next = 0;
+          double weight = 0.0;
+          for (std::size_t i = 0; i < n; ++i) {
+            const Move& m = *enabled[i][choice[i]];
+            next += m.target * agents_[i].stride;
+            weight += m.weight;
+          }
+          if (graph.targets.size() >= max_edges)
+            throw UserError("centralized: the reachable joint product has more than " +
+                            std::to_string(max_edges) + " edges (after " +
+                            std::to_string(graph.codes.size()) +
+                            " states); it is too large to search here");
+          const std::uint32_t t = intern(next);
+          graph.targets.push_back(t);
+          graph.weights.push_back(weight);
+          std::size_t i = 0;
+          while (i < n && ++choice[i] == enabled[i].size()) choice[i++] = 0;
+          if (i == n) break;
+        }
+      }
+      graph.offsets.push_back(graph.targets.size());
+    }
+    return graph;
+  }
+
+ private:
+  std::vector<GroupModel> groups_;
+  std::vector<JointAgent> agents_;
+};
+
+struct ShortestPaths {
+  std::vector<double> dist;
+  std::vector<std::uint32_t> pred;
+};
+
+ShortestPaths dijkstra(const JointGraph& g, std::uint32_t source) {
+  ShortestPaths sp{std::vector<double>(g.size(), kInf),
+                   std::vector<std::uint32_t>(g.size(), kNone)};
+  using Item = std::pair<double, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  sp.dist[source] = 0.0;
+  heap.push({0.0, source});
+  while (!heap.empty()) {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (d > sp.dist[u]) continue;
+    for (std::uint64_t e = g.offsets[u]; e < g.offsets[u + 1]; ++e) {
+      const std::uint32_t v = g.targets[e];
+      const double nd = d + g.weights[e];
+      if (nd < sp.dist[v]) {
+        sp.dist[v] = nd;
+        sp.pred[v] = u;
+        heap.push({nd, v});
+      }
+    }
+  }
+  return sp;
+}
+
+// Tarjan's strongly connected components, iteratively (the joint graph can be deep).
+std::vector<std::uint32_t> components(const JointGraph& g, std::uint32_t& count) {
+  const std::size_t n = g.size();
+  std::vector<std::uint32_t> index(n, kNone), low(n, 0), comp(n, kNone);
+  std::vector<std::uint32_t> stack;
+  std::vector<bool> on_stack(n, false);
+  std::vector<std::pair<std::uint32_t, std::uint64_t>> call;  // (state, next edge)
+  std::uint32_t next_index = 0;
+  count = 0;
+  for (std::uint32_t root = 0; root < n; ++root) {
+    if (index[root] != kNone) continue;
+    call.push_back({root, g.offsets[root]});
+    index[root] = low[root] = next_index++;
+    stack.push_back(root);
+    on_stack[root] = true;
+    while (!call.empty()) {
+      auto& [u, e] = call.back();
+      if (e < g.offsets[u + 1]) {
+        const std::uint32_t v = g.targets[e++];
+        if (index[v] == kNone) {
+          index[v] = low[v] = next_index++;
+          stack.push_back(v);
+          on_stack[v] = true;
+          call.push_back({v, g.offsets[v]});
+        } else if (on_stack[v]) {
+          low[u] = std::min(low[u], index[v]);
+        }
+        continue;
+      }
+      const std::uint32_t done = u;
+      call.pop_back();
+      if (!call.empty()) low[call.back().first] = std::min(low[call.back().first], low[done]);
+      if (low[done] == index[done]) {
+        std::uint32_t w = kNone;
+        do {
+          w = stack.back();
+          stack.pop_back();
+          on_stack[w] = false;
+          comp[w] = count;
+        } while (w != done);
+        ++count;
+      }
+    }
+  }
+  return comp;
+}
+
+struct Cycle {
+  double cost = kInf;
+  std::vector<std::uint32_t> states;  // after the loop state, ending with it
+};
+
+// The cheapest nonempty closed walk from a loop state within its component along which every
+// agent is accepting somewhere: Dijkstra over (state, set of agents seen accepting). The tables
+// are kept between searches and only the touched entries reset, since a search usually stops
+// early (it gives up once the walk cannot beat the best lasso so far).
+class CycleSearch {
+ public:
+  CycleSearch(const JointGraph& g, const std::vector<std::uint32_t>& comp,
+              const std::vector<std::uint32_t>& pos, std::uint32_t full)
+      : g_(g), comp_(comp), pos_(pos), full_(full), sets_(std::uint64_t{full} + 1) {}
+
+  Cycle run(const std::vector<std::uint32_t>& members, std::uint32_t s, double bound) {
+    const std::uint64_t table = members.size() * sets_;
+    if (dist_.size() < table) {
+      dist_.resize(table, kInf);
+      pred_.resize(table, kNoNode);
+    }
+    for (std::uint64_t x : touched_) {
+      dist_[x] = kInf;
+      pred_[x] = kNoNode;
+    }
+    touched_.clear();
+    using Item = std::pair<double, std::uint64_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+    const std::uint64_t start = node(s, g_.accepting[s]);
+    set(start, 0.0, kNoNode);
+    heap.push({0.0, start});
+    double closing = bound;
+    std::uint64_t closing_pred = kNoNode;
+    while (!heap.empty()) {
+      const auto [d, x] = heap.top();
+      heap.pop();
+      if (d > dist_[x]) continue;
+      if (d >= closing) break;
+      const std::uint32_t u = members[x / sets_];
+      const std::uint32_t seen = static_cast<std::uint32_t>(x % sets_);
+      for (std::uint64_t e = g_.offsets[u]; e < g_.offsets[u + 1]; ++e) {
+        const std::uint32_t v = g_.targets[e];
+        if (comp_[v] != comp_[s]) continue;
+        const std::uint32_t next_seen = seen | g_.accepting[v];
+        const double nd = d + g_.weights[e];
+        if (v == s && next_seen == full_) {
+          if (nd < closing) {
+            closing = nd;
+            closing_pred = x;
+          }
+          continue;
+        }
+        const std::uint64_t y = node(v, next_seen);
+        if (nd < dist_[y]) {
+          set(y, nd, x);
+          heap.push({nd, y});
+        }
+      }
+    }
+    Cycle c;
+    if (closing_pred == kNoNode) return c;
+    c.cost = closing;
+    c.states.push_back(s);
+    for (std::uint64_t x = closing_pred; x != start; x = pred_[x])
+      c.states.push_back(members[x / sets_]);
+    std::reverse(c.states.begin(), c.states.end());
+    return c;
+  }
+
+ private:
+  static constexpr std::uint64_t kNoNode = std::numeric_limits<std::uint64_t>::max();
+
+  [[nodiscard]] std::uint64_t node(std::uint32_t state, std::uint32_t seen) const {
+    return std::uint64_t{pos_[state]} * sets_ + seen;
+  }
+  void set(std::uint64_t x, double d, std::uint64_t pred) {
+    if (dist_[x] == kInf) touched_.push_back(x);
+    dist_[x] = d;
+    pred_[x] = pred;
+  }
+
+  const JointGraph& g_;
+  const std::vector<std::uint32_t>& comp_;
+  const std::vector<std::uint32_t>& pos_;
+  std::uint32_t full_;
+  std::uint64_t sets_;
+  std::vector<double> dist_;
+  std::vector<std::uint64_t> pred_;
+  std::vector<std::uint64_t> touched_;
+};
+
+std::string joint_count_context(const Scenario& scenario) {
+  return scenario.path.empty() ? std::string("centralized") : scenario.path;
+}
+
+}  // namespace
+
+std::string BigCount::approx() const {
+  if (decimal.size() <= 6) return decimal;
+  int mag = magnitude();
+  int lead = (decimal[0] - '0') * 10 + (decimal[1] - '0') + (decimal[2] >= '5' ? 1 : 0);
+  if (lead == 100) {
+    lead = 10;
+    ++mag;
+  }
+  return std::to_string(lead / 10) + "." + std::to_string(lead % 10) + " × 10^" +
+         std::to_string(mag);
+}
+
+bool BigCount::exceeds(std::uint64_t limit) const {
+  const std::string l = std::to_string(limit);
+  if (decimal.size() != l.size()) return decimal.size() > l.size();
+  return decimal > l;
+}
+
+std::uint64_t BigCount::to_u64() const {
+  if (exceeds(std::numeric_limits<std::uint64_t>::max()))
+    throw std::overflow_error("BigCount does not fit 64 bits");
+  return std::stoull(decimal);
+}
+
+BigCount product_of(std::span<const std::uint64_t> factors) {
+  Limbs v = to_limbs(1);
+  for (std::uint64_t f : factors) v = multiply(v, to_limbs(f));
+  return {to_decimal(v)};
+}
+
+BigCount joint_state_count(const Scenario& scenario, std::span<const Buchi> per_group) {
+  if (per_group.size() != scenario.groups.size())
+    throw std::invalid_argument("joint_state_count: one automaton per group expected");
+  std::vector<std::uint64_t> factors;
+  for (std::size_t g = 0; g < scenario.groups.size(); ++g) {
+    std::vector<scenario::RegionId> regions = scenario.groups[g].regions;
+    std::sort(regions.begin(), regions.end());
+    regions.erase(std::unique(regions.begin(), regions.end()), regions.end());
+    const std::uint64_t per_agent = regions.size() * per_group[g].state_count();
+    for (std::size_t a = 0; a < scenario.groups[g].agents.size(); ++a) factors.push_back(per_agent);
+  }
+  return product_of(factors);
+}
+
+std::string too_many_states_message(const BigCount& count, std::uint64_t limit) {
+  const std::string approx = count.magnitude() >= 6 ? " (≈ " + count.approx() + ")" : "";
+  return "the joint product has " + count.decimal + " states" + approx + ", above the limit of " +
+         std::to_string(limit) + " (--max-states)";
+}
+
+CentralizedResult solve_centralized(const Scenario& scenario, const std::vector<Buchi>& per_group,
+                                    const CentralizedLimits& limits) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CentralizedResult result;
+  result.joint_states = joint_state_count(scenario, per_group);
+  result.agent_count = scenario.agent_count();
+  result.suffix_weight = scenario.run.suffix_weight;
+  const std::string ctx = joint_count_context(scenario);
+  if (result.joint_states.exceeds(limits.max_states))
+    throw UserError(ctx + ": " + too_many_states_message(result.joint_states, limits.max_states));
+  if (result.agent_count == 0) throw UserError(ctx + ": the scenario has no agents");
+  if (result.agent_count > kMaxJointAgents)
+    throw UserError(ctx + ": the centralized search handles at most " +
+                    std::to_string(kMaxJointAgents) + " agents, the scenario has " +
+                    std::to_string(result.agent_count));
+  const double alpha = scenario.run.suffix_weight;
+  if (!(std::isfinite(alpha) && alpha >= 0.0))
+    throw UserError(ctx + ": /run/suffix_weight: expected a finite number >= 0");
+
+  const JointModel model(scenario, per_group);
+  const JointGraph graph = model.explore(limits.max_edges);
+  result.reachable_states = graph.size();
+  result.reachable_edges = graph.targets.size();
+  const std::size_t n = model.agents().size();
+  const std::uint32_t full = static_cast<std::uint32_t>((std::uint64_t{1} << n) - 1);
+
+  const ShortestPaths prefix = dijkstra(graph, 0);
+  std::uint32_t comp_count = 0;
+  const std::vector<std::uint32_t> comp = components(graph, comp_count);
+  // A component can hold a lasso's cycle when it has an internal edge and every agent is
+  // accepting in one of its states.
+  std::vector<std::uint32_t> comp_accepting(comp_count, 0);
+  std::vector<bool> comp_cyclic(comp_count, false);
+  std::vector<std::vector<std::uint32_t>> members(comp_count);
+  std::vector<std::uint32_t> pos(graph.size(), 0);
+  for (std::uint32_t s = 0; s < graph.size(); ++s) {
+    comp_accepting[comp[s]] |= graph.accepting[s];
+    pos[s] = static_cast<std::uint32_t>(members[comp[s]].size());
+    members[comp[s]].push_back(s);
+    for (std::uint64_t e = graph.offsets[s]; e < graph.offsets[s + 1]; ++e)
+      if (comp[graph.targets[e]] == comp[s]) comp_cyclic[comp[s]] = true;
+  }
+  std::vector<std::uint32_t> candidates;
+  for (std::uint32_t s = 0; s < graph.size(); ++s)
+    if (comp_cyclic[comp[s]] && comp_accepting[comp[s]] == full) candidates.push_back(s);
+  std::sort(candidates.begin(), candidates.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return prefix.dist[a] != prefix.dist[b] ? prefix.dist[a] < prefix.dist[b] : a < b;
+  });
+
+  double best = kInf;
+  std::uint32_t best_loop = kNone;
+  Cycle best_cycle_found;
+  CycleSearch cycles(graph, comp, pos, full);
+  for (std::uint32_t s : candidates) {
+    // The cycle costs ≥ 0, so no later loop state (larger prefix) can do better.
+    if (prefix.dist[s] >= best) break;
+    if (members[comp[s]].size() * (std::uint64_t{full} + 1) > kMaxCycleTable)
+      throw UserError(
+          ctx + ": the joint product's component of " + std::to_string(members[comp[s]].size()) +
+          " states is too large to search for a cycle with " + std::to_string(n) + " agents");
+    const double bound = alpha > 0.0 ? (best - prefix.dist[s]) / alpha : kInf;
+    Cycle c = cycles.run(members[comp[s]], s, bound);
+    if (c.states.empty()) continue;
+    const double total = prefix.dist[s] + alpha * c.cost;
+    if (total < best || best_loop == kNone) {
+      best = total;
+      best_loop = s;
+      best_cycle_found = std::move(c);
+    }
+  }
+
+  if (best_loop != kNone) {
+    result.found = true;
+    std::vector<std::uint32_t> path;
+    for (std::uint32_t s = best_loop; s != kNone; s = prefix.pred[s]) path.push_back(s);
+    std::reverse(path.begin(), path.end());
+    result.prefix_cost = prefix.dist[best_loop];
+    result.suffix_cost = best_cycle_found.cost;
+    result.cost = result.prefix_cost + alpha * result.suffix_cost;
+    result.prefix_length = path.size() - 1;
+    result.suffix_length = best_cycle_found.states.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const JointAgent& ja = model.agents()[i];
+      AgentLasso lasso;
+      lasso.agent = ja.id;
+      lasso.group = scenario.groups[ja.group].name;
+      const GroupModel& gm = model.group(ja.group);
+      auto visit = [&](const std::vector<std::uint32_t>& states, std::uint32_t before,
+                       std::vector<std::string>& names, std::vector<std::uint32_t>& qs,
+                       double& cost) {
+        std::uint32_t prev = before;
+        for (std::uint32_t s : states) {
+          const std::uint32_t l = model.local(graph.codes[s], i);
+          names.push_back(scenario.workspace.regions[model.global_region(i, l)].id);
+          qs.push_back(model.buchi(i, l));
+          if (prev != kNone) {
+            const std::uint32_t pl = model.local(graph.codes[prev], i);
+            const std::uint32_t from = model.region(i, pl);
+            const std::uint32_t to = model.region(i, l);
+            for (const FtsEdge& e : gm.fts.out[from])
+              if (e.to == to) cost += e.weight;
+          }
+          prev = s;
+        }
+      };
+      visit(path, kNone, lasso.prefix, lasso.prefix_buchi, lasso.prefix_cost);
+      visit(best_cycle_found.states, best_loop, lasso.suffix, lasso.suffix_buchi,
+            lasso.suffix_cost);
+      result.agents.push_back(std::move(lasso));
+    }
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+nlohmann::json to_json(const CentralizedResult& r) {
+  nlohmann::json j;
+  j["joint_states"] = {{"exact", r.joint_states.decimal},
+                       {"approx", r.joint_states.approx()},
+                       {"magnitude", r.joint_states.magnitude()}};
+  j["reachable_states"] = r.reachable_states;
+  j["reachable_edges"] = r.reachable_edges;
+  j["agents_count"] = r.agent_count;
+  j["found"] = r.found;
+  j["seconds"] = r.seconds;
+  if (!r.found) return j;
+  j["suffix_weight"] = r.suffix_weight;
+  j["cost"] = r.cost;
+  j["prefix_cost"] = r.prefix_cost;
+  j["suffix_cost"] = r.suffix_cost;
+  j["prefix_length"] = r.prefix_length;
+  j["suffix_length"] = r.suffix_length;
+  nlohmann::json agents = nlohmann::json::array();
+  for (const AgentLasso& a : r.agents)
+    agents.push_back({{"agent", a.agent},
+                      {"group", a.group},
+                      {"prefix", a.prefix},
+                      {"suffix", a.suffix},
+                      {"prefix_buchi", a.prefix_buchi},
+                      {"suffix_buchi", a.suffix_buchi},
+                      {"prefix_cost", a.prefix_cost},
+                      {"suffix_cost", a.suffix_cost}});
+  j["agents"] = agents;
+  return j;
+}
+
+std::string format_text(const CentralizedResult& r) {
+  std::ostringstream out;
+  out << "reachable joint states: " << r.reachable_states << " (" << r.reachable_edges
+      << " edges)\n";
+  if (!r.found) {
+    out << "no joint lasso: no reachable cycle lets every agent visit an accepting state\n";
+    return out.str();
+  }
+  out << "optimal joint lasso: cost " << format_number(r.cost) << " = prefix "
+      << format_number(r.prefix_cost) << " + " << format_number(r.suffix_weight) << " x suffix "
+      << format_number(r.suffix_cost) << "; prefix " << r.prefix_length << " steps, suffix "
+      << r.suffix_length << " steps\n";
+  std::size_t width = 0;
+  for (const AgentLasso& a : r.agents) width = std::max(width, a.agent.size());
+  for (const AgentLasso& a : r.agents) {
+    std::string name = a.agent;
+    name.resize(width, ' ');
+    out << "  " << name << "  " << join(a.prefix, " ") << " | " << join(a.suffix, " ") << "\n";
+  }
+  out << "time: " << format_number(r.seconds * 1000.0, 1) << " ms\n";
+  return out.str();
+}
+
+}  // namespace couplet::build
