@@ -275,6 +275,56 @@ ShortestPaths dijkstra(const JointGraph& g, std::uint32_t source) {
   return sp;
 }
 
+// The same graph with every edge turned around.
+JointGraph reversed(const JointGraph& g) {
+  JointGraph r;
+  const std::size_t n = g.size();
+  r.offsets.assign(n + 1, 0);
+  for (std::uint32_t t : g.targets) ++r.offsets[t + 1];
+  for (std::size_t v = 0; v < n; ++v) r.offsets[v + 1] += r.offsets[v];
+  std::vector<std::uint64_t> cursor(r.offsets.begin(), r.offsets.end() - 1);
+  r.targets.resize(g.targets.size());
+  r.weights.resize(g.weights.size());
+  for (std::uint32_t u = 0; u < n; ++u)
+    for (std::uint64_t e = g.offsets[u]; e < g.offsets[u + 1]; ++e) {
+      const std::uint64_t i = cursor[g.targets[e]]++;
+      r.targets[i] = u;
+      r.weights[i] = g.weights[e];
+    }
+  r.codes.resize(n);
+  return r;
+}
+
+// Distances from the nearest state where agent `agent` is accepting, along edges inside one
+// component (a lasso's cycle never leaves its component).
+std::vector<double> distance_from_accepting(const JointGraph& g, const JointGraph& sources_of,
+                                            const std::vector<std::uint32_t>& comp,
+                                            std::size_t agent) {
+  std::vector<double> dist(g.size(), kInf);
+  using Item = std::pair<double, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  for (std::uint32_t s = 0; s < sources_of.accepting.size(); ++s)
+    if ((sources_of.accepting[s] >> agent) & 1) {
+      dist[s] = 0.0;
+      heap.push({0.0, s});
+    }
+  while (!heap.empty()) {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (d > dist[u]) continue;
+    for (std::uint64_t e = g.offsets[u]; e < g.offsets[u + 1]; ++e) {
+      const std::uint32_t v = g.targets[e];
+      if (comp[v] != comp[u]) continue;
+      const double nd = d + g.weights[e];
+      if (nd < dist[v]) {
+        dist[v] = nd;
+        heap.push({nd, v});
+      }
+    }
+  }
+  return dist;
+}
+
 // Tarjan's strongly connected components, iteratively (the joint graph can be deep).
 std::vector<std::uint32_t> components(const JointGraph& g, std::uint32_t& count) {
   const std::size_t n = g.size();
@@ -327,15 +377,32 @@ struct Cycle {
   std::vector<std::uint32_t> states;  // after the loop state, ending with it
 };
 
+// For every agent, how far each state is from the nearest state where the agent is accepting
+// (to_accepting) and how far the nearest such state is from it (from_accepting), along edges
+// inside one component.
+struct AcceptingDistances {
+  std::vector<std::vector<double>> to_accepting;
+  std::vector<std::vector<double>> from_accepting;
+};
+
 // The cheapest nonempty closed walk from a loop state within its component along which every
-// agent is accepting somewhere: Dijkstra over (state, set of agents seen accepting). The tables
-// are kept between searches and only the touched entries reset, since a search usually stops
-// early (it gives up once the walk cannot beat the best lasso so far).
+// agent is accepting somewhere: A* over (state, set of agents seen accepting). The heuristic is
+// a lower bound on what is left: for each agent not yet seen, the way to its nearest accepting
+// state plus the way from the nearest one back to the loop state; being a maximum of consistent
+// bounds, it is consistent, so the first closing found below every open node's bound is optimal.
+// The tables are kept between searches and only the touched entries reset, since a search
+// usually stops early (it gives up once the walk cannot beat the best lasso so far).
 class CycleSearch {
  public:
   CycleSearch(const JointGraph& g, const std::vector<std::uint32_t>& comp,
-              const std::vector<std::uint32_t>& pos, std::uint32_t full)
-      : g_(g), comp_(comp), pos_(pos), full_(full), sets_(std::uint64_t{full} + 1) {}
+              const std::vector<std::uint32_t>& pos, std::uint32_t full,
+              const AcceptingDistances& bounds)
+      : g_(g),
+        comp_(comp),
+        pos_(pos),
+        full_(full),
+        sets_(std::uint64_t{full} + 1),
+        bounds_(bounds) {}
 
   Cycle run(const std::vector<std::uint32_t>& members, std::uint32_t s, double bound) {
     const std::uint64_t table = members.size() * sets_;
@@ -348,20 +415,28 @@ class CycleSearch {
       pred_[x] = kNoNode;
     }
     touched_.clear();
-    using Item = std::pair<double, std::uint64_t>;
+    auto heuristic = [&](std::uint32_t v, std::uint32_t seen) {
+      double h = 0.0;
+      for (std::size_t i = 0; i < bounds_.to_accepting.size(); ++i)
+        if (!((seen >> i) & 1))
+          h = std::max(h, bounds_.to_accepting[i][v] + bounds_.from_accepting[i][s]);
+      return h;
+    };
+    using Item = std::pair<double, std::uint64_t>;  // (cost so far + heuristic, node)
     std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
     const std::uint64_t start = node(s, g_.accepting[s]);
     set(start, 0.0, kNoNode);
-    heap.push({0.0, start});
+    heap.push({heuristic(s, g_.accepting[s]), start});
     double closing = bound;
     std::uint64_t closing_pred = kNoNode;
     while (!heap.empty()) {
-      const auto [d, x] = heap.top();
+      const auto [f, x] = heap.top();
       heap.pop();
-      if (d > dist_[x]) continue;
-      if (d >= closing) break;
+      if (f >= closing) break;
       const std::uint32_t u = members[x / sets_];
       const std::uint32_t seen = static_cast<std::uint32_t>(x % sets_);
+      const double d = dist_[x];
+      if (f > d + heuristic(u, seen)) continue;  // a stale entry
       for (std::uint64_t e = g_.offsets[u]; e < g_.offsets[u + 1]; ++e) {
         const std::uint32_t v = g_.targets[e];
         if (comp_[v] != comp_[s]) continue;
@@ -377,7 +452,7 @@ class CycleSearch {
         const std::uint64_t y = node(v, next_seen);
         if (nd < dist_[y]) {
           set(y, nd, x);
-          heap.push({nd, y});
+          heap.push({nd + heuristic(v, next_seen), y});
         }
       }
     }
@@ -408,6 +483,7 @@ class CycleSearch {
   const std::vector<std::uint32_t>& pos_;
   std::uint32_t full_;
   std::uint64_t sets_;
+  const AcceptingDistances& bounds_;
   std::vector<double> dist_;
   std::vector<std::uint64_t> pred_;
   std::vector<std::uint64_t> touched_;
@@ -511,20 +587,39 @@ CentralizedResult solve_centralized(const Scenario& scenario, const std::vector<
     for (std::uint64_t e = graph.offsets[s]; e < graph.offsets[s + 1]; ++e)
       if (comp[graph.targets[e]] == comp[s]) comp_cyclic[comp[s]] = true;
   }
+  // A lower bound on the cycle through s: for every agent, the way from s to one of its
+  // accepting states and back. Candidates are tried by increasing prefix + α·bound, so the
+  // search stops at the first whose bound cannot beat the best lasso found.
+  AcceptingDistances bounds;
+  std::vector<double> cycle_bound(graph.size(), 0.0);
+  {
+    const JointGraph back = reversed(graph);
+    for (std::size_t i = 0; i < n; ++i) {
+      bounds.from_accepting.push_back(distance_from_accepting(graph, graph, comp, i));
+      bounds.to_accepting.push_back(distance_from_accepting(back, graph, comp, i));
+      for (std::uint32_t s = 0; s < graph.size(); ++s)
+        cycle_bound[s] =
+            std::max(cycle_bound[s], bounds.from_accepting[i][s] + bounds.to_accepting[i][s]);
+    }
+  }
   std::vector<std::uint32_t> candidates;
+  std::vector<double> lower(graph.size(), kInf);
   for (std::uint32_t s = 0; s < graph.size(); ++s)
-    if (comp_cyclic[comp[s]] && comp_accepting[comp[s]] == full) candidates.push_back(s);
+    if (comp_cyclic[comp[s]] && comp_accepting[comp[s]] == full && cycle_bound[s] < kInf) {
+      candidates.push_back(s);
+      lower[s] = prefix.dist[s] + alpha * cycle_bound[s];
+    }
   std::sort(candidates.begin(), candidates.end(), [&](std::uint32_t a, std::uint32_t b) {
+    if (lower[a] != lower[b]) return lower[a] < lower[b];
     return prefix.dist[a] != prefix.dist[b] ? prefix.dist[a] < prefix.dist[b] : a < b;
   });
 
   double best = kInf;
   std::uint32_t best_loop = kNone;
   Cycle best_cycle_found;
-  CycleSearch cycles(graph, comp, pos, full);
+  CycleSearch cycles(graph, comp, pos, full, bounds);
   for (std::uint32_t s : candidates) {
-    // The cycle costs ≥ 0, so no later loop state (larger prefix) can do better.
-    if (prefix.dist[s] >= best) break;
+    if (lower[s] >= best) break;
     if (members[comp[s]].size() * (std::uint64_t{full} + 1) > kMaxCycleTable)
       throw UserError(
           ctx + ": the joint product's component of " + std::to_string(members[comp[s]].size()) +
@@ -536,7 +631,21 @@ CentralizedResult solve_centralized(const Scenario& scenario, const std::vector<
     if (total < best || best_loop == kNone) {
       best = total;
       best_loop = s;
-      best_cycle_found = std::move(c);
+      best_cycle_found = c;
+    }
+    // Every state on the cycle can loop on it too (rotated): one with a cheaper prefix lowers
+    // the bound for the remaining candidates at no search cost.
+    for (std::size_t k = 0; k + 1 < c.states.size(); ++k) {
+      const std::uint32_t t = c.states[k];
+      if (prefix.dist[t] + alpha * c.cost < best) {
+        best = prefix.dist[t] + alpha * c.cost;
+        best_loop = t;
+        best_cycle_found.cost = c.cost;
+        best_cycle_found.states.assign(c.states.begin() + static_cast<std::ptrdiff_t>(k) + 1,
+                                       c.states.end());
+        best_cycle_found.states.insert(best_cycle_found.states.end(), c.states.begin(),
+                                       c.states.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+      }
     }
   }
 
