@@ -70,11 +70,17 @@ struct CentralizedResult {
 // The optimal joint lasso. A joint state holds every agent's (region, NBA state); a joint step
 // moves every agent along one edge of its FTS (waiting is the self-loop) and one NBA edge whose
 // guard holds on the global label of the joint state being left, restricted to its task's
-// propositions. The step costs the sum of the agents' edge weights. A joint lasso is a prefix from
-// the initial joint state to some joint state s and a nonempty cycle back to s along which every
-// agent is in an accepting NBA state at least once (generalized Büchi acceptance over agents);
-// the optimum minimises cost(prefix) + α·cost(cycle), α = run.suffix_weight; ties go to the loop
-// state reached first by the prefix search. Throws UserError when the joint state count exceeds
+// propositions. The step costs the sum of the agents' edge weights (a waiting agent pays
+// run.self_loop_weight). A joint lasso is a prefix from the initial joint state to some joint
+// state s and a nonempty cycle back to s along which every agent is in an accepting NBA state at
+// least once: generalized Büchi acceptance over agents, searched per set of agents seen
+// accepting (states × 2^agents) rather than by a counter, which would only find cycles that meet
+// the agents' accepting states in a fixed order. The optimum minimises
+// cost(prefix) + α·cost(cycle), α = run.suffix_weight, over every loop state s: a Dijkstra gives
+// the prefixes, and the loop states of components that hold every agent's accepting states are
+// tried by increasing lower bound, each with an A* for its cycle, until no bound can beat the
+// best lasso. Equal optima are broken by that order (bound, prefix cost, state discovery order),
+// so the answer is deterministic. Throws UserError when the joint state count exceeds
 // limits.max_states (with the exact figure) or the reachable graph exceeds limits.max_edges.
 // `per_group[g]` is the NBA of group g's task.
 [[nodiscard]] CentralizedResult solve_centralized(const scenario::Scenario& scenario,
