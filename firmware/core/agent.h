@@ -11,7 +11,7 @@
 #include <span>
 #include <variant>
 
-#include "firmware/core/model.h"
+#include "shared/model/model_view.h"
 #include "shared/core/fixed_vector.h"
 #include "shared/core/status.h"
 #include "shared/planner/detour.h"
@@ -20,6 +20,8 @@
 #include "shared/wire/messages.h"
 
 namespace couplet::firmware {
+
+using model::ModelView;
 
 inline constexpr std::size_t kMaxOutbox = 1024;    // messages one tick may send
 inline constexpr std::size_t kMaxTraces = 256;     // trace events one tick may record

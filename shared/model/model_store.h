@@ -5,13 +5,13 @@
 
 #include <cstdint>
 
-#include "firmware/core/model.h"
+#include "shared/model/model_view.h"
 #include "shared/core/status.h"
 #include "shared/image/reader.h"
 #include "shared/planner/capacity.h"
 #include "shared/planner/graph.h"
 
-namespace couplet::firmware {
+namespace couplet::model {
 
 template <std::size_t kV = kMaxProductStates, std::size_t kE = kMaxProductEdges,
           std::size_t kR = kMaxRegions>
@@ -100,4 +100,4 @@ class ModelStore {
   std::uint8_t group_ = 0;
 };
 
-}  // namespace couplet::firmware
+}  // namespace couplet::model

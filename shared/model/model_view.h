@@ -1,4 +1,4 @@
-// What the agent's collaboration logic needs of one product model (own task or an inherited
+// What the planner and the agent's collaboration logic need of one product model (own task or an inherited
 // one), as read-only spans over static storage that the boot code filled from a model image.
 #pragma once
 
@@ -8,7 +8,7 @@
 #include "shared/logic/guard.h"
 #include "shared/planner/graph.h"
 
-namespace couplet::firmware {
+namespace couplet::model {
 
 struct ModelView {
   planner::GraphView graph;                     // the product C_n, couple-edges included
@@ -24,4 +24,4 @@ struct ModelView {
   std::uint8_t group = 0;                       // whose task this model is
 };
 
-}  // namespace couplet::firmware
+}  // namespace couplet::model
