@@ -147,6 +147,19 @@ class JointModel {
   }
 
   [[nodiscard]] const std::vector<JointAgent>& agents() const { return agents_; }
+
+  // Distances in a relaxation of group g's own product: a move is allowed when its guard holds
+  // for some value of the task's propositions other agents could make true (`free_props`), so
+  // every agent's part of a joint walk is a walk here and its cost a lower bound on that part.
+  // dist[p·n + t]: from local state p to t; via[p·n + t]: from p through an accepting state to t.
+  // Left empty above kMaxRelaxedStates local states (the bounds then count as 0).
+  struct Relaxed {
+    std::uint32_t n = 0;
+    std::vector<double> dist;
+    std::vector<double> via;
+  };
+  [[nodiscard]] Relaxed relaxed(std::size_t g, PropSet free_props) const;
+  [[nodiscard]] PropSet free_props(std::size_t g) const;
   [[nodiscard]] const GroupModel& group(std::size_t g) const { return groups_[g]; }
 
   [[nodiscard]] std::uint32_t local(std::uint64_t code, std::size_t agent) const {
@@ -245,6 +258,77 @@ class JointModel {
   std::vector<GroupModel> groups_;
   std::vector<JointAgent> agents_;
 };
+
+constexpr std::uint32_t kMaxRelaxedStates = 1024;
+
+PropSet JointModel::free_props(std::size_t g) const {
+  const GroupModel& gm = groups_[g];
+  std::size_t agents_here = 0;
+  for (const JointAgent& a : agents_) agents_here += a.group == g ? 1 : 0;
+  PropSet free = 0;
+  for (std::size_t h = 0; h < groups_.size(); ++h) {
+    if (h == g && agents_here < 2) continue;
+    for (scenario::RegionId r : groups_[h].fts.regions) free |= gm.region_label[r];
+  }
+  return free;
+}
+
+JointModel::Relaxed JointModel::relaxed(std::size_t g, PropSet free) const {
+  const GroupModel& gm = groups_[g];
+  const std::uint32_t q_count = static_cast<std::uint32_t>(gm.nba->state_count());
+  Relaxed out;
+  const std::size_t n = gm.moves.size();
+  if (n > kMaxRelaxedStates) return out;
+  out.n = static_cast<std::uint32_t>(n);
+  // Adjacency of the relaxed product, forward and backward.
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> fwd(n), bwd(n);
+  for (std::uint32_t p = 0; p < n; ++p) {
+    const PropSet own = gm.fts.labels[p / q_count];
+    for (const Move& m : gm.moves[p]) {
+      bool possible = false;
+      for (const Cube& c : *m.guard)
+        possible =
+            possible || (!c.is_false() && (c.pos & ~(own | free)) == 0 && (c.neg & own) == 0);
+      if (!possible) continue;
+      fwd[p].push_back({m.target, m.weight});
+      bwd[m.target].push_back({p, m.weight});
+    }
+  }
+  using Item = std::pair<double, std::uint32_t>;
+  auto run = [&](const std::vector<std::vector<std::pair<std::uint32_t, double>>>& adj,
+                 std::vector<double>& dist) {
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+    for (std::uint32_t p = 0; p < n; ++p)
+      if (dist[p] < kInf) heap.push({dist[p], p});
+    while (!heap.empty()) {
+      const auto [d, u] = heap.top();
+      heap.pop();
+      if (d > dist[u]) continue;
+      for (const auto& [v, w] : adj[u])
+        if (d + w < dist[v]) {
+          dist[v] = d + w;
+          heap.push({d + w, v});
+        }
+    }
+  };
+  out.dist.assign(n * n, kInf);
+  out.via.assign(n * n, kInf);
+  std::vector<double> d(n);
+  for (std::uint32_t p = 0; p < n; ++p) {
+    std::fill(d.begin(), d.end(), kInf);
+    d[p] = 0.0;
+    run(fwd, d);
+    std::copy(d.begin(), d.end(), out.dist.begin() + static_cast<std::ptrdiff_t>(p * n));
+  }
+  // via(·, t): backwards from every accepting a, starting at dist(a, t).
+  for (std::uint32_t t = 0; t < n; ++t) {
+    for (std::uint32_t a = 0; a < n; ++a)
+      d[a] = gm.nba->accepting[a % q_count] ? out.dist[a * n + t] : kInf;
+    run(bwd, d);
+    for (std::uint32_t p = 0; p < n; ++p) out.via[p * n + t] = d[p];
+  }
+  return out;
+}
 
 struct ShortestPaths {
   std::vector<double> dist;
@@ -383,6 +467,28 @@ struct Cycle {
 struct AcceptingDistances {
   std::vector<std::vector<double>> to_accepting;
   std::vector<std::vector<double>> from_accepting;
+  // Per agent: its group's relaxed product (JointModel::Relaxed) and, per joint state, the
+  // agent's local state in it (locals[state · agents + agent]).
+  std::vector<const JointModel::Relaxed*> relaxed;
+  std::vector<std::uint32_t> locals;
+
+  // Lower bound on the rest of a cycle from joint state v back to s, the agents in `seen`
+  // having been accepting already.
+  [[nodiscard]] double remaining(std::uint32_t v, std::uint32_t s, std::uint32_t seen) const {
+    const std::size_t agents = to_accepting.size();
+    double h = 0.0;
+    for (std::size_t i = 0; i < agents; ++i)
+      if (!((seen >> i) & 1)) h = std::max(h, to_accepting[i][v] + from_accepting[i][s]);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < agents; ++i) {
+      const JointModel::Relaxed& r = *relaxed[i];
+      if (r.n == 0) continue;
+      const std::uint64_t p = locals[v * agents + i];
+      const std::uint64_t t = locals[s * agents + i];
+      sum += ((seen >> i) & 1) ? r.dist[p * r.n + t] : r.via[p * r.n + t];
+    }
+    return std::max(h, sum);
+  }
 };
 
 // The cheapest nonempty closed walk from a loop state within its component along which every
@@ -416,11 +522,7 @@ class CycleSearch {
     }
     touched_.clear();
     auto heuristic = [&](std::uint32_t v, std::uint32_t seen) {
-      double h = 0.0;
-      for (std::size_t i = 0; i < bounds_.to_accepting.size(); ++i)
-        if (!((seen >> i) & 1))
-          h = std::max(h, bounds_.to_accepting[i][v] + bounds_.from_accepting[i][s]);
-      return h;
+      return bounds_.remaining(v, s, seen);
     };
     using Item = std::pair<double, std::uint64_t>;  // (cost so far + heuristic, node)
     std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
@@ -587,21 +689,27 @@ CentralizedResult solve_centralized(const Scenario& scenario, const std::vector<
     for (std::uint64_t e = graph.offsets[s]; e < graph.offsets[s + 1]; ++e)
       if (comp[graph.targets[e]] == comp[s]) comp_cyclic[comp[s]] = true;
   }
-  // A lower bound on the cycle through s: for every agent, the way from s to one of its
-  // accepting states and back. Candidates are tried by increasing prefix + α·bound, so the
-  // search stops at the first whose bound cannot beat the best lasso found.
+  // Lower bounds on the cycle through s: in the joint graph, for every agent, the way from s to
+  // one of its accepting states and back; in the relaxed products, the sum over agents of their
+  // own such ways. Candidates are tried by increasing prefix + α·bound, so the search stops at
+  // the first whose bound cannot beat the best lasso found.
   AcceptingDistances bounds;
-  std::vector<double> cycle_bound(graph.size(), 0.0);
+  std::vector<JointModel::Relaxed> relaxed;
+  for (std::size_t g = 0; g < scenario.groups.size(); ++g)
+    relaxed.push_back(model.relaxed(g, model.free_props(g)));
+  for (std::size_t i = 0; i < n; ++i) bounds.relaxed.push_back(&relaxed[model.agents()[i].group]);
+  bounds.locals.resize(graph.size() * n);
+  for (std::uint32_t s = 0; s < graph.size(); ++s)
+    for (std::size_t i = 0; i < n; ++i) bounds.locals[s * n + i] = model.local(graph.codes[s], i);
   {
     const JointGraph back = reversed(graph);
     for (std::size_t i = 0; i < n; ++i) {
       bounds.from_accepting.push_back(distance_from_accepting(graph, graph, comp, i));
       bounds.to_accepting.push_back(distance_from_accepting(back, graph, comp, i));
-      for (std::uint32_t s = 0; s < graph.size(); ++s)
-        cycle_bound[s] =
-            std::max(cycle_bound[s], bounds.from_accepting[i][s] + bounds.to_accepting[i][s]);
     }
   }
+  std::vector<double> cycle_bound(graph.size(), 0.0);
+  for (std::uint32_t s = 0; s < graph.size(); ++s) cycle_bound[s] = bounds.remaining(s, s, 0);
   std::vector<std::uint32_t> candidates;
   std::vector<double> lower(graph.size(), kInf);
   for (std::uint32_t s = 0; s < graph.size(); ++s)

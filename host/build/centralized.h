@@ -74,15 +74,17 @@ struct CentralizedResult {
 // run.self_loop_weight). A joint lasso is a prefix from the initial joint state to some joint
 // state s and a nonempty cycle back to s along which every agent is in an accepting NBA state at
 // least once: generalized Büchi acceptance over agents, searched per set of agents seen
-// accepting (states × 2^agents) rather than by a counter, which would only find cycles that meet
-// the agents' accepting states in a fixed order. The optimum minimises
+// accepting (states × 2^agents) rather than degeneralized with a counter, which fixes the order
+// in which a cycle must meet the agents' accepting states and so can miss the cheapest cycle
+// through a given joint state. The optimum minimises
 // cost(prefix) + α·cost(cycle), α = run.suffix_weight, over every loop state s: a Dijkstra gives
 // the prefixes, and the loop states of components that hold every agent's accepting states are
 // tried by increasing lower bound, each with an A* for its cycle, until no bound can beat the
-// best lasso. Equal optima are broken by that order (bound, prefix cost, state discovery order),
-// so the answer is deterministic. Throws UserError when the joint state count exceeds
-// limits.max_states (with the exact figure) or the reachable graph exceeds limits.max_edges.
-// `per_group[g]` is the NBA of group g's task.
+// best lasso (bounds: per-agent distances to accepting states in the joint graph, and the sum
+// over agents of their distances in relaxations of their own products). Equal optima are broken by
+// that order (bound, prefix cost, state discovery order), so the answer is deterministic. Throws
+// UserError when the joint state count exceeds limits.max_states (with the exact figure) or the
+// reachable graph exceeds limits.max_edges. `per_group[g]` is the NBA of group g's task.
 [[nodiscard]] CentralizedResult solve_centralized(const scenario::Scenario& scenario,
                                                   const std::vector<automata::Buchi>& per_group,
                                                   const CentralizedLimits& limits = {});

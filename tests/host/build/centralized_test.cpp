@@ -151,51 +151,65 @@ double enumerate_lassos(const JointRef& ref, int depth, double alpha) {
   return best;
 }
 
-// A straightforward optimum: Dijkstra for the prefix, then for every reachable state a Dijkstra
-// over (state, agents seen accepting) for its cheapest cycle; no pruning, no components.
+// A straightforward optimum: the reachable joint graph numbered breadth-first, Dijkstra for the
+// prefix, then for every reachable state a Dijkstra over (state, agents seen accepting) for its
+// cheapest cycle; no pruning, no components, no bounds.
 double reference_optimum(const JointRef& ref, double alpha) {
   using State = JointRef::State;
   const std::uint32_t full = (1u << ref.agents.size()) - 1;
-  std::map<State, double> dist;
-  using Item = std::pair<double, State>;
+  const std::size_t sets = full + 1;
+  std::map<State, std::size_t> id{{ref.initial(), 0}};
+  std::vector<State> states{ref.initial()};
+  std::vector<std::vector<std::pair<std::size_t, double>>> adj;
+  for (std::size_t u = 0; u < states.size(); ++u) {
+    adj.emplace_back();
+    for (const auto& [v, w] : ref.successors(states[u])) {
+      auto [it, fresh] = id.emplace(v, states.size());
+      if (fresh) states.push_back(v);
+      adj[u].push_back({it->second, w});
+    }
+  }
+  const std::size_t n = states.size();
+  std::vector<std::uint32_t> acc(n);
+  for (std::size_t u = 0; u < n; ++u) acc[u] = ref.accepting(states[u]);
+  using Item = std::pair<double, std::size_t>;
+  std::vector<double> dist(n, kInf);
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-  dist[ref.initial()] = 0.0;
-  heap.push({0.0, ref.initial()});
+  dist[0] = 0.0;
+  heap.push({0.0, 0});
   while (!heap.empty()) {
     auto [d, u] = heap.top();
     heap.pop();
     if (d > dist[u]) continue;
-    for (auto& [v, w] : ref.successors(u))
-      if (!dist.count(v) || d + w < dist[v]) {
+    for (const auto& [v, w] : adj[u])
+      if (d + w < dist[v]) {
         dist[v] = d + w;
         heap.push({d + w, v});
       }
   }
   double best = kInf;
-  for (const auto& [s, ds] : dist) {
-    using Node = std::pair<State, std::uint32_t>;
-    std::map<Node, double> cd;
-    using CItem = std::pair<double, Node>;
-    std::priority_queue<CItem, std::vector<CItem>, std::greater<>> h;
-    const Node start{s, ref.accepting(s)};
+  std::vector<double> cd(n * sets);
+  for (std::size_t s = 0; s < n; ++s) {
+    std::fill(cd.begin(), cd.end(), kInf);
+    const std::size_t start = s * sets + acc[s];
     cd[start] = 0.0;
-    h.push({0.0, start});
+    heap.push({0.0, start});
     double cycle = kInf;
-    while (!h.empty()) {
-      auto [d, x] = h.top();
-      h.pop();
+    while (!heap.empty()) {
+      auto [d, x] = heap.top();
+      heap.pop();
       if (d > cd[x]) continue;
-      for (auto& [v, w] : ref.successors(x.first)) {
-        const std::uint32_t seen = x.second | ref.accepting(v);
+      for (const auto& [v, w] : adj[x / sets]) {
+        const std::size_t seen = (x % sets) | acc[v];
         if (v == s && seen == full) cycle = std::min(cycle, d + w);
-        const Node y{v, seen};
-        if (!cd.count(y) || d + w < cd[y]) {
+        const std::size_t y = v * sets + seen;
+        if (d + w < cd[y]) {
           cd[y] = d + w;
-          h.push({d + w, y});
+          heap.push({d + w, y});
         }
       }
     }
-    if (cycle < kInf) best = std::min(best, ds + alpha * cycle);
+    if (cycle < kInf) best = std::min(best, dist[s] + alpha * cycle);
   }
   return best;
 }
@@ -351,6 +365,52 @@ TEST_CASE("no joint lasso when the helper can never reach its region") {
   CHECK(build::to_json(r)["found"] == false);
 }
 
+TEST_CASE("agents of one group see each other's labels in the joint product (Semantics 4)") {
+  // p1 can never reach a itself; in the joint product its task []<> a holds while p2 stands on a.
+  const auto s = ScenarioBuilder()
+                     .region("x0", 0, 0)
+                     .region("a1", 5, 0, {"a"})
+                     .self_loop_weight(1.0)
+                     .group("pair", {"x0", "a1"}, "", {{"p1", "x0"}, {"p2", "a1"}})
+                     .build();
+  const std::vector<automata::Buchi> nbas{testing::infinitely_often("a")};
+  const build::CentralizedResult r = build::solve_centralized(s, nbas);
+  REQUIRE(r.found);
+  // One step of both waiting into the accepting states, then a cycle of both waiting.
+  CHECK(r.cost == doctest::Approx(4.0));
+  CHECK(r.cost == doctest::Approx(reference_optimum(JointRef(s, nbas), 1.0)));
+  check_lasso(JointRef(s, nbas), r);
+
+  // []<> a && []<> !a: p2 must leave a and come back, and p1 follows the same letters. The best
+  // loop state is the initial one, where p1 is not accepting: its cycle bound must count the a
+  // that p2 provides, or that loop state would be pruned.
+  const auto s2 = ScenarioBuilder()
+                      .region("x0", 0, 0)
+                      .region("a1", 5, 0, {"a"})
+                      .region("y1", 6, 0)
+                      .edge("a1", "y1", 2.0)
+                      .self_loop_weight(1.0)
+                      .group("pair", {"x0", "a1", "y1"}, "", {{"p1", "x0"}, {"p2", "a1"}})
+                      .build();
+  const std::vector<automata::Buchi> alternate{BuchiBuilder({"a"}, 3, 0)
+                                                   .accepting(2)
+                                                   .edge(0, 1, {{"a"}})
+                                                   .edge(0, 0, {{"!a"}})
+                                                   .edge(1, 1, {{"a"}})
+                                                   .edge(1, 2, {{"!a"}})
+                                                   .edge(2, 1, {{"a"}})
+                                                   .edge(2, 0, {{"!a"}})
+                                                   .build()};
+  const build::CentralizedResult r2 = build::solve_centralized(s2, alternate);
+  REQUIRE(r2.found);
+  CHECK(r2.prefix_length == 0);
+  // A 3-step cycle from the start (p1 waits 3 x 1; p2 moves 2, waits 1, moves 2) costs 8;
+  // looping after p2's first move instead costs 9.
+  CHECK(r2.cost == doctest::Approx(8.0));
+  CHECK(r2.cost == doctest::Approx(reference_optimum(JointRef(s2, alternate), 1.0)));
+  check_lasso(JointRef(s2, alternate), r2);
+}
+
 TEST_CASE("solve_centralized refuses a joint product above max_states with the exact figure") {
   const auto s = shuttle(0.5, 1.0).path("shuttle.json").build();
   const std::vector<automata::Buchi> nbas{runner_nba(), testing::infinitely_often("k")};
@@ -371,8 +431,8 @@ TEST_CASE("solve_centralized refuses a joint product above max_states with the e
 
 namespace {
 
-// A random instance: 2–3 agents in their own groups, 2–3 regions each, each task a random NBA
-// over its own proposition a<g> (a local label) and the next group's (remote).
+// A random instance: 2–3 groups of one or two agents (at most 3 agents), 2–3 regions each, each
+// task a random NBA over its own proposition a<g> (a local label) and the next group's (remote).
 struct Random {
   scenario::Scenario s;
   std::vector<automata::Buchi> nbas;
@@ -400,9 +460,14 @@ Random random_instance(std::mt19937& rng) {
       .suffix_weight(std::vector<double>{0.0, 0.5, 1.0, 2.0}[pick(0, 3)]);
   Random out;
   for (int g = 0; g < groups; ++g) {
-    b.group(testing::numbered("G", g), regions[g], "",
-            {{testing::numbered("p", g),
-              regions[g][pick(0, static_cast<int>(regions[g].size()) - 1)]}});
+    // With two groups, the first sometimes has two agents: they share a product and see each
+    // other's labels in the global label.
+    std::vector<std::pair<std::string, std::string>> agents;
+    const int count = groups == 2 && g == 0 ? pick(1, 2) : 1;
+    for (int a = 0; a < count; ++a)
+      agents.push_back({testing::numbered("p", g * 10 + a),
+                        regions[g][pick(0, static_cast<int>(regions[g].size()) - 1)]});
+    b.group(testing::numbered("G", g), regions[g], "", agents);
     const std::vector<std::string> props{testing::numbered("a", g),
                                          testing::numbered("a", (g + 1) % groups)};
     const int states = pick(1, 3);
