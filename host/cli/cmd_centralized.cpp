@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "host/build/centralized.h"
+#include "host/build/fts.h"
 #include "host/cli/command.h"
 #include "host/util/error.h"
 
@@ -69,6 +70,10 @@ int run_centralized(const Args& args) {
       throw UserError(sc.path + ": /groups/" + std::to_string(g) + "/task: " + e.what());
     }
   }
+
+  // Every task's propositions must label some region before any figure is printed.
+  for (std::size_t g = 0; g < sc.groups.size(); ++g)
+    (void)build::build_fts(sc, g, per_group[g].props);
 
   const build::BigCount count = build::joint_state_count(sc, per_group);
   if (!json) {
