@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "host/build/propositions.h"
 #include "host/cli/command.h"
 #include "host/scenario/analysis.h"
 #include "host/scenario/loader.h"
@@ -25,6 +26,8 @@ constexpr std::size_t kExamplePairs = 4;  // bordering pairs shown per group pai
 struct GroupFacts {
   sc::PartialWorkspaceSize size;
   std::vector<std::string> propositions;
+  std::vector<std::string> local;
+  std::vector<std::string> remote;
   std::vector<sc::RegionId> unreachable;
 };
 
@@ -69,6 +72,8 @@ json to_json(const sc::Scenario& s, const std::vector<GroupFacts>& facts,
                              {"inherits", g.inherits},
                              {"task", g.task},
                              {"propositions", facts[i].propositions},
+                             {"local", facts[i].local},
+                             {"remote", facts[i].remote},
                              {"color", g.color},
                              {"unreachable", unreachable}});
   }
@@ -122,7 +127,8 @@ void print_text(const sc::Scenario& s, const std::vector<GroupFacts>& facts,
               << "  speed " << format_number(g.speed) << " m/s, importance " << g.importance
               << ", inherits: " << list_or_none(g.inherits) << "\n"
               << "  task: " << g.task << "\n"
-              << "  propositions: " << list_or_none(facts[i].propositions) << "\n";
+              << "  propositions: local " << list_or_none(facts[i].local) << "; remote "
+              << list_or_none(facts[i].remote) << "\n";
   }
   if (!borders.empty()) std::cout << "\nbordering\n";
   for (const auto& b : borders) {
@@ -162,10 +168,17 @@ int run_check(const Args& args) {
                              options, positional, args);
   if (!vm) return kExitOk;
   const sc::Scenario s = sc::load_scenario((*vm)["scenario"].as<std::string>());
+  // Semantics 3: every proposition local or remote, remote ones only positive (throws with the
+  // formula column otherwise).
+  const auto classes = build::classify_propositions(s);
   std::vector<GroupFacts> facts;
-  for (const auto& g : s.groups) {
-    facts.push_back({sc::partial_workspace_size(s.workspace, g), sc::task_propositions(g.task),
-                     sc::unreachable_regions(s.workspace, g)});
+  for (std::size_t i = 0; i < s.groups.size(); ++i) {
+    const auto& g = s.groups[i];
+    std::vector<std::string> all = classes[i].local;
+    all.insert(all.end(), classes[i].remote.begin(), classes[i].remote.end());
+    std::sort(all.begin(), all.end());
+    facts.push_back({sc::partial_workspace_size(s.workspace, g), all, classes[i].local,
+                     classes[i].remote, sc::unreachable_regions(s.workspace, g)});
   }
   const auto borders = sc::bordering(s);
   for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";

@@ -17,19 +17,6 @@ std::vector<char> membership(const Workspace& ws, const std::vector<RegionId>& r
   return in;
 }
 
-bool is_ident_start(char c) {
-  return std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_';
-}
-bool is_ident_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
-}
-
-bool is_ltl_word(std::string_view w) {
-  static constexpr std::string_view kWords[] = {"true", "false", "X", "F", "G",
-                                                "U",    "R",     "V", "W", "M"};
-  return std::find(std::begin(kWords), std::end(kWords), w) != std::end(kWords);
-}
-
 }  // namespace
 
 PartialWorkspaceSize partial_workspace_size(const Workspace& ws, const Group& group) {
@@ -88,24 +75,6 @@ std::vector<RegionId> unreachable_regions(const Workspace& ws, const std::vector
 std::vector<RegionId> unreachable_regions(const Workspace& ws, const Group& group) {
   if (group.agents.empty()) return {};
   return unreachable_regions(ws, group.regions, group.agents.front().start);
-}
-
-std::vector<std::string> task_propositions(std::string_view task) {
-  std::vector<std::string> out;
-  std::size_t i = 0;
-  while (i < task.size()) {
-    if (!is_ident_char(task[i])) {
-      ++i;
-      continue;
-    }
-    const std::size_t begin = i;
-    while (i < task.size() && is_ident_char(task[i])) ++i;
-    const std::string_view word = task.substr(begin, i - begin);
-    if (is_ident_start(word.front()) && !is_ltl_word(word)) out.emplace_back(word);
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
 }
 
 std::vector<Bordering> bordering(const Scenario& scenario) {

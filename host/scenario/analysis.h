@@ -29,11 +29,6 @@ struct PartialWorkspaceSize {
 // The same from the group's first agent's start (empty when the group has no agents).
 [[nodiscard]] std::vector<RegionId> unreachable_regions(const Workspace& ws, const Group& group);
 
-// The atomic propositions a task mentions, sorted and unique: identifiers other than the LTL
-// constants and operator letters (true false X F G U R V W M). A stand-in until the LTL parser
-// classifies them (DESIGN.md Semantics 3).
-[[nodiscard]] std::vector<std::string> task_propositions(std::string_view task);
-
 // Where the partial workspaces of groups a < b meet: pairs (u ∈ W_a, v ∈ W_b, u ≠ v) joined by a
 // workspace edge in either direction (the paper's bordered position pairs, Sec. VI), and the
 // regions both contain. Both lists sorted, no duplicates.

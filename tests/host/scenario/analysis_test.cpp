@@ -24,16 +24,6 @@ std::vector<std::string> ids(const Scenario& s, const std::vector<RegionId>& rs)
 
 }  // namespace
 
-TEST_CASE("task propositions skip LTL operators and constants") {
-  CHECK(task_propositions("[]<> g && [](g -> <> r) && [] !b && [](!d U (o && o2))") ==
-        std::vector<std::string>{"b", "d", "g", "o", "o2", "r"});
-  CHECK(task_propositions("G F t1 && X(a U b) R c W d M e V f") ==
-        std::vector<std::string>{"a", "b", "c", "d", "e", "f", "t1"});
-  CHECK(task_propositions("true && !false") == std::vector<std::string>{});
-  CHECK(task_propositions("_x1 || Xy") == std::vector<std::string>{"Xy", "_x1"});
-  CHECK(task_propositions("").empty());
-}
-
 TEST_CASE("partial workspace size counts induced edges only") {
   const Scenario s = small();
   const auto c = partial_workspace_size(s.workspace, s.groups[0]);

@@ -59,7 +59,6 @@ void try_scenario(const std::string& text, Outcome& o) {
     for (const auto& g : s.groups) {
       (void)partial_workspace_size(s.workspace, g);
       (void)unreachable_regions(s.workspace, g);
-      (void)task_propositions(g.task);
     }
     (void)bordering(s);
     ++o.loaded;

@@ -1,0 +1,59 @@
+// Initial plans on the host (paper Sec. IV-B, DESIGN.md Semantics 7): the same shared planner the
+// agents run, on a product held in host-sized static storage, so `couplet plan` and an agent
+// booting from the same model agree state for state.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "host/build/pipeline.h"
+#include "shared/planner/lasso.h"
+
+namespace couplet::build {
+
+struct AgentPlan {
+  std::string agent;
+  std::size_t group = 0;
+  bool found = false;
+  planner::LassoVerdict verdict = planner::LassoVerdict::kFound;
+  std::string why;                    // when not found: which part of the task cannot be met
+  std::vector<std::uint32_t> states;  // product states, prefix ⊕ suffix
+  std::vector<std::uint8_t> req;      // requirement index of the edge leaving each state
+  std::uint32_t gamma = 0;
+  double prefix_cost = 0.0;
+  double suffix_cost = 0.0;
+  std::uint32_t couple_edges = 0;
+  double seconds = 0.0;  // lasso search only
+};
+
+// Owns the planner's storage once (tens of MB, sized for products far beyond the firmware's).
+class HostPlanner {
+ public:
+  HostPlanner();
+  ~HostPlanner();
+  HostPlanner(const HostPlanner&) = delete;
+  HostPlanner& operator=(const HostPlanner&) = delete;
+
+  // Loads a group's product (its graph in image edge order). Throws UserError when it exceeds
+  // the host's capacity.
+  void load(const Product& product);
+  // Plans from product state `start` with suffix weight α.
+  [[nodiscard]] AgentPlan plan(std::uint32_t start, double alpha);
+
+  static constexpr std::size_t kStates = std::size_t{1} << 18;
+  static constexpr std::size_t kEdges = std::size_t{1} << 21;
+  static constexpr std::size_t kPlanLength = std::size_t{1} << 16;
+
+ private:
+  struct Storage;
+  std::unique_ptr<Storage> s_;
+};
+
+// Plans every agent of the scenario (or only `only_agent` when not empty).
+[[nodiscard]] std::vector<AgentPlan> plan_agents(const scenario::Scenario& scenario,
+                                                 const BuildResult& models,
+                                                 const std::string& only_agent = "");
+
+}  // namespace couplet::build
