@@ -218,7 +218,7 @@ TEST_CASE("check prints a readable summary of the small scenario") {
   CHECK(r.out.find("partial workspace: 3 regions, 3 edges") != std::string::npos);
   CHECK(r.out.find("agents (2): c1@a, c2@b") != std::string::npos);
   CHECK(r.out.find("inherits: collectors") != std::string::npos);
-  CHECK(r.out.find("propositions: d, g, o, r") != std::string::npos);
+  CHECK(r.out.find("propositions: local g, r; remote o") != std::string::npos);
   CHECK(r.out.find("collectors / helpers: 4 pairs (a-c, b-c, b-e, c-d), 1 shared (c)") !=
         std::string::npos);
 }
@@ -260,4 +260,41 @@ TEST_CASE("check --json describes a grid workspace") {
   CHECK(j["regions"] == 16);
   CHECK(j["edges"] == 30);
   CHECK(j["groups"][0]["regions"] == 8);
+}
+
+TEST_CASE("a remote proposition under a negation fails with its column in the task") {
+  auto text = couplet::testing::read_file(std::string(COUPLET_SOURCE_DIR) +
+                                          "/tests/data/scenario/small.json");
+  const std::string from = "[](r -> o)", to = "[](r -> !o)";
+  REQUIRE(text.find(from) != std::string::npos);
+  text.replace(text.find(from), from.size(), to);
+  const auto path = couplet::testing::temp_file(text);
+  const auto r = couplet::testing::couplet("check " + path);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("/groups/0/task: column 37: remote proposition 'o'") != std::string::npos);
+  CHECK(r.err.find("occurs negatively") != std::string::npos);
+  CHECK(r.err.find("^") != std::string::npos);
+}
+
+TEST_CASE("a proposition that labels no region fails with its column") {
+  auto text = couplet::testing::read_file(std::string(COUPLET_SOURCE_DIR) +
+                                          "/tests/data/scenario/small.json");
+  const std::string from = "[]<> t1 && []<> o", to = "[]<> t1 && []<> zz";
+  REQUIRE(text.find(from) != std::string::npos);
+  text.replace(text.find(from), from.size(), to);
+  const auto path = couplet::testing::temp_file(text);
+  const auto r = couplet::testing::couplet("check " + path);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("/groups/1/task: column 17: proposition 'zz' labels no region") !=
+        std::string::npos);
+}
+
+TEST_CASE("check --json classifies every task proposition as local or remote") {
+  const auto r = couplet::testing::couplet(std::string("check ") + COUPLET_SOURCE_DIR +
+                                           "/configs/warehouse.json --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["groups"][0]["local"] == nlohmann::json::array({"g", "r", "b", "d"}));
+  CHECK(j["groups"][0]["remote"] == nlohmann::json::array({"o", "o2"}));
+  CHECK(j["groups"][1]["remote"].empty());
 }
