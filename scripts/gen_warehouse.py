@@ -106,6 +106,7 @@ RUN = {
     "help_weight": 1.0,     # a metre of detour weighs like a second of waiting
     "tick": 0.25,           # divides both edge times: 1 m at 1.0 m/s and at 0.8 m/s
     "self_loop_weight": 0.0,
+    "couple_weight": 4.0,   # a collaboration costs about a helper's detour: fewer per delivery
 }
 
 DESCRIPTION = (
@@ -327,6 +328,7 @@ is {cycle:g} m.
 | `help_weight` (β) | {help_weight:g} | in Eq. 1 a metre of detour weighs like a second of waiting; the switch detours ({detour_m:g}–{detour_t:g} m) stay comparable to typical waits |
 | `tick` | {tick:g} s | divides both edge times (1 m at 1.0 m/s = 1 s, at 0.8 m/s = 1.25 s), so arrivals fall on ticks |
 | `self_loop_weight` | {self_loop_weight:g} | waiting costs time, not distance |
+| `couple_weight` | {couple_weight:g} m | a collaboration costs about a helper's detour, so the planner prefers cycles that cross the door only as often as the task needs |
 
 ## Related configs
 

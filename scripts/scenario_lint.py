@@ -26,7 +26,7 @@ EDGE_KEYS = {"from", "to", "weight", "directed"}
 GROUP_KEYS = {"name", "workspace", "task", "speed", "importance", "inherits", "color", "agents"}
 AGENT_KEYS = {"id", "start"}
 RUN_KEYS = {"horizon", "ultimate_time", "suffix_weight", "help_weight", "tick",
-            "self_loop_weight"}
+            "self_loop_weight", "couple_weight"}
 FAILURE_KEYS = {"agent", "at", "kind", "repair_at"}
 
 

@@ -14,6 +14,7 @@ namespace {
 constexpr std::int32_t kDecline = std::numeric_limits<std::int32_t>::max();
 constexpr double kEps = 1e-9;
 constexpr int kMaxStepsPerTick = 256;
+constexpr double kElectionTimeoutTicks = 4.0;
 
 // Bid order: a helper already serving the proposition first (Sec. V-B), then the balanced cost,
 // then the lower agent id.
@@ -34,10 +35,14 @@ std::uint32_t to_ms(double seconds) {
 
 const char* to_string(AgentMode mode) {
   switch (mode) {
-    case AgentMode::kNormal: return "normal";
-    case AgentMode::kRequesting: return "requesting";
-    case AgentMode::kLocked: return "locked";
-    case AgentMode::kBroken: return "broken";
+    case AgentMode::kNormal:
+      return "normal";
+    case AgentMode::kRequesting:
+      return "requesting";
+    case AgentMode::kLocked:
+      return "locked";
+    case AgentMode::kBroken:
+      return "broken";
   }
   return "unknown";
 }
@@ -215,6 +220,7 @@ void AgentCore::on_request(std::uint16_t sender, std::uint32_t sent_tick, const 
     }
     if (e->bid_sent) continue;  // a duplicate while the election runs
     e->have_request = true;
+    e->opened_at = now_;
     for (std::uint16_t a = 0; a < team_.agent_count; ++a)
       if (a != r.requester && is_candidate(a, p)) e->candidates.set(a);
     e->t_e = r.t_e_ms / 1000.0 - (now_ - sent_tick * team_.tick);
@@ -222,15 +228,19 @@ void AgentCore::on_request(std::uint16_t sender, std::uint32_t sent_tick, const 
     const std::int32_t cost = my_bid(*e, serving);
     e->bid_sent = true;
     e->my_real_bid = !serving && cost != kDecline;
-    const wire::Bid bid{r.request_id, r.requester, p, cost, team_.self,
+    e->my_serving = serving;
+    const wire::Bid bid{r.request_id,
+                        r.requester,
+                        p,
+                        cost,
+                        team_.self,
                         static_cast<std::uint8_t>(serving ? wire::kBidAlreadyServing : 0)};
     for (std::uint16_t a = 0; a < team_.agent_count; ++a)
       if (a != team_.self && e->candidates.test(a)) {
         send(a, bid);
         ++stats_.sent_bid;
       }
-    trace(wire::TraceEvent::kBidSent, r.requester, true, r.request_id, true, PropSet{1} << p,
-          cost);
+    trace(wire::TraceEvent::kBidSent, r.requester, true, r.request_id, true, PropSet{1} << p, cost);
     on_bid(bid);
   }
 }
@@ -245,6 +255,12 @@ std::int32_t AgentCore::my_bid(Election& e, bool& serving) {
     }
     return kDecline;
   }
+  // Just unlocked and still standing where it provided this proposition: serve again at once
+  // (Sec. V-B, a request overlapping the one just confirmed).
+  if (on_detour_ && index_ == detour_via_ && !moving_ && serving_prop_ == e.prop) {
+    serving = true;
+    return 0;
+  }
   // One detour at a time: decline a second proposition while a bid for another one is open.
   for (const Election& o : elections_)
     if (&o != &e && !o.decided && o.my_real_bid && o.prop != e.prop) return kDecline;
@@ -252,11 +268,7 @@ std::int32_t AgentCore::my_bid(Election& e, bool& serving) {
   planner::Detour d;
   double cost_minus = 0.0, offset = 0.0;
   std::uint32_t target_index = 0;
-  if (compute_detour(e.prop, d, cost_minus, target_index, offset) != Status::kOk) {
-    detour_.clear();
-    return kDecline;
-  }
-  detour_.clear();  // recomputed if this agent wins
+  if (compute_detour(e.prop, d, cost_minus, target_index, offset) != Status::kOk) return kDecline;
   const double arrival = offset + d.cost_to_via / model_.speed;
   return wire::to_fixed_cost(
       planner::balanced_cost(arrival, e.t_e, team_.beta, d.cost, cost_minus));
@@ -286,7 +298,7 @@ Status AgentCore::compute_detour(std::uint8_t prop, planner::Detour& out, double
   if (providing.empty()) return Status::kNotFound;
   planner::DetourQuery q{plan_.state(from_index), plan_.state(target_index), model_.state_region,
                          providing.span()};
-  auto d = planner::find_detour(model_.graph, model_.reverse, q, ws_, detour_);
+  auto d = planner::find_detour(model_.graph, model_.reverse, q, ws_, candidate_);
   if (!d.ok()) return d.status();
   out = *d;
   return Status::kOk;
@@ -320,7 +332,10 @@ void AgentCore::on_bid(const wire::Bid& b) {
 void AgentCore::decide_elections() {
   for (Election& e : elections_) {
     if (e.decided || !e.have_request) continue;
-    if ((e.bids_from & e.candidates) != e.candidates) continue;
+    // All candidates' bids are in (lockstep: the tick after the request), or a candidate stayed
+    // silent past the bound and the election goes ahead without it.
+    const bool complete = (e.bids_from & e.candidates) == e.candidates;
+    if (!complete && now_ - e.opened_at < kElectionTimeoutTicks * team_.tick - kEps) continue;
     e.decided = true;
     e.decided_at = now_;
     e.have_winner = e.any_bid && (e.best_serving || e.best_cost != kDecline);
@@ -330,6 +345,16 @@ void AgentCore::decide_elections() {
 }
 
 void AgentCore::win(Election& e) {
+  if (served_.empty() && on_detour_ && index_ == detour_via_ && !moving_ &&
+      serving_prop_ == e.prop) {
+    // Still at the providing state of the last detour: lock again here.
+    fail(served_.push_back({e.requester, e.request_id, e.prop, false}));
+    set_mode(AgentMode::kLocked);
+    trace(wire::TraceEvent::kElected, e.requester, true, e.request_id, true, PropSet{1} << e.prop,
+          0);
+    arrive_at_provider();
+    return;
+  }
   if (!served_.empty()) {
     if (serving_prop_ != e.prop || served_.full()) {
       ++stats_.ignored;
@@ -350,8 +375,9 @@ void AgentCore::win(Election& e) {
   planner::Detour d;
   double cost_minus = 0.0, offset = 0.0;
   std::uint32_t target_index = 0;
-  if (on_detour_ || compute_detour(e.prop, d, cost_minus, target_index, offset) != Status::kOk) {
-    detour_.clear();
+  if (on_detour_ || detour_pending_ ||
+      compute_detour(e.prop, d, cost_minus, target_index, offset) != Status::kOk ||
+      detour_.copy_from(candidate_) != Status::kOk) {
     ++stats_.ignored;  // the requester re-sends after T_u and a new election follows
     return;
   }
@@ -373,7 +399,7 @@ void AgentCore::win(Election& e) {
 
 void AgentCore::arrive_at_provider() {
   at_provider_ = true;
-  trace(wire::TraceEvent::kWaitBegin, 0, false, 0, false, 0, 1);
+  trace(wire::TraceEvent::kWaitBegin, 0, false, 0, false, 0, kWaitLocked);
   for (Served& s : served_)
     if (!s.replied) {
       send(s.requester, wire::Reply{team_.self, s.requester, s.request_id, s.prop});
@@ -411,8 +437,7 @@ void AgentCore::on_confirm(const wire::Confirm& c) {
     ++stats_.ignored;
     return;
   }
-  trace(wire::TraceEvent::kConfirmReceived, c.requester, true, c.request_id, true,
-        c.propositions);
+  trace(wire::TraceEvent::kConfirmReceived, c.requester, true, c.request_id, true, c.propositions);
   if (served_.empty()) {
     at_provider_ = false;
     set_mode(AgentMode::kNormal);
@@ -422,6 +447,9 @@ void AgentCore::on_confirm(const wire::Confirm& c) {
 
 bool AgentCore::may_depart() const {
   if (mode_ == AgentMode::kBroken) return false;
+  // A helper that offered to keep serving from where it stands waits for the election.
+  for (const Election& e : elections_)
+    if (!e.decided && e.bid_sent && e.my_serving) return false;
   if (on_detour_) return !(index_ == detour_via_ && !served_.empty());
   if (detour_pending_) return true;
   const auto covered = [&](std::uint32_t i) {
@@ -443,13 +471,13 @@ void AgentCore::move() {
       if (!may_depart()) {
         if (!waiting_traced_ && !at_provider_) {
           waiting_traced_ = true;
-          trace(wire::TraceEvent::kWaitBegin, 0, false, 0, false, 0, 0);
+          trace(wire::TraceEvent::kWaitBegin, 0, false, 0, false, 0,
+                outstanding_.active ? kWaitReplies : kWaitElection);
         }
         return;
       }
       // A plan whose suffix costs nothing is a waiting cycle: once in it, the agent stays.
-      if (!on_detour_ && !detour_pending_ && index_ >= plan_.gamma() &&
-          plan_.suffix_cost() <= 0.0)
+      if (!on_detour_ && !detour_pending_ && index_ >= plan_.gamma() && plan_.suffix_cost() <= 0.0)
         return;
       std::uint32_t idx = 0;
       planner::StateId next = 0;

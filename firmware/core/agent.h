@@ -11,9 +11,9 @@
 #include <span>
 #include <variant>
 
-#include "shared/model/model_view.h"
 #include "shared/core/fixed_vector.h"
 #include "shared/core/status.h"
+#include "shared/model/model_view.h"
 #include "shared/planner/detour.h"
 #include "shared/planner/path.h"
 #include "shared/planner/storage.h"
@@ -23,10 +23,10 @@ namespace couplet::firmware {
 
 using model::ModelView;
 
-inline constexpr std::size_t kMaxOutbox = 1024;    // messages one tick may send
-inline constexpr std::size_t kMaxTraces = 256;     // trace events one tick may record
-inline constexpr std::size_t kMaxElections = 32;   // open elections an agent takes part in
-inline constexpr std::size_t kMaxServed = 32;      // requests a locked helper serves at once
+inline constexpr std::size_t kMaxOutbox = 1024;   // messages one tick may send
+inline constexpr std::size_t kMaxTraces = 256;    // trace events one tick may record
+inline constexpr std::size_t kMaxElections = 32;  // open elections an agent takes part in
+inline constexpr std::size_t kMaxServed = 32;     // requests a locked helper serves at once
 
 // Deployment-wide facts every agent knows (from its deployment record).
 struct TeamView {
@@ -56,6 +56,11 @@ struct Outgoing {
 };
 
 enum class AgentMode : std::uint8_t { kNormal, kRequesting, kLocked, kBroken };
+
+// The value of a kWaitBegin trace: why the agent stands still.
+inline constexpr std::int32_t kWaitReplies = 0;   // a requester before its couple-edge
+inline constexpr std::int32_t kWaitLocked = 1;    // a helper at the providing region
+inline constexpr std::int32_t kWaitElection = 2;  // a helper that offered to serve from here
 [[nodiscard]] const char* to_string(AgentMode mode);
 
 // Counters an agent reports at the end of a run (trace `stats`).
@@ -91,6 +96,9 @@ class AgentCore {
   [[nodiscard]] planner::StateId state() const { return current_state(); }
   [[nodiscard]] const planner::Plan& plan() const { return plan_; }
   [[nodiscard]] bool moving() const { return moving_; }
+  [[nodiscard]] const planner::Path& detour() const { return detour_; }
+  [[nodiscard]] bool on_detour() const { return on_detour_; }
+  [[nodiscard]] std::uint32_t position_index() const { return index_; }
   [[nodiscard]] std::uint32_t status_errors() const { return errors_; }
 
  private:
@@ -110,8 +118,10 @@ class AgentCore {
     bool any_bid = false;
     bool bid_sent = false;
     bool my_real_bid = false;  // this agent offered a detour (not a decline, not serving)
+    bool my_serving = false;   // this agent bid as already serving
     double t_e = 0.0;          // requester's T_e as of now (seconds)
     double decided_at = 0.0;
+    double opened_at = 0.0;
   };
   struct Served {
     std::uint16_t requester = 0;
@@ -152,6 +162,7 @@ class AgentCore {
 
   [[nodiscard]] Election* find_election(std::uint16_t requester, std::uint32_t id, std::uint8_t p);
   [[nodiscard]] std::int32_t my_bid(Election& e, bool& serving);
+  // Prices R+ into candidate_.
   [[nodiscard]] Status compute_detour(std::uint8_t prop, planner::Detour& out, double& cost_minus,
                                       std::uint32_t& target_index, double& offset);
   [[nodiscard]] bool provides(std::uint8_t prop) const;
@@ -168,9 +179,10 @@ class AgentCore {
   ModelView model_{};
   planner::PlannerWorkspace ws_{};
   planner::PlanBuffer<> plan_;
-  planner::PathBuffer<> detour_;
+  planner::PathBuffer<> detour_;     // the detour being walked
+  planner::PathBuffer<> candidate_;  // detours priced for bids (never the one being walked)
   bool on_detour_ = false;
-  bool detour_pending_ = false;  // elected while moving: join the detour on arrival
+  bool detour_pending_ = false;      // elected while moving: join the detour on arrival
   std::uint32_t detour_via_ = 0;     // index of v in detour_
   std::uint32_t detour_resume_ = 0;  // plan index the detour leads back to
   std::uint32_t index_ = 0;          // index in plan_ (or detour_ when on_detour_)

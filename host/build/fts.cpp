@@ -65,6 +65,7 @@ Fts build_fts(const Scenario& scenario, std::size_t group_index,
   fts.group = group.name;
   fts.group_index = group_index;
   fts.context = group_context(scenario, group_index);
+  fts.couple_weight = scenario.run.couple_weight;
   fts.regions = group.regions;
   std::sort(fts.regions.begin(), fts.regions.end());
   fts.regions.erase(std::unique(fts.regions.begin(), fts.regions.end()), fts.regions.end());

@@ -41,6 +41,7 @@ struct Fts {
   PropSet local = 0;                      // props labelling some region of this partial workspace
   PropSet remote = 0;  // props labelling only regions of other groups' partial workspaces
   std::vector<std::uint32_t> initial;  // Π_0: local start region of each agent, in agent order
+  double couple_weight = 0.0;          // run.couple_weight, added to every couple-edge
 
   [[nodiscard]] std::optional<std::uint32_t> local_index(RegionId region) const;
   [[nodiscard]] std::size_t region_count() const { return regions.size(); }

@@ -78,7 +78,10 @@ Product build_product(const Fts& fts, const Buchi& nba) {
           requirement = static_cast<std::uint8_t>(std::min<std::size_t>(it->second, 0xFE));
         }
         const std::uint32_t t = intern_state(move.to, be.target);
-        p.edges.push_back({s, t, move.weight, requirement});
+        const double w =
+            move.weight +
+            (requirement == planner::kNoRequirement ? 0.0 : kCoupleEdgeCost + fts.couple_weight);
+        p.edges.push_back({s, t, w, requirement});
       }
     }
   }

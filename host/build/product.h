@@ -19,6 +19,10 @@
 
 namespace couplet::build {
 
+// Added to a couple-edge's distance: among plans of equal length, the one that needs the fewest
+// collaborations (requests, elections, helpers' detours) wins. 1 mm changes no real choice.
+inline constexpr double kCoupleEdgeCost = 1e-3;
+
 struct ProductState {
   std::uint32_t region = 0;  // local region index in the FTS
   std::uint32_t buchi = 0;   // NBA state

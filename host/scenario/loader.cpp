@@ -708,9 +708,9 @@ class Loader {
   // ---- run parameters and failures -----------------------------------------------------------
 
   void run(const json& v, const std::string& ptr) {
-    object(
-        v, ptr, "the run parameters", {},
-        {"horizon", "ultimate_time", "suffix_weight", "help_weight", "tick", "self_loop_weight"});
+    object(v, ptr, "the run parameters", {},
+           {"horizon", "ultimate_time", "suffix_weight", "help_weight", "tick", "self_loop_weight",
+            "couple_weight"});
     RunParams& r = sc_.run;
     auto get = [&](const char* key, double& out, const std::string& what, bool open, double hi,
                    const char* unit) {
@@ -723,6 +723,7 @@ class Loader {
     get("help_weight", r.help_weight, "a help weight", false, kMaxFactor, "");
     get("tick", r.tick, "a tick length", true, kMaxTime, "s");
     get("self_loop_weight", r.self_loop_weight, "a self-loop weight", false, kMaxWeight, "m");
+    get("couple_weight", r.couple_weight, "a couple-edge weight", false, kMaxWeight, "m");
   }
 
   void failures(const json& v, const std::string& ptr) {

@@ -75,6 +75,7 @@ struct RunParams {
   double help_weight = 1.0;       // β
   double tick = 0.5;              // seconds of simulated time per lockstep tick
   double self_loop_weight = 0.0;  // cost of waiting one step in place
+  double couple_weight = 0.0;     // metres added to every couple-edge: the price of a collaboration
 };
 
 enum class FailureKind { kBreak, kCrash };

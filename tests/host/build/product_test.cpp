@@ -104,6 +104,9 @@ TEST_CASE("Algorithm 1 on a coupled door: exactly the expected edges and couple-
     expected.push_back({"B", q, "B", 0, 0.25, "o,o2"});
     expected.push_back({"B", q, "B", 1, 0.25, ""});
   }
+  // A couple-edge weighs its distance plus the tie-breaking collaboration cost.
+  for (auto& row : expected)
+    if (!std::get<5>(row).empty()) std::get<4>(row) += build::kCoupleEdgeCost;
   std::sort(expected.begin(), expected.end());
   CHECK(rows(s, fts, nba, p) == expected);
   CHECK(p.couple_edge_count() == 14);
@@ -353,4 +356,20 @@ TEST_CASE("build_product rejects a malformed automaton") {
   nba.edges[0][0].target = 7;
   const build::Fts fts = build::build_fts(s, 0, nba.props);
   CHECK_THROWS_AS((void)build::build_product(fts, nba), std::invalid_argument);
+}
+
+TEST_CASE("run.couple_weight is added to every couple-edge and to nothing else") {
+  auto s = door_scenario().build();
+  s.run.couple_weight = 2.0;
+  const automata::Buchi nba = door_nba_with_dead_state();
+  const build::Fts fts = build::build_fts(s, 0, nba.props);
+  const build::Product p = build::build_product(fts, nba);
+  const build::Product plain =
+      build::build_product(build::build_fts(door_scenario().build(), 0, nba.props), nba);
+  REQUIRE(p.edges.size() == plain.edges.size());
+  for (std::size_t i = 0; i < p.edges.size(); ++i) {
+    INFO(i);
+    CHECK(p.edges[i].weight ==
+          doctest::Approx(plain.edges[i].weight + (p.edges[i].is_couple() ? 2.0 : 0.0)));
+  }
 }
