@@ -9,15 +9,12 @@
 
 #include "host/build/centralized.h"
 #include "host/build/fts.h"
+#include "host/build/plan.h"
 #include "host/cli/command.h"
 #include "host/util/error.h"
 
-// The scenario loader and the LTL translator are separate modules; this command needs both.
-#if __has_include("host/scenario/loader.h") && __has_include("host/automata/translate.h")
-#define COUPLET_CENTRALIZED_FRONT_END 1
 #include "host/automata/translate.h"
 #include "host/scenario/loader.h"
-#endif
 
 namespace couplet::cli {
 
@@ -59,7 +56,6 @@ int run_centralized(const Args& args) {
   limits.max_states = parse_count((*vm)["max-states"].as<std::string>());
   const bool json = vm->count("json") > 0;
 
-#ifdef COUPLET_CENTRALIZED_FRONT_END
   const scenario::Scenario sc = scenario::load_scenario((*vm)["scenario"].as<std::string>());
   for (const std::string& w : sc.warnings) std::cerr << "warning: " << w << "\n";
   std::vector<automata::Buchi> per_group;
@@ -85,21 +81,37 @@ int run_centralized(const Args& args) {
   if (count.exceeds(limits.max_states))
     throw UserError(sc.path + ": " + build::too_many_states_message(count, limits.max_states));
   const build::CentralizedResult result = build::solve_centralized(sc, per_group, limits);
-  if (json)
-    std::cout << build::to_json(result).dump(2) << "\n";
-  else
+  // Beside it, the decentralized initial plans (Lemma 2: they exist whenever a joint plan does).
+  const auto models = build::build_models(sc, /*images=*/false);
+  const auto plans = build::plan_agents(sc, models);
+  double decentralized = 0.0;
+  bool all_found = true;
+  for (const auto& p : plans) {
+    all_found = all_found && p.found;
+    decentralized += p.prefix_cost + sc.run.suffix_weight * p.suffix_cost;
+  }
+  if (json) {
+    auto j = build::to_json(result);
+    nlohmann::json d = nlohmann::json::array();
+    for (const auto& p : plans)
+      d.push_back({{"agent", p.agent},
+                   {"found", p.found},
+                   {"prefix_cost", p.prefix_cost},
+                   {"suffix_cost", p.suffix_cost},
+                   {"couple_edges", p.couple_edges}});
+    j["decentralized"] = {{"all_found", all_found}, {"cost", decentralized}, {"agents", d}};
+    std::cout << j.dump(2) << "\n";
+  } else {
     std::cout << build::format_text(result);
+    std::cout << "decentralized initial plans: " << (all_found ? "all agents have one" : "MISSING")
+              << ", summed cost " << decentralized
+              << " (couple-edges assumed served; helpers' detours not included)\n";
+  }
   if (!result.found)
     throw Infeasible(sc.path +
                      ": no joint lasso: no reachable joint cycle lets every agent visit an "
                      "accepting state of its task");
   return kExitOk;
-#else
-  (void)json;
-  throw std::runtime_error(
-      "this build has no scenario loader or LTL translator (host/scenario/loader.h, "
-      "host/automata/translate.h)");
-#endif
 }
 
 const bool registered = register_command(

@@ -9,11 +9,9 @@
 #include "host/build/centralized.h"
 #include "tests/support/process.h"
 
-#if __has_include("host/scenario/loader.h") && __has_include("host/automata/translate.h")
-#define COUPLET_TEST_FRONT_END 1
 #include "host/automata/translate.h"
+#include "host/build/plan.h"
 #include "host/scenario/loader.h"
-#endif
 
 namespace ct = couplet::testing;
 
@@ -35,8 +33,6 @@ TEST_CASE("couplet centralized: --help, and usage errors exit 2 with one message
   }
   CHECK(ct::couplet("centralized a.json b.json").exit_code == 2);
 }
-
-#ifdef COUPLET_TEST_FRONT_END
 
 namespace {
 std::string config(const std::string& name) {
@@ -85,4 +81,33 @@ TEST_CASE("couplet centralized refuses above --max-states with the exact joint s
   CHECK(ct::couplet("centralized /nonexistent/scenario.json").exit_code == 2);
 }
 
-#endif
+// Lemma 2 in practice: on the shipped small scenarios, when the centralized planner finds a joint
+// plan, every agent's decentralized initial plan exists; both costs are reported side by side.
+TEST_CASE("Lemma 2: a joint plan implies every agent's decentralized plan, costs side by side") {
+  for (const char* name : {"door-small.json", "relay-small.json"}) {
+    INFO(name);
+    const auto s =
+        couplet::scenario::load_scenario(std::string(COUPLET_SOURCE_DIR) + "/configs/" + name);
+    std::vector<couplet::automata::Buchi> per_group;
+    for (const auto& g : s.groups) per_group.push_back(couplet::automata::translate(g.task));
+    const auto central = couplet::build::solve_centralized(s, per_group);
+    REQUIRE(central.found);
+    const auto models = couplet::build::build_models(s);
+    const auto plans = couplet::build::plan_agents(s, models);
+    REQUIRE(plans.size() == s.agent_count());
+    double decentralized = 0.0;
+    for (const auto& p : plans) {
+      INFO(p.agent);
+      CHECK(p.found);
+      decentralized += p.prefix_cost + s.run.suffix_weight * p.suffix_cost;
+    }
+    MESSAGE(name << ": centralized optimum " << central.cost << " (" << central.reachable_states
+                 << " reachable joint states), decentralized initial plans " << decentralized);
+    const auto r = couplet::testing::couplet(std::string("centralized ") + COUPLET_SOURCE_DIR +
+                                             "/configs/" + name + " --json");
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["decentralized"]["all_found"] == true);
+    CHECK(j["decentralized"]["cost"].get<double>() == doctest::Approx(decentralized));
+  }
+}
