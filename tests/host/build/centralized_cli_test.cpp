@@ -101,8 +101,10 @@ TEST_CASE("Lemma 2: a joint plan implies every agent's decentralized plan, costs
       CHECK(p.found);
       decentralized += p.prefix_cost + s.run.suffix_weight * p.suffix_cost;
     }
-    MESSAGE(name << ": centralized optimum " << central.cost << " (" << central.reachable_states
-                 << " reachable joint states), decentralized initial plans " << decentralized);
+    MESSAGE(std::string(name) << ": centralized optimum " << central.cost << " ("
+                              << central.reachable_states
+                              << " reachable joint states), decentralized initial plans "
+                              << decentralized);
     const auto r = couplet::testing::couplet(std::string("centralized ") + COUPLET_SOURCE_DIR +
                                              "/configs/" + name + " --json");
     REQUIRE(r.exit_code == 0);
