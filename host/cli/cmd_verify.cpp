@@ -1,0 +1,80 @@
+// `couplet verify RUNDIR [--json]`: replays RUNDIR/trace.jsonl against the scenario the run used,
+// independent of the agents' own claims (DESIGN.md Semantics 11), and writes RUNDIR/verify.json.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "host/automata/translate.h"
+#include "host/cli/command.h"
+#include "host/scenario/loader.h"
+#include "host/util/error.h"
+#include "host/verify/verifier.h"
+
+namespace couplet::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<nlohmann::json> read_trace(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UserError(path + ": cannot read the trace (is this a run directory?)");
+  std::vector<nlohmann::json> events;
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty()) continue;
+    try {
+      events.push_back(nlohmann::json::parse(line));
+    } catch (const nlohmann::json::parse_error& e) {
+      throw UserError(path + ":" + std::to_string(n) + ": not a JSON object: " + e.what());
+    }
+    if (!events.back().is_object())
+      throw UserError(path + ":" + std::to_string(n) + ": expected a JSON object per line");
+  }
+  return events;
+}
+
+int run_verify(const Args& args) {
+  po::options_description options("options");
+  options.add_options()("rundir", po::value<std::string>()->required(), "run directory")(
+      "scenario", po::value<std::string>(),
+      "the scenario the run used (default: RUNDIR/scenario.json)")("json",
+                                                                   "print the report as JSON");
+  po::positional_options_description positional;
+  positional.add("rundir", 1);
+  const auto vm = parse_args(
+      "couplet verify RUNDIR [--scenario FILE] [--json]",
+      "Checks that every agent's executed sequence of product states in RUNDIR/trace.jsonl is a "
+      "run of its true product (no couple-edges) on the actual global labels: each transition's "
+      "guard must hold at every instant of the stay in the region it leaves. Reports violations "
+      "(time, agent, what was required, what held), accepting visits, waiting and locked time, "
+      "requests and messages; writes RUNDIR/verify.json. Exit 1 on any violation.",
+      options, positional, args);
+  if (!vm) return kExitOk;
+  const fs::path rundir = (*vm)["rundir"].as<std::string>();
+  if (!fs::is_directory(rundir)) throw UserError(rundir.string() + ": not a run directory");
+  const std::string scenario_path = vm->count("scenario") ? (*vm)["scenario"].as<std::string>()
+                                                          : (rundir / "scenario.json").string();
+  const auto s = scenario::load_scenario(scenario_path);
+  std::vector<automata::Buchi> nbas;
+  for (const auto& g : s.groups) nbas.push_back(automata::translate(g.task));
+  const auto events = read_trace((rundir / "trace.jsonl").string());
+  const verify::Report report = verify::verify_trace(s, nbas, events);
+  std::ofstream(rundir / "verify.json") << verify::to_json(report).dump(2) << "\n";
+  if (vm->count("json"))
+    std::cout << verify::to_json(report).dump(2) << "\n";
+  else
+    std::cout << verify::to_text(report);
+  return report.ok ? kExitOk : kExitInfeasible;
+}
+
+const bool registered = register_command(
+    {"verify", "check a recorded run against every agent's true product", &run_verify});
+
+}  // namespace
+}  // namespace couplet::cli
