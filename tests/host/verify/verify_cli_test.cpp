@@ -1,0 +1,66 @@
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "host/scenario/loader.h"
+#include "tests/support/process.h"
+#include "tests/support/sim.h"
+
+using namespace couplet;
+
+namespace {
+
+// A run directory of the small door scenario, recorded by the in-process simulator.
+std::string make_rundir(const std::string& name, bool teleport) {
+  const std::string config = std::string(COUPLET_SOURCE_DIR) + "/configs/door-small.json";
+  const auto s = scenario::load_scenario(config);
+  const auto m = build::build_models(s);
+  testing::Sim sim(s, m);
+  sim.run(400);
+  const auto dir = std::filesystem::temp_directory_path() / ("couplet-verify-" + name);
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(config, dir / "scenario.json",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ofstream out(dir / "trace.jsonl", std::ios::trunc);
+  bool moved = false;
+  for (auto e : sim.events()) {
+    // Move the requester's first arrival after t = 20 s to another region: a step along no edge.
+    if (teleport && !moved && e["event"] == "arrive" && e["agent"] == "c1" &&
+        e["t"].get<double>() > 20.0) {
+      e["region"] = e["region"] == "b12" ? "a10" : "b12";
+      moved = true;
+    }
+    out << e.dump() << "\n";
+  }
+  return dir.string();
+}
+
+}  // namespace
+
+TEST_CASE("verify accepts a recorded run and writes verify.json") {
+  const auto dir = make_rundir("ok", false);
+  const auto r = testing::couplet("verify " + dir);
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("verification: OK") != std::string::npos);
+  CHECK(std::filesystem::exists(std::filesystem::path(dir) / "verify.json"));
+  const auto j = testing::couplet("verify " + dir + " --json");
+  CHECK(nlohmann::json::parse(j.out)["ok"] == true);
+}
+
+TEST_CASE("verify reports a move along no workspace edge and exits 1") {
+  const auto dir = make_rundir("bad", true);
+  const auto r = testing::couplet("verify " + dir);
+  CHECK(r.exit_code == 1);
+  CHECK(r.out.find("VIOLATED") != std::string::npos);
+  CHECK(r.out.find("c1") != std::string::npos);
+}
+
+TEST_CASE("verify refuses what is not a run directory") {
+  auto r = testing::couplet("verify /nonexistent-run-dir");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("not a run directory") != std::string::npos);
+  r = testing::couplet("verify");
+  CHECK(r.exit_code == 2);
+}
