@@ -8,7 +8,7 @@
 
 namespace couplet::automata {
 
-Tgba degeneralize(const Tgba& a, const std::vector<int>& order_in) {
+Tgba degeneralize(const Tgba& a, const DegeneralizeOptions& options) {
   const std::size_t n = a.state_count();
   std::vector<std::vector<std::uint32_t>> succ(n);
   for (std::size_t s = 0; s < n; ++s)
@@ -29,7 +29,7 @@ Tgba degeneralize(const Tgba& a, const std::vector<int>& order_in) {
       on_all[k] &= e.marks;
     }
   }
-  std::vector<int> order = order_in;
+  std::vector<int> order = options.order;
   if (order.empty()) {
     order.resize(static_cast<std::size_t>(a.num_sets));
     std::iota(order.begin(), order.end(), 0);
@@ -63,7 +63,11 @@ Tgba degeneralize(const Tgba& a, const std::vector<int>& order_in) {
     }
     return it->second;
   };
-  r.initial = id_of(a.initial, 0);
+  auto entry = [&](std::uint32_t s) -> std::uint32_t {
+    if (auto it = entry_level.find(s); it != entry_level.end()) return it->second;
+    return options.enter_at_top ? static_cast<std::uint32_t>(levels[scc.component[s]].size()) : 0;
+  };
+  r.initial = id_of(a.initial, entry(a.initial));
   for (std::size_t i = 0; i < todo.size(); ++i) {
     const auto [s, level] = todo[i];
     const std::uint32_t k = scc.component[s];
@@ -81,8 +85,7 @@ Tgba degeneralize(const Tgba& a, const std::vector<int>& order_in) {
         }
       } else {
         // Any level is right on entering a component; reusing one avoids a copy.
-        auto it = entry_level.find(e.dst);
-        next = it != entry_level.end() ? it->second : 0;
+        next = entry(e.dst);
       }
       const std::uint32_t d = id_of(e.dst, next);
       auto [it, fresh] = edges.emplace(d, logic::kBddFalse);

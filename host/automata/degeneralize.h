@@ -9,8 +9,15 @@
 
 namespace couplet::automata {
 
-// `order`, when not empty, lists the acceptance sets in the order levels visit them (a
-// permutation of 0..num_sets-1); otherwise they are visited by index.
-[[nodiscard]] Tgba degeneralize(const Tgba& a, const std::vector<int>& order = {});
+struct DegeneralizeOptions {
+  // The acceptance sets in the order the levels visit them (a permutation of 0..num_sets-1);
+  // empty: by index.
+  std::vector<int> order;
+  // The level a component is entered at (the initial state included) when the state has none
+  // yet: the accepting top level, or level 0. Either is correct: only the cycles count.
+  bool enter_at_top = false;
+};
+
+[[nodiscard]] Tgba degeneralize(const Tgba& a, const DegeneralizeOptions& options = {});
 
 }  // namespace couplet::automata

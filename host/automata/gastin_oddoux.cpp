@@ -67,10 +67,6 @@ struct ATrans {
 };
 using Trans = std::vector<ATrans>;
 
-bool same(const ATrans& a, const ATrans& b) {
-  return a.cube == b.cube && a.to == b.to && a.fulfilled == b.fulfilled;
-}
-
 // t is at least as good as u: weaker or equal letters, fewer obligations, more fulfilled.
 bool dominates(const ATrans& t, const ATrans& u) {
   return u.cube.implies(t.cube) && t.to.subset_of(u.to) && u.fulfilled.subset_of(t.fulfilled);
@@ -185,16 +181,44 @@ class Builder {
     const std::uint64_t key = static_cast<std::uint64_t>(g) * states_.size() + f;
     if (auto it = absorbs_memo_.find(key); it != absorbs_memo_.end()) return it->second;
     const Trans& dg = delta_state(g);
-    const Trans p = product(dg, delta_state(f));
-    bool equal = p.size() == dg.size();
-    for (std::size_t i = 0; equal && i < p.size(); ++i) {
+    const Trans& df = delta_state(f);
+    count(dg.size() * df.size());
+    // The pruned product equals delta(g) exactly when (1) every t of delta(g) is its own
+    // product with some u of delta(f), and (2) every product is dominated by some t.
+    bool ok = true;
+    for (const ATrans& t : dg) {
       bool found = false;
-      for (const ATrans& t : dg)
-        if (same(p[i], t)) found = true;
-      equal = found;
+      for (const ATrans& u : df)
+        if (t.cube.implies(u.cube) && u.to.subset_of(t.to) && u.fulfilled.subset_of(t.fulfilled)) {
+          found = true;
+          break;
+        }
+      if (!found) {
+        ok = false;
+        break;
+      }
     }
-    absorbs_memo_.emplace(key, equal);
-    return equal;
+    for (std::size_t i = 0; ok && i < dg.size(); ++i)
+      for (const ATrans& u : df) {
+        const Cube c = dg[i].cube & u.cube;
+        if (c.is_false()) continue;
+        if (u.fulfilled.subset_of(dg[i].fulfilled)) continue;  // dominated by dg[i] itself
+        ATrans w{c, dg[i].to, dg[i].fulfilled};
+        w.to.unite(u.to);
+        w.fulfilled.unite(u.fulfilled);
+        bool covered = false;
+        for (const ATrans& t : dg)
+          if (dominates(t, w)) {
+            covered = true;
+            break;
+          }
+        if (!covered) {
+          ok = false;
+          break;
+        }
+      }
+    absorbs_memo_.emplace(key, ok);
+    return ok;
   }
 
   // The configuration without the states that others in it absorb. Edges keep the marks their

@@ -1,9 +1,13 @@
 #include "host/automata/translate.h"
 
+#include <algorithm>
 #include <unordered_map>
 
 #include "host/automata/degeneralize.h"
+#include "host/automata/emptiness.h"
 #include "host/automata/reduce.h"
+#include "host/automata/scc.h"
+#include "host/automata/wdba.h"
 #include "host/ltl/nnf.h"
 #include "host/ltl/simplify.h"
 #include "host/util/error.h"
@@ -27,6 +31,101 @@ PropSet positive_only(Formula f, const std::vector<std::string>& props) {
   return all & ~negative;
 }
 
+namespace {
+
+bool smaller(const Tgba& a, const Tgba& b) {
+  return a.state_count() < b.state_count() ||
+         (a.state_count() == b.state_count() && a.edge_count() < b.edge_count());
+}
+
+// Gastin-Oddoux, then the reductions; among the degeneralization choices the smallest result.
+Tgba build_sba(Formula g, const std::vector<std::string>& props, logic::BddManager& bdd,
+               PropSet monotone, const TranslateOptions& options) {
+  Tgba tgba = gastin_oddoux(g, props, bdd, options.limits);
+  if (!options.reduce) return sba_filter(degeneralize(tgba));
+  tgba = reduce_tgba(tgba, monotone);
+  std::vector<std::vector<int>> orders;
+  std::vector<int> order(static_cast<std::size_t>(tgba.num_sets));
+  for (int i = 0; i < tgba.num_sets; ++i) order[static_cast<std::size_t>(i)] = i;
+  if (tgba.num_sets <= 3) {
+    do orders.push_back(order);
+    while (std::next_permutation(order.begin(), order.end()));
+  } else {
+    orders.push_back(order);
+    std::reverse(order.begin(), order.end());
+    orders.push_back(order);
+  }
+  // Entering components at the accepting level and leaving transient states non-accepting were
+  // never worse on the benchmark than the alternatives; the order of the sets does matter.
+  Tgba best;
+  bool have = false;
+  for (const std::vector<int>& o : orders) {
+    DegeneralizeOptions d;
+    d.order = o;
+    d.enter_at_top = true;
+    Tgba r = reduce_sba(degeneralize(tgba, d), monotone);
+    if (!have || smaller(r, best)) {
+      best = std::move(r);
+      have = true;
+    }
+  }
+  return best;
+}
+
+// For obligations, the minimal weak deterministic automaton is often smaller. It replaces the
+// translation only once proven equivalent with the automaton of the negation.
+Tgba try_wdba(Formula g, const std::vector<std::string>& props, logic::BddManager& bdd,
+              PropSet monotone, const TranslateOptions& options, Tgba best) {
+  if (best.state_count() <= 1 || props.size() > 16) return best;
+  if (!g.is_syntactic_obligation()) {
+    // Weakened: every state of a component with an accepting cycle accepting. If that accepts
+    // a cycle the automaton rejects, the components mix accepting and rejecting behaviour, and
+    // (in practice) no weak automaton is smaller: skip the subset construction.
+    Tgba weak = best;
+    {
+      std::vector<std::vector<std::uint32_t>> succ(weak.state_count());
+      for (std::size_t s = 0; s < weak.state_count(); ++s)
+        for (const TEdge& e : weak.out[s]) succ[s].push_back(e.dst);
+      const SccResult scc = strongly_connected(succ, {weak.initial});
+      std::vector<bool> good(scc.count, false);
+      for (std::size_t s = 0; s < weak.state_count(); ++s)
+        if (scc.component[s] != SccResult::kUnreached && weak.accepting[s])
+          good[scc.component[s]] = true;
+      for (std::size_t s = 0; s < weak.state_count(); ++s)
+        if (scc.component[s] != SccResult::kUnreached && good[scc.component[s]])
+          weak.accepting[s] = true;
+    }
+    for (const ltl::LassoWord& w : sample_accepted(weak, 16))
+      if (!accepts(best, w)) return best;
+  }
+  std::optional<WdbaCandidate> cand = wdba_candidate(best);
+  if (!cand || cand->automaton.state_count() >= best.state_count()) return best;
+  if (intersection_is_empty(best, cand->complement) != true) return best;
+  // Cheap refutation first: the candidate accepting a word the translation rejects (typical for
+  // recurrence properties, which have no weak deterministic automaton).
+  for (const ltl::LassoWord& w : sample_accepted(cand->automaton))
+    if (!accepts(best, w)) return best;
+  const Formula neg = ltl::simplify(g.arena().make_not(g));
+  const Tgba not_phi = build_sba(neg, props, bdd, 0, options);
+  if (intersection_is_empty(cand->automaton, not_phi) != true) return best;
+  // Guards must stay monotone in the positive-only propositions: widen them, then check that
+  // the widened automaton still accepts nothing more.
+  Tgba w = cand->automaton;
+  bool widened = false;
+  if (monotone != 0)
+    for (auto& out : w.out)
+      for (TEdge& e : out) {
+        const logic::Bdd c = bdd.monotone_closure(e.guard, monotone);
+        widened |= c != e.guard;
+        e.guard = c;
+      }
+  if (widened && intersection_is_empty(w, not_phi) != true) return best;
+  Tgba r = reduce_sba(w, monotone);
+  return smaller(r, best) ? r : best;
+}
+
+}  // namespace
+
 Buchi translate(Formula f, const std::vector<std::string>& props, const TranslateOptions& options) {
   if (props.size() > static_cast<std::size_t>(kMaxPropositions))
     throw UserError("too many atomic propositions: at most " + std::to_string(kMaxPropositions) +
@@ -34,14 +133,9 @@ Buchi translate(Formula f, const std::vector<std::string>& props, const Translat
   const Formula g = options.simplify ? ltl::simplify(f) : ltl::nnf(f);
   const PropSet monotone = positive_only(g, props);
   logic::BddManager bdd(static_cast<int>(props.size()));
-  Tgba tgba = gastin_oddoux(g, props, bdd, options.limits);
-  if (options.reduce) tgba = reduce_tgba(tgba, monotone);
-  Tgba sba = degeneralize(tgba);
-  if (options.reduce)
-    sba = reduce_sba(sba, monotone);
-  else
-    sba = sba_filter(sba);
-  return to_buchi(sba, props);
+  Tgba best = build_sba(g, props, bdd, monotone, options);
+  if (options.reduce) best = try_wdba(g, props, bdd, monotone, options, std::move(best));
+  return to_buchi(best, props);
 }
 
 Buchi translate(const ltl::ParseResult& parsed, const TranslateOptions& options) {

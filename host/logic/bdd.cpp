@@ -4,7 +4,7 @@
 
 namespace couplet::logic {
 
-BddManager::BddManager(int num_vars) : num_vars_(num_vars), cache_(kCacheSize) {
+BddManager::BddManager(int num_vars) : num_vars_(num_vars), cache_(kMinCache) {
   if (num_vars < 0 || num_vars > kMaxPropositions)
     throw std::invalid_argument("a BDD manager takes 0 to 64 variables");
   nodes_.push_back({num_vars, kBddFalse, kBddFalse});  // terminals sit below every variable
@@ -20,13 +20,17 @@ Bdd BddManager::make(int v, Bdd lo, Bdd hi) {
   const Bdd id = static_cast<Bdd>(nodes_.size());
   nodes_.push_back({v, lo, hi});
   unique_.emplace(key, id);
+  if (nodes_.size() > cache_.size() && cache_.size() < kMaxCache) {
+    cache_.assign(cache_.size() * 4, CacheEntry{});
+    mask_ = cache_.size() - 1;
+  }
   return id;
 }
 
 bool BddManager::cache_get(OpCode op, Bdd a, Bdd b, Bdd& r) const {
   const std::size_t h = (static_cast<std::size_t>(a) * 12582917u ^
                          static_cast<std::size_t>(b) * 4256249u ^ static_cast<std::size_t>(op)) &
-                        (kCacheSize - 1);
+                        mask_;
   const CacheEntry& e = cache_[h];
   if (e.op == static_cast<std::uint32_t>(op) && e.a == a && e.b == b) {
     r = e.r;
@@ -38,7 +42,7 @@ bool BddManager::cache_get(OpCode op, Bdd a, Bdd b, Bdd& r) const {
 void BddManager::cache_put(OpCode op, Bdd a, Bdd b, Bdd r) {
   const std::size_t h = (static_cast<std::size_t>(a) * 12582917u ^
                          static_cast<std::size_t>(b) * 4256249u ^ static_cast<std::size_t>(op)) &
-                        (kCacheSize - 1);
+                        mask_;
   cache_[h] = {static_cast<std::uint32_t>(op), a, b, r};
 }
 
@@ -161,6 +165,20 @@ Bdd BddManager::monotone_closure(Bdd f, PropSet vars) {
     return r;
   };
   return rec(rec, f);
+}
+
+PropSet BddManager::pick_letter(Bdd f) const {
+  PropSet letter = 0;
+  while (f > kBddTrue) {
+    const Node& n = nodes_[f];
+    if (n.lo != kBddFalse) {
+      f = n.lo;
+    } else {
+      letter |= PropSet{1} << n.var;
+      f = n.hi;
+    }
+  }
+  return letter;
 }
 
 bool BddManager::eval(Bdd f, PropSet letter) const {

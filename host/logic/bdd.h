@@ -41,6 +41,8 @@ class BddManager {
   // The least function above f that is monotone (positive) in every variable of `vars`.
   Bdd monotone_closure(Bdd f, PropSet vars);
   bool eval(Bdd f, PropSet letter) const;
+  // Some letter satisfying f (f must not be false), with every free variable false.
+  PropSet pick_letter(Bdd f) const;
   [[nodiscard]] std::size_t node_count() const { return nodes_.size(); }
 
  private:
@@ -53,7 +55,8 @@ class BddManager {
     std::uint32_t op = 0;
     Bdd a = 0, b = 0, r = 0;
   };
-  static constexpr std::size_t kCacheSize = 1u << 16;
+  static constexpr std::size_t kMinCache = 1u << 10;
+  static constexpr std::size_t kMaxCache = 1u << 18;
 
   Bdd make(int v, Bdd lo, Bdd hi);
   [[nodiscard]] int top(Bdd f) const { return nodes_[f].var; }
@@ -64,7 +67,8 @@ class BddManager {
   int num_vars_;
   std::vector<Node> nodes_;
   std::unordered_map<std::uint64_t, Bdd> unique_;
-  std::vector<CacheEntry> cache_;
+  std::vector<CacheEntry> cache_;  // grows with the node table, a power of two
+  std::size_t mask_ = kMinCache - 1;
 };
 
 }  // namespace couplet::logic

@@ -68,6 +68,55 @@ void classify(Node& n) {
   }
 }
 
+void classify_hierarchy(Node& n) {
+  const auto& k = n.children;
+  auto all = [&](bool Node::*flag) { return all_children(k, flag); };
+  switch (n.op) {
+    case Op::kTrue:
+    case Op::kFalse:
+    case Op::kAp:
+      n.safety = n.guarantee = n.obligation = true;
+      return;
+    case Op::kNot:
+      n.safety = k[0]->guarantee;
+      n.guarantee = k[0]->safety;
+      n.obligation = k[0]->obligation;
+      return;
+    case Op::kNext:
+      n.safety = k[0]->safety;
+      n.guarantee = k[0]->guarantee;
+      n.obligation = k[0]->obligation;
+      return;
+    case Op::kFinally:
+    case Op::kUntil:
+    case Op::kStrongRelease:
+      n.guarantee = all(&Node::guarantee);
+      n.obligation = n.guarantee;
+      return;
+    case Op::kGlobally:
+    case Op::kRelease:
+    case Op::kWeakUntil:
+      n.safety = all(&Node::safety);
+      n.obligation = n.safety;
+      return;
+    case Op::kAnd:
+    case Op::kOr:
+      n.safety = all(&Node::safety);
+      n.guarantee = all(&Node::guarantee);
+      n.obligation = all(&Node::obligation);
+      return;
+    case Op::kImplies:
+      n.safety = k[0]->guarantee && k[1]->safety;
+      n.guarantee = k[0]->safety && k[1]->guarantee;
+      n.obligation = all(&Node::obligation);
+      return;
+    case Op::kEquiv:
+    case Op::kXor:
+      n.obligation = all(&Node::obligation);
+      return;
+  }
+}
+
 }  // namespace
 
 std::size_t Arena::KeyHash::operator()(const Key& k) const {
@@ -95,6 +144,7 @@ Formula Arena::intern(Op op, std::string_view name, std::vector<const Node*> chi
   n.arena = this;
   for (const Node* c : n.children) n.depth = std::max(n.depth, c->depth + 1);
   classify(n);
+  classify_hierarchy(n);
   key.name = n.name;  // the stored key must view the node's own copy
   unique_.emplace(std::move(key), &n);
   return Formula(&n);

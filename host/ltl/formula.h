@@ -50,7 +50,12 @@ struct Node {
   std::uint32_t depth = 0;  // operator nesting; 0 for constants and propositions
   bool eventual = false;    // pure eventuality: equivalent to F of itself (Etessami-Holzmann)
   bool universal = false;   // purely universal: equivalent to G of itself
-  std::string name;         // kAp only
+  // Syntactic classes of the temporal hierarchy (Manna-Pnueli, as Spot defines them): safety,
+  // guarantee, and obligation (Boolean combinations of the two).
+  bool safety = false;
+  bool guarantee = false;
+  bool obligation = false;
+  std::string name;  // kAp only
   std::vector<const Node*> children;
   Arena* arena = nullptr;
 };
@@ -86,6 +91,9 @@ class Formula {
   [[nodiscard]] bool is_universal() const { return node_->universal; }
   // Both: the truth value does not depend on any finite prefix (e.g. G F a).
   [[nodiscard]] bool is_suffix_independent() const { return node_->eventual && node_->universal; }
+  [[nodiscard]] bool is_syntactic_safety() const { return node_->safety; }
+  [[nodiscard]] bool is_syntactic_guarantee() const { return node_->guarantee; }
+  [[nodiscard]] bool is_syntactic_obligation() const { return node_->obligation; }
 
   bool operator==(const Formula& o) const { return node_ == o.node_; }
   bool operator!=(const Formula& o) const { return node_ != o.node_; }

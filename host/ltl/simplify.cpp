@@ -373,11 +373,48 @@ class Simplifier {
           return a_.constant(!is_and);
       }
     }
-    if (!changed) return f;
-    std::vector<Formula> kept;
+    if (changed) {
+      std::vector<Formula> kept;
+      for (std::size_t i = 0; i < kids.size(); ++i)
+        if (!drop[i]) kept.push_back(kids[i]);
+      return simp(is_and ? a_.make_and(kept) : a_.make_or(kept));
+    }
+    // a & g[s] = a & g[1/s] when a => s, inside g's Boolean structure (and everywhere when a is
+    // purely universal, since it then holds at every instant); dually for |.
     for (std::size_t i = 0; i < kids.size(); ++i)
-      if (!drop[i]) kept.push_back(kids[i]);
-    return simp(is_and ? a_.make_and(kept) : a_.make_or(kept));
+      for (std::size_t j = 0; j < kids.size(); ++j) {
+        if (i == j) continue;
+        const Formula fact = kids[j];
+        const bool temporal = is_and ? fact.is_universal() : fact.is_eventual();
+        int budget = 400;
+        const Formula r = substitute(kids[i], fact, is_and, temporal, budget, true);
+        if (r != kids[i]) {
+          kids[i] = r;
+          changed = true;
+        }
+      }
+    if (changed) return simp(is_and ? a_.make_and(kids) : a_.make_or(kids));
+    return f;
+  }
+
+  // Replaces the subformulas of g that `fact` decides: where fact holds (and_ctx), s by 1 when
+  // fact => s and by 0 when fact => !s; where fact is false (an operand of the same |), s by 0
+  // when s => fact and by 1 when !s => fact. Only Boolean positions, unless `temporal`.
+  Formula substitute(Formula g, Formula fact, bool and_ctx, bool temporal, int& budget, bool top) {
+    if (budget-- <= 0 || g.is_constant()) return g;
+    if (!top) {
+      if (and_ctx ? implies(fact, g) : implies(neg(g), fact)) return a_.tt();
+      if (and_ctx ? implies(fact, neg(g)) : implies(g, fact)) return a_.ff();
+    }
+    const bool descend = is_nary(g.op()) || (temporal && g.arity() > 0 && !g.is_literal());
+    if (!descend) return g;
+    std::vector<Formula> kids;
+    bool changed = false;
+    for (std::size_t i = 0; i < g.arity(); ++i) {
+      kids.push_back(substitute(g[i], fact, and_ctx, temporal, budget, false));
+      changed |= kids.back() != g[i];
+    }
+    return changed ? a_.make(g.op(), kids) : g;
   }
 
   // Replaces all operands `op x` by one `op (x1 & x2 ...)` (or |).
