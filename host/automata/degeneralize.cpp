@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "host/automata/scc.h"
+#include "host/util/error.h"
 
 namespace couplet::automata {
 
@@ -54,6 +55,9 @@ Tgba degeneralize(const Tgba& a, const DegeneralizeOptions& options) {
     auto [it, fresh] =
         ids.emplace(std::make_pair(s, level), static_cast<std::uint32_t>(todo.size()));
     if (fresh) {
+      if (todo.size() >= options.max_states)
+        throw UserError("formula too large to translate: the Büchi automaton exceeds " +
+                        std::to_string(options.max_states) + " states");
       todo.emplace_back(s, level);
       const std::uint32_t k = scc.component[s];
       const std::size_t top = levels[k].size();

@@ -16,6 +16,7 @@ struct DegeneralizeOptions {
   // The level a component is entered at (the initial state included) when the state has none
   // yet: the accepting top level, or level 0. Either is correct: only the cycles count.
   bool enter_at_top = false;
+  std::size_t max_states = 200'000;  // UserError beyond
 };
 
 [[nodiscard]] Tgba degeneralize(const Tgba& a, const DegeneralizeOptions& options = {});

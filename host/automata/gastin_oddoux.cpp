@@ -240,6 +240,12 @@ class Builder {
     return r;
   }
 
+  void check_list(std::size_t n) const {
+    if (n > limits_.max_list)
+      throw UserError("formula too large to translate: a state would need more than " +
+                      std::to_string(limits_.max_list) + " transitions");
+  }
+
   void count(std::size_t n) {
     generated_ += n;
     if (generated_ > limits_.max_transitions)
@@ -259,6 +265,7 @@ class Builder {
 
   Trans product(const Trans& x, const Trans& y) {
     count(x.size() * y.size());
+    check_list(x.size() * y.size());
     Trans r;
     r.reserve(x.size() * y.size());
     for (const ATrans& s : x)
@@ -275,6 +282,7 @@ class Builder {
   }
 
   Trans unite(Trans x, const Trans& y) {
+    check_list(x.size() + y.size());
     x.insert(x.end(), y.begin(), y.end());
     prune(x);
     return x;
@@ -306,6 +314,7 @@ class Builder {
         for (std::size_t i = 0; i < f.arity(); ++i) {
           const std::vector<StateSet> k = bar(f[i]);
           count(r.size() * k.size());
+          check_list(r.size() * k.size());
           std::vector<StateSet> next;
           for (const StateSet& x : r)
             for (const StateSet& y : k) {
@@ -320,6 +329,7 @@ class Builder {
       case Op::kOr:
         for (std::size_t i = 0; i < f.arity(); ++i) {
           const std::vector<StateSet> k = bar(f[i]);
+          check_list(r.size() + k.size());
           r.insert(r.end(), k.begin(), k.end());
         }
         r = minimal(std::move(r));

@@ -16,6 +16,8 @@ namespace couplet::automata {
 struct TranslationLimits {
   std::size_t max_states = 50'000;          // GBA states (sets of VWAA states)
   std::size_t max_transitions = 2'000'000;  // transition combinations generated, in total
+  std::size_t max_list =
+      16'384;  // transitions of one state or one subformula (pruning is quadratic)
 };
 
 // `phi` must be in negation normal form; bit i of the guards is `props[i]` (every proposition of

@@ -47,7 +47,7 @@ Tgba build_sba(Formula g, const std::vector<std::string>& props, logic::BddManag
   std::vector<std::vector<int>> orders;
   std::vector<int> order(static_cast<std::size_t>(tgba.num_sets));
   for (int i = 0; i < tgba.num_sets; ++i) order[static_cast<std::size_t>(i)] = i;
-  if (tgba.num_sets <= 3) {
+  if (tgba.num_sets <= 3 && tgba.state_count() <= 300) {
     do orders.push_back(order);
     while (std::next_permutation(order.begin(), order.end()));
   } else {
@@ -76,7 +76,7 @@ Tgba build_sba(Formula g, const std::vector<std::string>& props, logic::BddManag
 // translation only once proven equivalent with the automaton of the negation.
 Tgba try_wdba(Formula g, const std::vector<std::string>& props, logic::BddManager& bdd,
               PropSet monotone, const TranslateOptions& options, Tgba best) {
-  if (best.state_count() <= 1 || props.size() > 16) return best;
+  if (best.state_count() <= 1 || best.state_count() > 100 || props.size() > 16) return best;
   if (!g.is_syntactic_obligation()) {
     // Weakened: every state of a component with an accepting cycle accepting. If that accepts
     // a cycle the automaton rejects, the components mix accepting and rejecting behaviour, and

@@ -31,7 +31,7 @@ std::optional<std::string> run_one(const Job& job, Format format, bool batch,
   ltl::Arena arena;
   const auto start = std::chrono::steady_clock::now();
   const ltl::ParseResult parsed = ltl::parse(job.text, arena);
-  if (!parsed.ok()) return ltl::format_error(parsed.errors.front(), job.text);
+  if (!parsed.ok()) return "invalid formula: " + ltl::format_error(parsed.errors.front(), job.text);
   automata::Buchi b;
   try {
     b = automata::translate(parsed, options);
@@ -120,8 +120,7 @@ int run_translate(const Args& args) {
 
   if (has_formula) {
     const Job job{(*vm)["formula"].as<std::string>(), "", 0};
-    if (auto error = run_one(job, format, false, options))
-      throw UserError("invalid formula: " + *error);
+    if (auto error = run_one(job, format, false, options)) throw UserError(*error);
     return kExitOk;
   }
   int failures = 0;

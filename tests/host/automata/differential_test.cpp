@@ -6,7 +6,7 @@
 #include "host/automata/translate.h"
 #include "host/ltl/printer.h"
 #include "host/ltl/simplify.h"
-#include "tests/host/automata/random_formulas.h"
+#include "tests/support/random_ltl.h"
 
 using namespace couplet;
 

@@ -1,0 +1,111 @@
+// Inputs meant to break things: deep nesting, many propositions, a megabyte of formula. Each
+// translates or fails with a clear UserError; nothing crashes or runs away.
+#include <doctest/doctest.h>
+
+#include "host/automata/translate.h"
+#include "host/util/error.h"
+#include "tests/support/random_ltl.h"
+
+using namespace couplet;
+using couplet::testing::cat;
+
+namespace {
+std::string error_of(const std::string& formula) {
+  try {
+    (void)automata::translate(formula);
+  } catch (const UserError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string joined(int n, const char* before, const char* after, const char* sep) {
+  std::string s;
+  for (int i = 0; i < n; ++i) s += cat(i ? sep : "", before, std::to_string(i), after);
+  return s;
+}
+}  // namespace
+
+TEST_CASE("a formula nested 10,000 deep") {
+  std::string xs;
+  for (int i = 0; i < 10000; ++i) xs += "X(";
+  xs += 'a';
+  xs.append(10000, ')');
+  const std::string e = error_of(xs);
+  CHECK(e.find("nested too deeply") != std::string::npos);
+  CHECK(e.find("column") != std::string::npos);
+
+  std::string parens(10000, '(');
+  parens += "a U b";
+  parens.append(10000, ')');
+  CHECK(automata::translate(parens).state_count() == 2);
+
+  std::string nots(10001, '!');
+  nots += "G a";
+  CHECK(automata::translate(nots).state_count() == 2);  // F !a
+}
+
+TEST_CASE("60 distinct propositions") {
+  CHECK(automata::translate(joined(60, "p", "", " & ")).state_count() == 2);
+  CHECK(automata::translate(cat("G(", joined(60, "p", "", " | "), ")")).state_count() == 1);
+  CHECK(automata::translate(cat("(", joined(60, "p", "", " | "), ") U q")).state_count() == 2);
+  // Needs 2^60 combinations: refused, quickly and clearly.
+  const std::string e = error_of(joined(60, "F p", "", " & "));
+  CHECK(e.find("too large to translate") != std::string::npos);
+}
+
+TEST_CASE("more than 64 propositions is refused with the limit") {
+  const std::string e = error_of(joined(65, "p", "", " | "));
+  CHECK(e.find("at most 64") != std::string::npos);
+  CHECK(e.find("p64") != std::string::npos);
+}
+
+TEST_CASE("a 1 MB formula") {
+  SUBCASE("repetitive: collapses and translates") {
+    std::string f;
+    while (f.size() < 1'000'000) f += "(p0 U (p1 | X p2)) & G F p3 & ";
+    f += "true";
+    const automata::Buchi b = automata::translate(f);
+    CHECK(b.state_count() >= 2);
+    CHECK(b.state_count() <= 6);
+  }
+  SUBCASE("many distinct obligations: refused as too large") {
+    std::string f;
+    for (int i = 0; f.size() < 1'000'000; ++i)
+      f += cat("(p", std::to_string(i % 60), " U p", std::to_string((i * 7 + 1) % 60), ") & ");
+    f += "true";
+    const std::string e = error_of(f);
+    CHECK(e.find("too large to translate") != std::string::npos);
+  }
+  SUBCASE("long X chains within the depth limit translate") {
+    std::string f;
+    for (int i = 0; f.size() < 1'000'000; ++i) {
+      std::string chain;
+      for (int k = 0; k < 900; ++k) chain += "X ";
+      f += cat(chain, "p", std::to_string(i % 3), " | ");
+    }
+    f += "false";
+    const automata::Buchi b = automata::translate(f);
+    CHECK(b.state_count() >= 2);
+  }
+}
+
+TEST_CASE("random bytes never crash the translator") {
+  testing::Rng rng(123);
+  const char alphabet[] = "ab()!&|-<>[]XFGURWMV^~\"01 ";
+  int ok = 0, refused = 0;
+  for (int i = 0; i < 2000; ++i) {
+    std::string f;
+    const std::uint32_t n = 1 + rng.below(24);
+    for (std::uint32_t k = 0; k < n; ++k) f += alphabet[rng.below(sizeof alphabet - 1)];
+    try {
+      (void)automata::translate(f);
+      ++ok;
+    } catch (const UserError&) {
+      ++refused;
+    }
+  }
+  CHECK(ok + refused == 2000);
+  CHECK(ok > 0);
+  CHECK(refused > 0);
+}

@@ -1,0 +1,54 @@
+// Printing in Spot's and Spin's syntax, and parsing the output back to the same formula.
+#include <doctest/doctest.h>
+
+#include "host/ltl/parser.h"
+#include "host/ltl/printer.h"
+#include "tests/support/random_ltl.h"
+
+using namespace couplet;
+using namespace couplet::ltl;
+
+namespace {
+Formula p(Arena& a, const char* text) {
+  const ParseResult r = parse(text, a);
+  REQUIRE(r.ok());
+  return r.formula;
+}
+}  // namespace
+
+TEST_CASE("Spot and Spin spellings") {
+  Arena a;
+  const Formula f = p(a, "G(a -> F b) & (c U !d)");
+  CHECK(to_string(f, Syntax::kSpot) == "G(a -> Fb) & (c U !d)");
+  CHECK(to_string(f, Syntax::kSpin) == "[](a -> <>b) && (c U !d)");
+  CHECK(to_string(p(a, "a R b"), Syntax::kSpin) == "a V b");
+  CHECK(to_string(p(a, "a | X false"), Syntax::kSpot) == "a | X0");
+  CHECK(to_string(p(a, "a & X true"), Syntax::kSpin) == "a && X true");
+  // Spin has neither M nor xor: they are written with U and <->.
+  CHECK(to_string(p(a, "a M b"), Syntax::kSpin) == "b U (a && b)");
+  CHECK(to_string(p(a, "a ^ b"), Syntax::kSpin) == "!(a <-> b)");
+  CHECK(to_string(p(a, "\"odd name\" & \"X\""), Syntax::kSpot) == "\"odd name\" & \"X\"");
+}
+
+TEST_CASE("printing then parsing gives back the same node, in both syntaxes") {
+  Arena a;
+  testing::Rng rng(42);
+  const std::vector<std::string> props{"a", "b", "c_1", "two words", "G"};
+  for (int i = 0; i < 500; ++i) {
+    const Formula f = testing::random_formula(rng, a, props, 6);
+    for (Syntax s : {Syntax::kSpot, Syntax::kSpin}) {
+      const std::string text = to_string(f, s);
+      const ParseResult r = parse(text, a);
+      INFO(text);
+      REQUIRE(r.ok());
+      if (s == Syntax::kSpot) {
+        CHECK(r.formula == f);
+      } else {  // M and xor are rewritten; the meaning stays
+        for (int w = 0; w < 10; ++w) {
+          const LassoWord word = testing::random_word(rng, props.size());
+          CHECK(evaluate(r.formula, word, props) == evaluate(f, word, props));
+        }
+      }
+    }
+  }
+}
