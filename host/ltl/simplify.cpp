@@ -202,12 +202,23 @@ class Simplifier {
     if (a.is(Op::kStrongRelease))                         // F(a M b) = F(a & b)
       return simp(a_.finally(a_.make_and(a[0], a[1])));
     if (a.is(Op::kNext)) return simp(a_.next(a_.finally(a[0])));  // F X a = X F a
-    if (a.is(Op::kOr)) {                                          // F(a | e) = F a | e
-      std::vector<Formula> rest, ev;
-      for (std::size_t i = 0; i < a.arity(); ++i) (a[i].is_eventual() ? ev : rest).push_back(a[i]);
-      if (!ev.empty()) {
-        ev.push_back(a_.finally(a_.make_or(rest)));
-        return simp(a_.make_or(ev));
+    if (a.is(Op::kOr)) {  // F(a | e) = F a | e
+      std::vector<Formula> rest, out;
+      for (std::size_t i = 0; i < a.arity(); ++i) (a[i].is_eventual() ? out : rest).push_back(a[i]);
+      if (!out.empty()) {
+        if (!rest.empty()) out.push_back(a_.finally(a_.make_or(rest)));
+        return simp(a_.make_or(out));
+      }
+    }
+    if (a.is(Op::kGlobally) && a[0].is(Op::kOr)) {  // F G(a | u) = F G a | F u
+      const Formula b = a[0];
+      std::vector<Formula> rest, out;
+      for (std::size_t i = 0; i < b.arity(); ++i)
+        (b[i].is_universal() ? out : rest).push_back(b[i]);
+      if (!out.empty()) {
+        for (Formula& u : out) u = a_.finally(u);
+        out.push_back(a_.finally(a_.globally(a_.make_or(rest))));
+        return simp(a_.make_or(out));
       }
     }
     if (a.is(Op::kAnd)) {  // F(a & q) = F a & q, q suffix-independent
@@ -230,12 +241,30 @@ class Simplifier {
     if (a.is(Op::kWeakUntil))                                // G(a W b) = G(a | b)
       return simp(a_.globally(a_.make_or(a[0], a[1])));
     if (a.is(Op::kNext)) return simp(a_.next(a_.globally(a[0])));  // G X a = X G a
-    if (a.is(Op::kAnd)) {                                          // G(a & u) = G a & u
-      std::vector<Formula> rest, u;
-      for (std::size_t i = 0; i < a.arity(); ++i) (a[i].is_universal() ? u : rest).push_back(a[i]);
-      if (!u.empty()) {
-        u.push_back(a_.globally(a_.make_and(rest)));
-        return simp(a_.make_and(u));
+    if (a.is(Op::kAnd)) {  // G(a & u) = G a & u;  G(a & e) = G a & G e (suffix-independent)
+      std::vector<Formula> rest, out;
+      for (std::size_t i = 0; i < a.arity(); ++i) {
+        if (a[i].is_universal()) {
+          out.push_back(a[i]);
+        } else if (a[i].is_eventual()) {
+          out.push_back(a_.globally(a[i]));
+        } else {
+          rest.push_back(a[i]);
+        }
+      }
+      if (!out.empty()) {
+        if (!rest.empty()) out.push_back(a_.globally(a_.make_and(rest)));
+        return simp(a_.make_and(out));
+      }
+    }
+    if (a.is(Op::kFinally) && a[0].is(Op::kAnd)) {  // G F(a & e) = G F a & G e
+      const Formula b = a[0];
+      std::vector<Formula> rest, out;
+      for (std::size_t i = 0; i < b.arity(); ++i) (b[i].is_eventual() ? out : rest).push_back(b[i]);
+      if (!out.empty()) {
+        for (Formula& e : out) e = a_.globally(e);
+        out.push_back(a_.globally(a_.finally(a_.make_and(rest))));
+        return simp(a_.make_and(out));
       }
     }
     if (a.is(Op::kOr)) {  // G(a | q) = G a | q, q suffix-independent
@@ -420,7 +449,10 @@ class Simplifier {
   // Replaces all operands `op x` by one `op (x1 & x2 ...)` (or |).
   bool merge_unary(std::vector<Formula>& kids, Op op, bool is_and) {
     std::vector<Formula> args, rest;
-    for (Formula k : kids) (k.is(op) ? args : rest).push_back(k.is(op) ? k[0] : k);
+    for (Formula k : kids) {
+      const bool merge = k.is(op) && (op != Op::kGlobally || !k.is_suffix_independent());
+      (merge ? args : rest).push_back(merge ? k[0] : k);
+    }
     if (args.size() < 2) return false;
     rest.push_back(a_.make_unary(op, is_and ? a_.make_and(args) : a_.make_or(args)));
     kids = std::move(rest);

@@ -152,6 +152,12 @@ TEST_CASE("pure eventualities and purely universal formulas (Etessami-Holzmann)"
       {"F(a & G F b)", "F a & G F b"},
       {"G(a & G b)", "G(a & b)"},
       {"G(a | F G b)", "G a | F G b"},
+      {"G(a & X F b)", "G a & G F b"},
+      {"G F(a & F b)", "G F a & G F b"},
+      {"G F(a & X F b)", "G F a & G F b"},
+      {"G(p0 & X F(p1 & X F p2))", "G p0 & G F p1 & G F p2"},
+      {"G a & G F b", "G a & G F b"},
+      {"F G(a | G b)", "F(G a | G b)"},
   });
 }
 
