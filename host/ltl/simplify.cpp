@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -279,6 +280,22 @@ class Simplifier {
     return f;
   }
 
+  // b without the operand `drop` of its top-level Or (or And); nothing when drop is not one.
+  std::optional<Formula> without(Formula b, Op op, Formula drop) {
+    if (!b.is(op)) return std::nullopt;
+    std::vector<Formula> rest;
+    bool found = false;
+    for (std::size_t i = 0; i < b.arity(); ++i) {
+      if (b[i] == drop) {
+        found = true;
+      } else {
+        rest.push_back(b[i]);
+      }
+    }
+    if (!found) return std::nullopt;
+    return op == Op::kOr ? a_.make_or(rest) : a_.make_and(rest);
+  }
+
   Formula rewrite_until(Formula f) {
     const Formula a = f[0], b = f[1];
     if (b.is_constant()) return b;                // a U 1 = 1, a U 0 = 0
@@ -290,6 +307,9 @@ class Simplifier {
       return b;                                   // a U (a U c) = a U c,
                                                   // a U (c U a) = c U a
     if (a.is(Op::kUntil) && a[1] == b) return a;  // (c U b) U b = c U b
+    if (b == a_.globally(a)) return b;             // a U G a = G a
+    if (auto rest = without(b, Op::kOr, a_.globally(a)))  // a U (b | G a) = a W b
+      return simp(a_.make_binary(Op::kWeakUntil, a, *rest));
     if (a.is(Op::kNext) && b.is(Op::kNext))       // X a U X b = X(a U b)
       return simp(a_.next(a_.until(a[0], b[0])));
     if (implies(a, b)) return b;                         // a U b = b when a => b
@@ -308,6 +328,9 @@ class Simplifier {
       return b;                                     // a R (a R c) = a R c,
                                                     // a R (c R a) = c R a
     if (a.is(Op::kRelease) && a[1] == b) return a;  // (c R b) R b = c R b
+    if (b == a_.finally(a)) return b;               // a R F a = F a
+    if (auto rest = without(b, Op::kAnd, a_.finally(a)))  // a R (b & F a) = a M b
+      return simp(a_.make_binary(Op::kStrongRelease, a, *rest));
     if (a.is(Op::kNext) && b.is(Op::kNext))         // X a R X b = X(a R b)
       return simp(a_.next(a_.release(a[0], b[0])));
     if (implies(b, a)) return b;                          // a R b = b when b => a
@@ -326,6 +349,8 @@ class Simplifier {
       return b;                                       // a W (a W c) = a W c,
                                                       // a W (c W a) = c W a
     if (a.is(Op::kWeakUntil) && a[1] == b) return a;  // (c W b) W b = c W b
+    if (auto rest = without(b, Op::kOr, a_.globally(a)))  // a W (b | G a) = a W b
+      return simp(a_.make_binary(Op::kWeakUntil, a, *rest));
     if (a.is(Op::kNext) && b.is(Op::kNext))           // X a W X b = X(a W b)
       return simp(a_.next(a_.make_binary(Op::kWeakUntil, a[0], b[0])));
     if (implies(a, b)) return b;             // a W b = b when a => b
@@ -341,7 +366,9 @@ class Simplifier {
     if (a == b) return a;                                                    // a M a = a
     if (a.is_eventual() && b.is_eventual()) return simp(a_.make_and(a, b));  // = e U (a & b)
     if (b.is_universal()) return simp(a_.make_and(a_.finally(a), b));        // a M u = F a & u
-    if (a.is(Op::kNext) && b.is(Op::kNext))                                  // X a M X b = X(a M b)
+    if (auto rest = without(b, Op::kAnd, a_.finally(a)))  // a M (b & F a) = a M b
+      return simp(a_.make_binary(Op::kStrongRelease, a, *rest));
+    if (a.is(Op::kNext) && b.is(Op::kNext))  // X a M X b = X(a M b)
       return simp(a_.next(a_.make_binary(Op::kStrongRelease, a[0], b[0])));
     if (implies(b, a)) return b;             // a M b = b when b => a
     if (implies(a, neg(b))) return a_.ff();  // a M b = 0 when a => !b

@@ -136,6 +136,12 @@ TEST_CASE("until and release nest into each other (ltl2ba's rules)") {
       {"a W (a W b)", "a W b"},
       {"a W (b W a)", "b W a"},
       {"(a W b) W b", "a W b"},
+      {"a U G a", "G a"},
+      {"a R F a", "F a"},
+      {"a U (b | G a)", "a W b"},
+      {"a W (b | G a)", "a W b"},
+      {"a R (b & F a)", "a M b"},
+      {"a M (b & F a)", "a M b"},
   });
 }
 
