@@ -8,6 +8,7 @@
 #include "host/automata/reduce.h"
 #include "host/automata/scc.h"
 #include "host/automata/wdba.h"
+#include "host/ltl/evaluate.h"
 #include "host/ltl/nnf.h"
 #include "host/ltl/simplify.h"
 #include "host/util/error.h"
@@ -124,15 +125,66 @@ Tgba try_wdba(Formula g, const std::vector<std::string>& props, logic::BddManage
   return smaller(r, best) ? r : best;
 }
 
+bool empty_language(const Tgba& a) { return a.state_count() == 1 && a.out[0].empty(); }
+
+// Whether f takes the same value on a few fixed pseudo-random lasso words: a formula that does
+// not cannot be valid or unsatisfiable, and needs no translation to say so.
+bool constant_on_samples(Formula f, const std::vector<std::string>& props) {
+  std::uint64_t x = 0x2545f4914f6cdd1dull;
+  auto next = [&] {
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    return x;
+  };
+  std::optional<bool> first;
+  for (int i = 0; i < 24; ++i) {
+    ltl::LassoWord w;
+    const std::uint64_t m = next() % 4, n = 1 + next() % 4;
+    for (std::uint64_t k = 0; k < m; ++k) w.prefix.push_back(next());
+    for (std::uint64_t k = 0; k < n; ++k) w.loop.push_back(next());
+    const bool v = ltl::evaluate(f, w, props);
+    if (first && *first != v) return false;
+    first = v;
+  }
+  return true;
+}
+
+// Operands of the top-level And/Or that are valid or unsatisfiable, found by translating them
+// (Spot's containment checks, on the operands only): replaced by the constant.
+Formula drop_trivial_operands(Formula g, const std::vector<std::string>& props,
+                              logic::BddManager& bdd, const TranslateOptions& options) {
+  if (!(g.is(Op::kAnd) || g.is(Op::kOr)) || g.arity() > 6) return g;
+  ltl::Arena& arena = g.arena();
+  std::vector<Formula> kids;
+  bool changed = false;
+  for (std::size_t i = 0; i < g.arity(); ++i) {
+    const Formula c = g[i];
+    Formula r = c;
+    if (!c.is_literal() && ltl::subformulas(c).size() <= 40 && constant_on_samples(c, props)) {
+      if (empty_language(build_sba(ltl::simplify(arena.make_not(c)), props, bdd, 0, options))) {
+        r = arena.tt();
+      } else if (empty_language(build_sba(c, props, bdd, 0, options))) {
+        r = arena.ff();
+      }
+    }
+    changed |= r != c;
+    kids.push_back(r);
+  }
+  if (!changed) return g;
+  return ltl::simplify(g.is(Op::kAnd) ? arena.make_and(kids) : arena.make_or(kids));
+}
+
 }  // namespace
 
 Buchi translate(Formula f, const std::vector<std::string>& props, const TranslateOptions& options) {
   if (props.size() > static_cast<std::size_t>(kMaxPropositions))
     throw UserError("too many atomic propositions: at most " + std::to_string(kMaxPropositions) +
                     " are supported, the formula has " + std::to_string(props.size()));
-  const Formula g = options.simplify ? ltl::simplify(f) : ltl::nnf(f);
-  const PropSet monotone = positive_only(g, props);
+  Formula g = options.simplify ? ltl::simplify(f) : ltl::nnf(f);
   logic::BddManager bdd(static_cast<int>(props.size()));
+  if (options.simplify && options.reduce) g = drop_trivial_operands(g, props, bdd, options);
+  const PropSet monotone = positive_only(g, props);
   Tgba best = build_sba(g, props, bdd, monotone, options);
   if (options.reduce) best = try_wdba(g, props, bdd, monotone, options, std::move(best));
   return to_buchi(best, props);
