@@ -125,7 +125,9 @@ Tgba try_wdba(Formula g, const std::vector<std::string>& props, logic::BddManage
   return smaller(r, best) ? r : best;
 }
 
-bool empty_language(const Tgba& a) { return a.state_count() == 1 && a.out[0].empty(); }
+bool empty_language(const Tgba& a) {
+  return a.state_count() == 1 && a.out[0].empty();
+}
 
 // Whether f takes the same value on a few fixed pseudo-random lasso words: a formula that does
 // not cannot be valid or unsatisfiable, and needs no translation to say so.

@@ -70,6 +70,10 @@ void classify(Node& n) {
 
 void classify_hierarchy(Node& n) {
   const auto& k = n.children;
+  n.boolean = n.op == Op::kTrue || n.op == Op::kFalse || n.op == Op::kAp ||
+              ((n.op == Op::kNot || n.op == Op::kAnd || n.op == Op::kOr || n.op == Op::kImplies ||
+                n.op == Op::kEquiv || n.op == Op::kXor) &&
+               all_children(k, &Node::boolean));
   auto all = [&](bool Node::*flag) { return all_children(k, flag); };
   switch (n.op) {
     case Op::kTrue:

@@ -52,6 +52,7 @@ struct Node {
   bool universal = false;   // purely universal: equivalent to G of itself
   // Syntactic classes of the temporal hierarchy (Manna-Pnueli, as Spot defines them): safety,
   // guarantee, and obligation (Boolean combinations of the two).
+  bool boolean = false;  // no temporal operator: a property of the current letter
   bool safety = false;
   bool guarantee = false;
   bool obligation = false;
@@ -91,6 +92,7 @@ class Formula {
   [[nodiscard]] bool is_universal() const { return node_->universal; }
   // Both: the truth value does not depend on any finite prefix (e.g. G F a).
   [[nodiscard]] bool is_suffix_independent() const { return node_->eventual && node_->universal; }
+  [[nodiscard]] bool is_boolean() const { return node_->boolean; }
   [[nodiscard]] bool is_syntactic_safety() const { return node_->safety; }
   [[nodiscard]] bool is_syntactic_guarantee() const { return node_->guarantee; }
   [[nodiscard]] bool is_syntactic_obligation() const { return node_->obligation; }

@@ -131,7 +131,12 @@ class Simplifier {
  public:
   Simplifier(Arena& arena, const SimplifyOptions& options) : a_(arena), opt_(options) {}
 
-  Formula run(Formula f) { return simp(nnf(f)); }
+  Formula run(Formula f) {
+    const Formula r = simp(nnf(f));
+    memo_.clear();
+    final_pass_ = true;
+    return simp(r);
+  }
 
  private:
   Formula neg(Formula f) {
@@ -203,7 +208,7 @@ class Simplifier {
     if (a.is(Op::kStrongRelease))                         // F(a M b) = F(a & b)
       return simp(a_.finally(a_.make_and(a[0], a[1])));
     if (a.is(Op::kNext)) return simp(a_.next(a_.finally(a[0])));  // F X a = X F a
-    if (a.is(Op::kOr)) {  // F(a | e) = F a | e
+    if (a.is(Op::kOr)) {                                          // F(a | e) = F a | e
       std::vector<Formula> rest, out;
       for (std::size_t i = 0; i < a.arity(); ++i) (a[i].is_eventual() ? out : rest).push_back(a[i]);
       if (!out.empty()) {
@@ -230,6 +235,23 @@ class Simplifier {
         q.push_back(a_.finally(a_.make_and(rest)));
         return simp(a_.make_and(q));
       }
+    }
+    // Second pass only: F(b & e) = !b U (b & e), since at the first b the pure eventuality e
+    // holds already; the until is deterministic and, next to G !b, becomes a weak until. In the
+    // first pass F-shapes feed the G F rules instead.
+    if (final_pass_ && a.is(Op::kAnd)) {
+      std::vector<Formula> now;
+      bool eventual = false, other = false;
+      for (std::size_t i = 0; i < a.arity(); ++i) {
+        if (a[i].is_boolean()) {
+          now.push_back(a[i]);
+        } else if (a[i].is_eventual()) {
+          eventual = true;
+        } else {
+          other = true;
+        }
+      }
+      if (!now.empty() && eventual && !other) return simp(a_.until(neg(a_.make_and(now)), a));
     }
     return f;
   }
@@ -304,13 +326,13 @@ class Simplifier {
     if (a == b) return a;                         // a U a = a
     if (b.is_eventual()) return b;                // a U e = e
     if (b.is(Op::kUntil) && (b[0] == a || b[1] == a))
-      return b;                                   // a U (a U c) = a U c,
-                                                  // a U (c U a) = c U a
-    if (a.is(Op::kUntil) && a[1] == b) return a;  // (c U b) U b = c U b
-    if (b == a_.globally(a)) return b;             // a U G a = G a
+      return b;                                           // a U (a U c) = a U c,
+                                                          // a U (c U a) = c U a
+    if (a.is(Op::kUntil) && a[1] == b) return a;          // (c U b) U b = c U b
+    if (b == a_.globally(a)) return b;                    // a U G a = G a
     if (auto rest = without(b, Op::kOr, a_.globally(a)))  // a U (b | G a) = a W b
       return simp(a_.make_binary(Op::kWeakUntil, a, *rest));
-    if (a.is(Op::kNext) && b.is(Op::kNext))       // X a U X b = X(a U b)
+    if (a.is(Op::kNext) && b.is(Op::kNext))  // X a U X b = X(a U b)
       return simp(a_.next(a_.until(a[0], b[0])));
     if (implies(a, b)) return b;                         // a U b = b when a => b
     if (implies(neg(b), a)) return simp(a_.finally(b));  // a U b = F b when !b => a
@@ -325,13 +347,13 @@ class Simplifier {
     if (a == b) return a;                           // a R a = a
     if (b.is_universal()) return b;                 // a R u = u
     if (b.is(Op::kRelease) && (b[0] == a || b[1] == a))
-      return b;                                     // a R (a R c) = a R c,
-                                                    // a R (c R a) = c R a
-    if (a.is(Op::kRelease) && a[1] == b) return a;  // (c R b) R b = c R b
-    if (b == a_.finally(a)) return b;               // a R F a = F a
+      return b;                                           // a R (a R c) = a R c,
+                                                          // a R (c R a) = c R a
+    if (a.is(Op::kRelease) && a[1] == b) return a;        // (c R b) R b = c R b
+    if (b == a_.finally(a)) return b;                     // a R F a = F a
     if (auto rest = without(b, Op::kAnd, a_.finally(a)))  // a R (b & F a) = a M b
       return simp(a_.make_binary(Op::kStrongRelease, a, *rest));
-    if (a.is(Op::kNext) && b.is(Op::kNext))         // X a R X b = X(a R b)
+    if (a.is(Op::kNext) && b.is(Op::kNext))  // X a R X b = X(a R b)
       return simp(a_.next(a_.release(a[0], b[0])));
     if (implies(b, a)) return b;                          // a R b = b when b => a
     if (implies(b, neg(a))) return simp(a_.globally(b));  // a R b = G b when b => !a
@@ -346,12 +368,12 @@ class Simplifier {
     if (a == b) return a;                                 // a W a = a
     if (a.is_universal()) return simp(a_.make_or(a, b));  // u W b = u | b
     if (b.is(Op::kWeakUntil) && (b[0] == a || b[1] == a))
-      return b;                                       // a W (a W c) = a W c,
-                                                      // a W (c W a) = c W a
-    if (a.is(Op::kWeakUntil) && a[1] == b) return a;  // (c W b) W b = c W b
+      return b;                                           // a W (a W c) = a W c,
+                                                          // a W (c W a) = c W a
+    if (a.is(Op::kWeakUntil) && a[1] == b) return a;      // (c W b) W b = c W b
     if (auto rest = without(b, Op::kOr, a_.globally(a)))  // a W (b | G a) = a W b
       return simp(a_.make_binary(Op::kWeakUntil, a, *rest));
-    if (a.is(Op::kNext) && b.is(Op::kNext))           // X a W X b = X(a W b)
+    if (a.is(Op::kNext) && b.is(Op::kNext))  // X a W X b = X(a W b)
       return simp(a_.next(a_.make_binary(Op::kWeakUntil, a[0], b[0])));
     if (implies(a, b)) return b;             // a W b = b when a => b
     if (implies(neg(b), a)) return a_.tt();  // a W b = 1 when !b => a
@@ -409,6 +431,22 @@ class Simplifier {
       changed |= merge_binary(kids, Op::kWeakUntil, 0, false);  // likewise for W
       changed |= merge_binary(kids, Op::kRelease, 1, false);    // (a R c) | (b R c) = (a | b) R c
       changed |= merge_binary(kids, Op::kStrongRelease, 1, false);  // likewise for M
+    }
+    // (a U b) | G a = a W b;  (a R b) & F a = a M b.
+    {
+      const Op strong = is_and ? Op::kRelease : Op::kUntil;
+      const Op closure = is_and ? Op::kFinally : Op::kGlobally;
+      std::unordered_set<std::uint32_t> closures;
+      for (Formula k : kids)
+        if (k.is(closure)) closures.insert(k[0].id());
+      for (Formula& k : kids) {
+        if (!k.is(strong) || !closures.count(k[0].id())) continue;
+        const Formula gone = a_.make_unary(closure, k[0]);
+        k = a_.make_binary(is_and ? Op::kStrongRelease : Op::kWeakUntil, k[0], k[1]);
+        for (Formula& c : kids)
+          if (c == gone) c = a_.constant(is_and);
+        changed = true;
+      }
     }
     if (changed) return simp(is_and ? a_.make_and(kids) : a_.make_or(kids));
 
@@ -539,6 +577,7 @@ class Simplifier {
   std::unordered_map<std::uint32_t, Formula> memo_;
   std::unordered_map<std::uint32_t, Formula> neg_;
   int active_ = 0;
+  bool final_pass_ = false;
 };
 
 }  // namespace

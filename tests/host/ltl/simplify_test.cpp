@@ -142,6 +142,11 @@ TEST_CASE("until and release nest into each other (ltl2ba's rules)") {
       {"a W (b | G a)", "a W b"},
       {"a R (b & F a)", "a M b"},
       {"a M (b & F a)", "a M b"},
+      {"(a U b) | G a", "a W b"},
+      {"(a R b) & F a", "a M b"},
+      {"F(a & F b)", "!a U (a & F b)"},
+      {"F(a & !b & X F c)", "(!a | b) U (a & !b & X F c)"},
+      {"F(a & X F b) | G !a", "!a W (a & X F b)"},
   });
 }
 
