@@ -132,7 +132,10 @@ class Simplifier {
   Simplifier(Arena& arena, const SimplifyOptions& options) : a_(arena), opt_(options) {}
 
   Formula run(Formula f) {
-    const Formula r = simp(nnf(f));
+    const Formula g = nnf(f);
+    for (Formula s : subformulas(g))
+      if (s.is(Op::kNot)) negative_.insert(s[0].id());
+    const Formula r = simp(g);
     memo_.clear();
     final_pass_ = true;
     return simp(r);
@@ -251,7 +254,15 @@ class Simplifier {
           other = true;
         }
       }
-      if (!now.empty() && eventual && !other) return simp(a_.until(neg(a_.make_and(now)), a));
+      if (!now.empty() && eventual && !other) {
+        const Formula before = neg(a_.make_and(now));
+        // Only when it negates no proposition that occurs only positively: guards must stay
+        // monotone in those (remote propositions, DESIGN.md Semantics 3).
+        bool keeps_polarity = true;
+        for (Formula s : subformulas(before))
+          if (s.is(Op::kNot) && !negative_.count(s[0].id())) keeps_polarity = false;
+        if (keeps_polarity) return simp(a_.until(before, a));
+      }
     }
     return f;
   }
@@ -578,6 +589,7 @@ class Simplifier {
   std::unordered_map<std::uint32_t, Formula> neg_;
   int active_ = 0;
   bool final_pass_ = false;
+  std::unordered_set<std::uint32_t> negative_;  // propositions with a negative occurrence
 };
 
 }  // namespace

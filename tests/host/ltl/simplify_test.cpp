@@ -144,8 +144,10 @@ TEST_CASE("until and release nest into each other (ltl2ba's rules)") {
       {"a M (b & F a)", "a M b"},
       {"(a U b) | G a", "a W b"},
       {"(a R b) & F a", "a M b"},
-      {"F(a & F b)", "!a U (a & F b)"},
-      {"F(a & !b & X F c)", "(!a | b) U (a & !b & X F c)"},
+      {"F(a & F b) & X !a", "(!a U (a & F b)) & X !a"},
+      {"F(a & !b & X F c) & X(!a & b)", "((!a | b) U (a & !b & X F c)) & X(!a & b)"},
+      // Not when it would negate a proposition that occurs only positively.
+      {"F(a & F b)", "F(a & F b)"},
       {"F(a & X F b) | G !a", "!a W (a & X F b)"},
   });
 }
