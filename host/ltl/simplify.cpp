@@ -211,7 +211,10 @@ class Simplifier {
     if (a.is(Op::kStrongRelease))                         // F(a M b) = F(a & b)
       return simp(a_.finally(a_.make_and(a[0], a[1])));
     if (a.is(Op::kNext)) return simp(a_.next(a_.finally(a[0])));  // F X a = X F a
-    if (a.is(Op::kOr)) {                                          // F(a | e) = F a | e
+    // The first pass splits F over eventual and suffix-independent operands; the final pass
+    // gathers suffix-independent disjunctions back under one F (see rewrite_nary), so it does
+    // not split them again.
+    if (a.is(Op::kOr) && !final_pass_) {  // F(a | e) = F a | e
       std::vector<Formula> rest, out;
       for (std::size_t i = 0; i < a.arity(); ++i) (a[i].is_eventual() ? out : rest).push_back(a[i]);
       if (!out.empty()) {
@@ -230,7 +233,7 @@ class Simplifier {
         return simp(a_.make_or(out));
       }
     }
-    if (a.is(Op::kAnd)) {  // F(a & q) = F a & q, q suffix-independent
+    if (a.is(Op::kAnd) && !final_pass_) {  // F(a & q) = F a & q, q suffix-independent
       std::vector<Formula> rest, q;
       for (std::size_t i = 0; i < a.arity(); ++i)
         (a[i].is_suffix_independent() ? q : rest).push_back(a[i]);
@@ -442,6 +445,45 @@ class Simplifier {
       changed |= merge_binary(kids, Op::kWeakUntil, 0, false);  // likewise for W
       changed |= merge_binary(kids, Op::kRelease, 1, false);    // (a R c) | (b R c) = (a | b) R c
       changed |= merge_binary(kids, Op::kStrongRelease, 1, false);  // likewise for M
+    }
+    // Final pass: suffix-independent disjuncts go under one F, F x & q written F(x & q), so
+    // that a single state waits for any of them (F G a | G F b = F(G a | G F b)).
+    if (final_pass_ && !is_and) {
+      std::vector<Formula> gathered, rest;
+      bool has_finally = false;
+      for (Formula k : kids) {
+        if (!k.is_suffix_independent()) {
+          rest.push_back(k);
+          continue;
+        }
+        if (k.is(Op::kFinally)) {
+          has_finally = true;
+          gathered.push_back(k[0]);
+          continue;
+        }
+        if (k.is(Op::kAnd)) {
+          std::vector<Formula> parts;
+          int finally_at = -1;
+          for (std::size_t i = 0; i < k.arity(); ++i) {
+            if (finally_at < 0 && k[i].is(Op::kFinally)) {
+              finally_at = static_cast<int>(i);
+              parts.push_back(k[i][0]);
+            } else {
+              parts.push_back(k[i]);
+            }
+          }
+          if (finally_at >= 0) {
+            has_finally = true;
+            gathered.push_back(a_.make_and(parts));
+            continue;
+          }
+        }
+        gathered.push_back(k);
+      }
+      if (has_finally && gathered.size() >= 2) {
+        rest.push_back(a_.finally(a_.make_or(gathered)));
+        return simp(a_.make_or(rest));
+      }
     }
     // (a U b) | G a = a W b;  (a R b) & F a = a M b.
     {

@@ -171,6 +171,9 @@ TEST_CASE("pure eventualities and purely universal formulas (Etessami-Holzmann)"
       {"G(p0 & X F(p1 & X F p2))", "G p0 & G F p1 & G F p2"},
       {"G a & G F b", "G a & G F b"},
       {"F G(a | G b)", "F(G a | G b)"},
+      // Final pass: suffix-independent disjuncts wait under a single F.
+      {"F G a | G F b", "F(G a | G F b)"},
+      {"(G F a & F G b) | (G F b & F G a)", "F((G F a & G b) | (G F b & G a))"},
   });
 }
 
