@@ -183,6 +183,9 @@ Buchi translate(Formula f, const std::vector<std::string>& props, const Translat
   if (props.size() > static_cast<std::size_t>(kMaxPropositions))
     throw UserError("too many atomic propositions: at most " + std::to_string(kMaxPropositions) +
                     " are supported, the formula has " + std::to_string(props.size()));
+  if (f.depth() > ltl::kMaxDepth)
+    throw UserError("formula nested too deeply: more than " + std::to_string(ltl::kMaxDepth) +
+                    " nested operators");
   Formula g = options.simplify ? ltl::simplify(f) : ltl::nnf(f);
   logic::BddManager bdd(static_cast<int>(props.size()));
   if (options.simplify && options.reduce) g = drop_trivial_operands(g, props, bdd, options);

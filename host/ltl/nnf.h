@@ -4,6 +4,9 @@
 
 #include "host/ltl/formula.h"
 
+// The rewrites below recurse over the formula: they take formulas no deeper than what the parser
+// accepts (kMaxDepth in parser.h), which translate() checks.
+
 namespace couplet::ltl {
 
 [[nodiscard]] Formula nnf(Formula f);

@@ -1,5 +1,7 @@
 #include "host/ltl/printer.h"
 
+#include <vector>
+
 namespace couplet::ltl {
 
 namespace {
@@ -8,11 +10,48 @@ bool is_operator_node(Formula f) {
   return is_nary(f.op()) || is_binary(f.op());
 }
 
+// Prints with an explicit stack of pending pieces, so that depth is no concern.
 class Printer {
  public:
   explicit Printer(Syntax syntax) : spin_(syntax == Syntax::kSpin) {}
 
-  void print(Formula f) {
+  std::string run(Formula f) {
+    todo_.push_back({f, nullptr, false});
+    while (!todo_.empty()) {
+      const Item it = todo_.back();
+      todo_.pop_back();
+      if (it.text) {
+        out_ += it.text;
+      } else if (it.as_operand && is_operator_node(it.f)) {
+        // Every binary or n-ary operand is parenthesised: unambiguous under any precedence.
+        push_text(")");
+        push(it.f, false);
+        push_text("(");
+      } else {
+        expand(it.f);
+      }
+    }
+    return std::move(out_);
+  }
+
+ private:
+  struct Item {
+    Formula f;
+    const char* text;  // a literal piece, or null for a formula
+    bool as_operand;
+  };
+
+  void push(Formula f, bool as_operand = true) { todo_.push_back({f, nullptr, as_operand}); }
+  void push_text(const char* t) { todo_.push_back({Formula(), t, false}); }
+
+  // Pieces are pushed in reverse order.
+  void binary(Formula a, const char* op, Formula b) {
+    push(b);
+    push_text(op);
+    push(a);
+  }
+
+  void expand(Formula f) {
     switch (f.op()) {
       case Op::kTrue:
         out_ += spin_ ? "true" : "1";
@@ -25,89 +64,69 @@ class Printer {
         return;
       case Op::kNot:
         out_ += '!';
-        child(f[0]);
+        push(f[0]);
         return;
       case Op::kNext:
         out_ += spin_ ? "X " : "X";
-        child(f[0]);
+        push(f[0]);
         return;
       case Op::kFinally:
         out_ += spin_ ? "<>" : "F";
-        child(f[0]);
+        push(f[0]);
         return;
       case Op::kGlobally:
         out_ += spin_ ? "[]" : "G";
-        child(f[0]);
+        push(f[0]);
         return;
       case Op::kAnd:
       case Op::kOr: {
         const char* sep = f.is(Op::kAnd) ? (spin_ ? " && " : " & ") : (spin_ ? " || " : " | ");
-        for (std::size_t i = 0; i < f.arity(); ++i) {
-          if (i > 0) out_ += sep;
-          child(f[i]);
+        for (std::size_t i = f.arity(); i-- > 0;) {
+          push(f[i]);
+          if (i > 0) push_text(sep);
         }
         return;
       }
       case Op::kXor:
         if (spin_) {  // Spin has no xor
           out_ += "!(";
-          binary(f, " <-> ");
-          out_ += ')';
+          push_text(")");
+          binary(f[0], " <-> ", f[1]);
           return;
         }
-        binary(f, " ^ ");
+        binary(f[0], " ^ ", f[1]);
         return;
       case Op::kStrongRelease:
         if (spin_) {  // Spin has no M: a M b = b U (a && b)
-          child(f[1]);
-          out_ += " U (";
-          child(f[0]);
-          out_ += " && ";
-          child(f[1]);
-          out_ += ')';
+          push_text(")");
+          binary(f[0], " && ", f[1]);
+          push_text(" U (");
+          push(f[1]);
           return;
         }
-        binary(f, " M ");
+        binary(f[0], " M ", f[1]);
         return;
       case Op::kImplies:
-        binary(f, " -> ");
+        binary(f[0], " -> ", f[1]);
         return;
       case Op::kEquiv:
-        binary(f, " <-> ");
+        binary(f[0], " <-> ", f[1]);
         return;
       case Op::kUntil:
-        binary(f, " U ");
+        binary(f[0], " U ", f[1]);
         return;
       case Op::kRelease:
-        binary(f, spin_ ? " V " : " R ");
+        binary(f[0], spin_ ? " V " : " R ", f[1]);
         return;
       case Op::kWeakUntil:
-        binary(f, " W ");
+        binary(f[0], " W ", f[1]);
         return;
-    }
-  }
-
-  std::string take() { return std::move(out_); }
-
- private:
-  void binary(Formula f, const char* op) {
-    child(f[0]);
-    out_ += op;
-    child(f[1]);
-  }
-  // Every binary or n-ary operand is parenthesised: unambiguous under any precedence table.
-  void child(Formula f) {
-    if (is_operator_node(f)) {
-      out_ += '(';
-      print(f);
-      out_ += ')';
-    } else {
-      print(f);
     }
   }
 
   bool spin_;
   std::string out_;
+  std::vector<Item> todo_;
 };
 
 }  // namespace
@@ -122,9 +141,7 @@ std::string quote_proposition(const std::string& name) {
 
 std::string to_string(Formula f, Syntax syntax) {
   if (f.is_null()) return "(null)";
-  Printer p(syntax);
-  p.print(f);
-  return p.take();
+  return Printer(syntax).run(f);
 }
 
 }  // namespace couplet::ltl

@@ -2,7 +2,9 @@
 // absorption and factoring, the pure-eventuality / purely-universal rules of Etessami and
 // Holzmann, and the syntactic-implication rules of Somenzi and Bloem (as in ltl2ba and Spot's
 // basic simplification). Every rule is an equivalence; each is listed (with its table row in the
-// tests) in simplify.cpp. Results are in negation normal form.
+// tests) in simplify.cpp. Results are in negation normal form, and a proposition that occurs only
+// positively still does (the translator relies on it for remote propositions). Recursive: for
+// formulas no deeper than the parser accepts (kMaxDepth).
 #pragma once
 
 #include "host/ltl/formula.h"

@@ -2,6 +2,8 @@
 // the automaton's verdict against the direct evaluator's, for the formula and its negation.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include "host/automata/lasso.h"
 #include "host/automata/translate.h"
 #include "host/ltl/printer.h"
@@ -12,8 +14,27 @@ using namespace couplet;
 
 namespace {
 
+// The shape every translation must have: one initial state 0, one edge per (source, target),
+// no edge without a letter.
+bool well_formed(const automata::Buchi& b) {
+  if (b.state_count() == 0 || b.initial != 0 || b.edges.size() != b.accepting.size()) return false;
+  for (const auto& edges : b.edges) {
+    std::vector<std::uint32_t> targets;
+    for (const auto& e : edges) {
+      if (e.target >= b.state_count() || e.guard.empty()) return false;
+      for (const Cube& c : e.guard)
+        if (c.is_false()) return false;
+      targets.push_back(e.target);
+    }
+    std::sort(targets.begin(), targets.end());
+    if (std::adjacent_find(targets.begin(), targets.end()) != targets.end()) return false;
+  }
+  return true;
+}
+
 struct Outcome {
   int formulas = 0;
+  int malformed = 0;
   int words = 0;
   int mismatches = 0;
   int monotonicity_violations = 0;
@@ -35,6 +56,7 @@ Outcome run_differential(std::uint64_t seed, int formulas, int words_per_formula
     const automata::Buchi a = automata::translate(f, props, options);
     const automata::Buchi na = automata::translate(nf, props, options);
     ++out.formulas;
+    if (!well_formed(a) || !well_formed(na)) ++out.malformed;
     // A proposition only positive in the formula is never negated in a guard.
     const PropSet positive = automata::positive_only(f, props);
     for (const auto& edges : a.edges)
@@ -69,6 +91,7 @@ TEST_CASE("the automaton of every random formula and of its negation agrees with
   CHECK(o.words == 3000 * 40);
   CHECK(o.mismatches == 0);
   CHECK(o.monotonicity_violations == 0);
+  CHECK(o.malformed == 0);
 }
 
 TEST_CASE("without simplification and reductions the raw construction agrees as well") {

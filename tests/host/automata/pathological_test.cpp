@@ -45,6 +45,14 @@ TEST_CASE("a formula nested 10,000 deep") {
   CHECK(automata::translate(nots).state_count() == 2);  // F !a
 }
 
+TEST_CASE("a formula built too deep in code is refused, not recursed into") {
+  ltl::Arena a;
+  ltl::Formula f = a.ap("a");
+  for (int i = 0; i < 100000; ++i) f = a.finally(a.next(f));
+  const std::vector<std::string> props{"a"};
+  CHECK_THROWS_AS((void)automata::translate(f, props), UserError);
+}
+
 TEST_CASE("60 distinct propositions") {
   CHECK(automata::translate(joined(60, "p", "", " & ")).state_count() == 2);
   CHECK(automata::translate(cat("G(", joined(60, "p", "", " | "), ")")).state_count() == 1);

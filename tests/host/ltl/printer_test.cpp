@@ -52,3 +52,13 @@ TEST_CASE("printing then parsing gives back the same node, in both syntaxes") {
     }
   }
 }
+
+TEST_CASE("a formula of any depth prints without recursion") {
+  Arena a;
+  Formula f = a.ap("a");
+  for (int i = 0; i < 100000; ++i) f = a.next(f);
+  const std::string text = to_string(f);
+  CHECK(text.size() == 100001);
+  CHECK(text.substr(0, 3) == "XXX");
+  CHECK(text.back() == 'a');
+}
