@@ -28,6 +28,11 @@ class StateSet {
   void unite(const StateSet& o) {
     for (std::size_t k = 0; k < n_; ++k) data()[k] |= o.data()[k];
   }
+  [[nodiscard]] bool intersects(const StateSet& o) const {
+    for (std::size_t k = 0; k < n_; ++k)
+      if (data()[k] & o.data()[k]) return true;
+    return false;
+  }
   [[nodiscard]] bool subset_of(const StateSet& o) const {
     for (std::size_t k = 0; k < n_; ++k)
       if (data()[k] & ~o.data()[k]) return false;
@@ -277,8 +282,27 @@ class Builder {
         u.fulfilled.unite(t.fulfilled);
         r.push_back(std::move(u));
       }
-    prune(r);
+    // Both operands are antichains; when they share no proposition and no state, neither can
+    // their products dominate one another (e.g. the F's of G F a & G F b & ...), and the
+    // quadratic pruning is skipped.
+    if (!independent(x, y)) prune(r);
     return r;
+  }
+
+  bool independent(const Trans& x, const Trans& y) const {
+    PropSet vx = 0, vy = 0;
+    StateSet sx = empty(), sy = empty();
+    for (const ATrans& t : x) {
+      vx |= t.cube.pos | t.cube.neg;
+      sx.unite(t.to);
+      sx.unite(t.fulfilled);
+    }
+    for (const ATrans& t : y) {
+      vy |= t.cube.pos | t.cube.neg;
+      sy.unite(t.to);
+      sy.unite(t.fulfilled);
+    }
+    return (vx & vy) == 0 && !sx.intersects(sy);
   }
 
   Trans unite(Trans x, const Trans& y) {

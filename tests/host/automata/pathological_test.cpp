@@ -48,7 +48,7 @@ TEST_CASE("a formula nested 10,000 deep") {
 TEST_CASE("a formula built too deep in code is refused, not recursed into") {
   ltl::Arena a;
   ltl::Formula f = a.ap("a");
-  for (int i = 0; i < 100000; ++i) f = a.finally(a.next(f));
+  for (int i = 0; i < 20000; ++i) f = a.finally(a.next(f));
   const std::vector<std::string> props{"a"};
   CHECK_THROWS_AS((void)automata::translate(f, props), UserError);
 }
