@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "host/automata/lasso.h"
 #include "host/automata/translate.h"
@@ -84,11 +85,23 @@ Outcome run_differential(std::uint64_t seed, int formulas, int words_per_formula
 
 }  // namespace
 
+// COUPLET_TEST_SEED and COUPLET_TEST_FORMULAS override the fixed seed and the count, for longer
+// runs with other cases (nightly-style); the default run is always the same.
+std::uint64_t seed_or(std::uint64_t fallback) {
+  const char* s = std::getenv("COUPLET_TEST_SEED");
+  return s ? std::strtoull(s, nullptr, 10) : fallback;
+}
+int count_or(int fallback) {
+  const char* s = std::getenv("COUPLET_TEST_FORMULAS");
+  return s ? std::max(fallback, std::atoi(s)) : fallback;
+}
+
 TEST_CASE("the automaton of every random formula and of its negation agrees with the evaluator") {
-  const Outcome o = run_differential(20240611, 3000, 40, {});
+  const int n = count_or(3000);
+  const Outcome o = run_differential(seed_or(20240611), n, 40, {});
   INFO(o.first_failure);
-  CHECK(o.formulas == 3000);
-  CHECK(o.words == 3000 * 40);
+  CHECK(o.formulas == n);
+  CHECK(o.words == n * 40);
   CHECK(o.mismatches == 0);
   CHECK(o.monotonicity_violations == 0);
   CHECK(o.malformed == 0);
