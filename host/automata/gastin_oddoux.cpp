@@ -105,16 +105,13 @@ class Builder {
       if (g.is(Op::kAnd) || g.is(Op::kOr) || g.is_constant()) continue;
       index_.emplace(g.id(), states_.size());
       states_.push_back(g);
-      int set = -1;
       if (g.is(Op::kFinally) || g.is(Op::kUntil) || g.is(Op::kStrongRelease)) {
         if (eventualities_.size() >= static_cast<std::size_t>(kMaxAcceptanceSets))
           throw UserError("formula too large to translate: more than " +
                           std::to_string(kMaxAcceptanceSets) +
                           " eventualities (F, U, M subformulas)");
-        set = static_cast<int>(eventualities_.size());
         eventualities_.push_back(states_.size() - 1);
       }
-      set_of_.push_back(set);
     }
     words_ = std::max<std::size_t>(1, (states_.size() + 63) / 64);
     delta_state_.resize(states_.size());
@@ -131,7 +128,6 @@ class Builder {
     }
     std::unordered_map<StateSet, std::uint32_t, StateSetHash> ids;
     std::vector<StateSet> configs;
-    std::vector<Trans> pending;  // transitions of the virtual initial state, if any
     auto id_of = [&](const StateSet& s) {
       auto [it, fresh] = ids.emplace(s, static_cast<std::uint32_t>(configs.size()));
       if (fresh) {
@@ -498,7 +494,6 @@ class Builder {
   std::unordered_map<std::string, int> bit_;
   std::vector<Formula> states_;
   std::unordered_map<std::uint32_t, std::size_t> index_;
-  std::vector<int> set_of_;
   std::vector<std::size_t> eventualities_;
   std::size_t words_ = 1;
   std::vector<std::optional<Trans>> delta_state_;

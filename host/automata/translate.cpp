@@ -107,7 +107,12 @@ Tgba try_wdba(Formula g, const std::vector<std::string>& props, logic::BddManage
   for (const ltl::LassoWord& w : sample_accepted(cand->automaton))
     if (!accepts(best, w)) return best;
   const Formula neg = ltl::simplify(g.arena().make_not(g));
-  const Tgba not_phi = build_sba(neg, props, bdd, 0, options);
+  Tgba not_phi;
+  try {
+    not_phi = build_sba(neg, props, bdd, 0, options);
+  } catch (const UserError&) {  // the negation is too large to translate: keep what we have
+    return best;
+  }
   if (intersection_is_empty(cand->automaton, not_phi) != true) return best;
   // Guards must stay monotone in the positive-only propositions: widen them, then check that
   // the widened automaton still accepts nothing more.
@@ -164,10 +169,13 @@ Formula drop_trivial_operands(Formula g, const std::vector<std::string>& props,
     const Formula c = g[i];
     Formula r = c;
     if (!c.is_literal() && ltl::subformulas(c).size() <= 40 && constant_on_samples(c, props)) {
-      if (empty_language(build_sba(ltl::simplify(arena.make_not(c)), props, bdd, 0, options))) {
-        r = arena.tt();
-      } else if (empty_language(build_sba(c, props, bdd, 0, options))) {
-        r = arena.ff();
+      try {
+        if (empty_language(build_sba(ltl::simplify(arena.make_not(c)), props, bdd, 0, options))) {
+          r = arena.tt();
+        } else if (empty_language(build_sba(c, props, bdd, 0, options))) {
+          r = arena.ff();
+        }
+      } catch (const UserError&) {  // too large to decide: leave the operand as it is
       }
     }
     changed |= r != c;

@@ -71,7 +71,7 @@ std::optional<Dfa> subsets(const Tgba& a, std::size_t max_states) {
           }
         }
         blocks = std::move(next);
-        if (blocks.size() > 4096) return std::nullopt;
+        if (blocks.size() > 1024) return std::nullopt;
       }
     }
     std::map<std::uint32_t, Bdd> merged;
