@@ -79,9 +79,15 @@ std::vector<ltl::LassoWord> sample_accepted(const Tgba& a, std::size_t max_words
     for (const TEdge& e : a.out[s]) succ[s].push_back(e.dst);
   const SccResult scc = strongly_connected(succ, {a.initial});
   std::vector<bool> good(scc.count, false);
+  std::vector<std::uint32_t> accepting_in(scc.count, 0);  // an accepting state of the component
   for (std::uint32_t s = 0; s < n; ++s)
-    if (scc.component[s] != SccResult::kUnreached && a.accepting[s]) good[scc.component[s]] = true;
+    if (scc.component[s] != SccResult::kUnreached && a.accepting[s]) {
+      good[scc.component[s]] = true;
+      accepting_in[scc.component[s]] = s;
+    }
   // Shortest paths (as letters) from the initial state, and within a component back to a state.
+  // `through_accepting` is set when a state after `from` on the path is accepting.
+  bool through_accepting = false;
   auto path = [&](std::uint32_t from, std::uint32_t to, bool same_component,
                   std::vector<PropSet>& letters) {
     std::vector<std::int64_t> pred(n, -1);
@@ -102,8 +108,10 @@ std::vector<ltl::LassoWord> sample_accepted(const Tgba& a, std::size_t max_words
     }
     if (!seen[to]) return false;
     std::vector<PropSet> rev;
-    for (std::uint32_t s = to; s != from; s = static_cast<std::uint32_t>(pred[s]))
+    for (std::uint32_t s = to; s != from; s = static_cast<std::uint32_t>(pred[s])) {
       rev.push_back(via[s]);
+      if (a.accepting[s]) through_accepting = true;
+    }
     letters.insert(letters.end(), rev.rbegin(), rev.rend());
     return true;
   };
@@ -116,7 +124,18 @@ std::vector<ltl::LassoWord> sample_accepted(const Tgba& a, std::size_t max_words
       ltl::LassoWord w;
       if (!path(a.initial, s, false, w.prefix)) continue;
       w.loop.push_back(a.bdd->pick_letter(e.guard));
-      if (e.dst != s && !path(e.dst, s, true, w.loop)) continue;
+      // The shortest way back; through an accepting state of the component if it misses them.
+      through_accepting = a.accepting[e.dst];
+      ltl::LassoWord direct = w;
+      if (e.dst == s || path(e.dst, s, true, direct.loop)) {
+        if (through_accepting) {
+          words.push_back(std::move(direct));
+          continue;
+        }
+      }
+      const std::uint32_t q = accepting_in[c];
+      if (e.dst != q && !path(e.dst, q, true, w.loop)) continue;
+      if (q != s && !path(q, s, true, w.loop)) continue;
       words.push_back(std::move(w));
     }
   }

@@ -19,8 +19,9 @@ namespace couplet::automata {
 [[nodiscard]] bool accepts(const Tgba& a, const ltl::LassoWord& word);
 
 // Lasso words that a state-based automaton accepts: for each edge inside a component with an
-// accepting state, the word that reaches it, takes it and closes the cycle (one letter per
-// guard). A cheap way to find a word one automaton accepts and another does not.
+// accepting state, the word that reaches it, takes it and closes the cycle through that accepting
+// state (one letter per guard). A cheap way to find a word one automaton accepts and another
+// does not.
 [[nodiscard]] std::vector<ltl::LassoWord> sample_accepted(const Tgba& a,
                                                           std::size_t max_words = 64);
 
