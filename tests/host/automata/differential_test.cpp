@@ -116,6 +116,16 @@ TEST_CASE("without simplification and reductions the raw construction agrees as 
   CHECK(o.mismatches == 0);
 }
 
+TEST_CASE("the reductions alone, on unsimplified formulas, agree as well") {
+  automata::TranslateOptions o;
+  o.simplify = false;
+  const Outcome out = run_differential(8, 600, 40, o);
+  INFO(out.first_failure);
+  CHECK(out.mismatches == 0);
+  CHECK(out.monotonicity_violations == 0);
+  CHECK(out.malformed == 0);
+}
+
 TEST_CASE("the simplifier preserves the semantics of random formulas") {
   testing::Rng rng(99);
   int mismatches = 0;
