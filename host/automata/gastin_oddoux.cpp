@@ -28,6 +28,11 @@ class StateSet {
   void unite(const StateSet& o) {
     for (std::size_t k = 0; k < n_; ++k) data()[k] |= o.data()[k];
   }
+  [[nodiscard]] bool intersects(const StateSet& o) const {
+    for (std::size_t k = 0; k < n_; ++k)
+      if (data()[k] & o.data()[k]) return true;
+    return false;
+  }
   [[nodiscard]] bool subset_of(const StateSet& o) const {
     for (std::size_t k = 0; k < n_; ++k)
       if (data()[k] & ~o.data()[k]) return false;
@@ -67,10 +72,6 @@ struct ATrans {
 };
 using Trans = std::vector<ATrans>;
 
-bool same(const ATrans& a, const ATrans& b) {
-  return a.cube == b.cube && a.to == b.to && a.fulfilled == b.fulfilled;
-}
-
 // t is at least as good as u: weaker or equal letters, fewer obligations, more fulfilled.
 bool dominates(const ATrans& t, const ATrans& u) {
   return u.cube.implies(t.cube) && t.to.subset_of(u.to) && u.fulfilled.subset_of(t.fulfilled);
@@ -104,16 +105,13 @@ class Builder {
       if (g.is(Op::kAnd) || g.is(Op::kOr) || g.is_constant()) continue;
       index_.emplace(g.id(), states_.size());
       states_.push_back(g);
-      int set = -1;
       if (g.is(Op::kFinally) || g.is(Op::kUntil) || g.is(Op::kStrongRelease)) {
         if (eventualities_.size() >= static_cast<std::size_t>(kMaxAcceptanceSets))
           throw UserError("formula too large to translate: more than " +
                           std::to_string(kMaxAcceptanceSets) +
                           " eventualities (F, U, M subformulas)");
-        set = static_cast<int>(eventualities_.size());
         eventualities_.push_back(states_.size() - 1);
       }
-      set_of_.push_back(set);
     }
     words_ = std::max<std::size_t>(1, (states_.size() + 63) / 64);
     delta_state_.resize(states_.size());
@@ -130,7 +128,6 @@ class Builder {
     }
     std::unordered_map<StateSet, std::uint32_t, StateSetHash> ids;
     std::vector<StateSet> configs;
-    std::vector<Trans> pending;  // transitions of the virtual initial state, if any
     auto id_of = [&](const StateSet& s) {
       auto [it, fresh] = ids.emplace(s, static_cast<std::uint32_t>(configs.size()));
       if (fresh) {
@@ -185,16 +182,44 @@ class Builder {
     const std::uint64_t key = static_cast<std::uint64_t>(g) * states_.size() + f;
     if (auto it = absorbs_memo_.find(key); it != absorbs_memo_.end()) return it->second;
     const Trans& dg = delta_state(g);
-    const Trans p = product(dg, delta_state(f));
-    bool equal = p.size() == dg.size();
-    for (std::size_t i = 0; equal && i < p.size(); ++i) {
+    const Trans& df = delta_state(f);
+    count(dg.size() * df.size());
+    // The pruned product equals delta(g) exactly when (1) every t of delta(g) is its own
+    // product with some u of delta(f), and (2) every product is dominated by some t.
+    bool ok = true;
+    for (const ATrans& t : dg) {
       bool found = false;
-      for (const ATrans& t : dg)
-        if (same(p[i], t)) found = true;
-      equal = found;
+      for (const ATrans& u : df)
+        if (t.cube.implies(u.cube) && u.to.subset_of(t.to) && u.fulfilled.subset_of(t.fulfilled)) {
+          found = true;
+          break;
+        }
+      if (!found) {
+        ok = false;
+        break;
+      }
     }
-    absorbs_memo_.emplace(key, equal);
-    return equal;
+    for (std::size_t i = 0; ok && i < dg.size(); ++i)
+      for (const ATrans& u : df) {
+        const Cube c = dg[i].cube & u.cube;
+        if (c.is_false()) continue;
+        if (u.fulfilled.subset_of(dg[i].fulfilled)) continue;  // dominated by dg[i] itself
+        ATrans w{c, dg[i].to, dg[i].fulfilled};
+        w.to.unite(u.to);
+        w.fulfilled.unite(u.fulfilled);
+        bool covered = false;
+        for (const ATrans& t : dg)
+          if (dominates(t, w)) {
+            covered = true;
+            break;
+          }
+        if (!covered) {
+          ok = false;
+          break;
+        }
+      }
+    absorbs_memo_.emplace(key, ok);
+    return ok;
   }
 
   // The configuration without the states that others in it absorb. Edges keep the marks their
@@ -216,6 +241,12 @@ class Builder {
     return r;
   }
 
+  void check_list(std::size_t n) const {
+    if (n > limits_.max_list)
+      throw UserError("formula too large to translate: a state would need more than " +
+                      std::to_string(limits_.max_list) + " transitions");
+  }
+
   void count(std::size_t n) {
     generated_ += n;
     if (generated_ > limits_.max_transitions)
@@ -235,6 +266,7 @@ class Builder {
 
   Trans product(const Trans& x, const Trans& y) {
     count(x.size() * y.size());
+    check_list(x.size() * y.size());
     Trans r;
     r.reserve(x.size() * y.size());
     for (const ATrans& s : x)
@@ -246,11 +278,31 @@ class Builder {
         u.fulfilled.unite(t.fulfilled);
         r.push_back(std::move(u));
       }
-    prune(r);
+    // Both operands are antichains; when they share no proposition and no state, neither can
+    // their products dominate one another (e.g. the F's of G F a & G F b & ...), and the
+    // quadratic pruning is skipped.
+    if (!independent(x, y)) prune(r);
     return r;
   }
 
+  bool independent(const Trans& x, const Trans& y) const {
+    PropSet vx = 0, vy = 0;
+    StateSet sx = empty(), sy = empty();
+    for (const ATrans& t : x) {
+      vx |= t.cube.pos | t.cube.neg;
+      sx.unite(t.to);
+      sx.unite(t.fulfilled);
+    }
+    for (const ATrans& t : y) {
+      vy |= t.cube.pos | t.cube.neg;
+      sy.unite(t.to);
+      sy.unite(t.fulfilled);
+    }
+    return (vx & vy) == 0 && !sx.intersects(sy);
+  }
+
   Trans unite(Trans x, const Trans& y) {
+    check_list(x.size() + y.size());
     x.insert(x.end(), y.begin(), y.end());
     prune(x);
     return x;
@@ -282,6 +334,7 @@ class Builder {
         for (std::size_t i = 0; i < f.arity(); ++i) {
           const std::vector<StateSet> k = bar(f[i]);
           count(r.size() * k.size());
+          check_list(r.size() * k.size());
           std::vector<StateSet> next;
           for (const StateSet& x : r)
             for (const StateSet& y : k) {
@@ -296,6 +349,7 @@ class Builder {
       case Op::kOr:
         for (std::size_t i = 0; i < f.arity(); ++i) {
           const std::vector<StateSet> k = bar(f[i]);
+          check_list(r.size() + k.size());
           r.insert(r.end(), k.begin(), k.end());
         }
         r = minimal(std::move(r));
@@ -440,7 +494,6 @@ class Builder {
   std::unordered_map<std::string, int> bit_;
   std::vector<Formula> states_;
   std::unordered_map<std::uint32_t, std::size_t> index_;
-  std::vector<int> set_of_;
   std::vector<std::size_t> eventualities_;
   std::size_t words_ = 1;
   std::vector<std::optional<Trans>> delta_state_;

@@ -2,18 +2,40 @@
 // the automaton's verdict against the direct evaluator's, for the formula and its negation.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cstdlib>
+
 #include "host/automata/lasso.h"
 #include "host/automata/translate.h"
 #include "host/ltl/printer.h"
 #include "host/ltl/simplify.h"
-#include "tests/host/automata/random_formulas.h"
+#include "tests/support/random_ltl.h"
 
 using namespace couplet;
 
 namespace {
 
+// The shape every translation must have: one initial state 0, one edge per (source, target),
+// no edge without a letter.
+bool well_formed(const automata::Buchi& b) {
+  if (b.state_count() == 0 || b.initial != 0 || b.edges.size() != b.accepting.size()) return false;
+  for (const auto& edges : b.edges) {
+    std::vector<std::uint32_t> targets;
+    for (const auto& e : edges) {
+      if (e.target >= b.state_count() || e.guard.empty()) return false;
+      for (const Cube& c : e.guard)
+        if (c.is_false()) return false;
+      targets.push_back(e.target);
+    }
+    std::sort(targets.begin(), targets.end());
+    if (std::adjacent_find(targets.begin(), targets.end()) != targets.end()) return false;
+  }
+  return true;
+}
+
 struct Outcome {
   int formulas = 0;
+  int malformed = 0;
   int words = 0;
   int mismatches = 0;
   int monotonicity_violations = 0;
@@ -35,6 +57,7 @@ Outcome run_differential(std::uint64_t seed, int formulas, int words_per_formula
     const automata::Buchi a = automata::translate(f, props, options);
     const automata::Buchi na = automata::translate(nf, props, options);
     ++out.formulas;
+    if (!well_formed(a) || !well_formed(na)) ++out.malformed;
     // A proposition only positive in the formula is never negated in a guard.
     const PropSet positive = automata::positive_only(f, props);
     for (const auto& edges : a.edges)
@@ -62,13 +85,26 @@ Outcome run_differential(std::uint64_t seed, int formulas, int words_per_formula
 
 }  // namespace
 
+// COUPLET_TEST_SEED and COUPLET_TEST_FORMULAS override the fixed seed and the count, for longer
+// runs with other cases (nightly-style); the default run is always the same.
+std::uint64_t seed_or(std::uint64_t fallback) {
+  const char* s = std::getenv("COUPLET_TEST_SEED");
+  return s ? std::strtoull(s, nullptr, 10) : fallback;
+}
+int count_or(int fallback) {
+  const char* s = std::getenv("COUPLET_TEST_FORMULAS");
+  return s ? std::max(fallback, std::atoi(s)) : fallback;
+}
+
 TEST_CASE("the automaton of every random formula and of its negation agrees with the evaluator") {
-  const Outcome o = run_differential(20240611, 3000, 40, {});
+  const int n = count_or(3000);
+  const Outcome o = run_differential(seed_or(20240611), n, 40, {});
   INFO(o.first_failure);
-  CHECK(o.formulas == 3000);
-  CHECK(o.words == 3000 * 40);
+  CHECK(o.formulas == n);
+  CHECK(o.words == n * 40);
   CHECK(o.mismatches == 0);
   CHECK(o.monotonicity_violations == 0);
+  CHECK(o.malformed == 0);
 }
 
 TEST_CASE("without simplification and reductions the raw construction agrees as well") {
@@ -78,6 +114,16 @@ TEST_CASE("without simplification and reductions the raw construction agrees as 
   const Outcome o = run_differential(7, 600, 40, raw);
   INFO(o.first_failure);
   CHECK(o.mismatches == 0);
+}
+
+TEST_CASE("the reductions alone, on unsimplified formulas, agree as well") {
+  automata::TranslateOptions o;
+  o.simplify = false;
+  const Outcome out = run_differential(8, 600, 40, o);
+  INFO(out.first_failure);
+  CHECK(out.mismatches == 0);
+  CHECK(out.monotonicity_violations == 0);
+  CHECK(out.malformed == 0);
 }
 
 TEST_CASE("the simplifier preserves the semantics of random formulas") {
