@@ -1,50 +1,202 @@
-// `couplet-agent`: the per-robot runtime. This entry point parses the command line and hands
-// over to the runtime; it never throws.
+// `couplet-agent`: the per-robot runtime. Boots from the deployment record baked into this binary
+// (validates it and every model image, loads its own model into static storage, plans), then
+// connects to its peers and the host and runs the collaboration loop until the host says Stop.
+// It never throws; a refusal at boot is one line on stderr and exit code 2.
+#include <signal.h>
+#include <sys/resource.h>
+
+#include <boost/asio/io_context.hpp>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 #include "couplet/version.h"
+#include "firmware/app/alloc_count.h"
+#include "firmware/boot/boot.h"
 #include "firmware/boot/embedded.h"
+#include "firmware/info/allocations.h"
+#include "firmware/info/footprint.h"
+#include "firmware/net/node.h"
+#include "firmware/net/runtime.h"
+#include "shared/planner/capacity.h"
+#include "shared/wire/frame.h"
 
 namespace {
 
+using namespace couplet;
+using namespace couplet::firmware;
+
+net::Node g_node;
+net::Runtime g_runtime;
+std::optional<boost::asio::io_context> g_io;
+
+void register_static_blocks() {
+  register_footprint("deployment block", deploy::kBlockBytes);
+  register_footprint("model store", sizeof(model::ModelStore<>));
+  register_footprint("planner storage", sizeof(planner::PlannerStorage<kMaxProductStates>));
+  register_footprint("agent core", sizeof(AgentCore));
+  register_footprint("team tables",
+                     sizeof(AgentStorage::agent_group) + sizeof(AgentStorage::prop_providers));
+  register_footprint("peer links", net::Node::pool_bytes());
+  register_footprint("host link", net::Node::host_link_bytes());
+  register_footprint("network shell (other)",
+                     sizeof(net::Node) - net::Node::pool_bytes() - net::Node::host_link_bytes());
+  register_footprint("runtime (inbox)", sizeof(net::Runtime));
+}
+
+void print_usage() {
+  std::printf(
+      "usage: couplet-agent [--info | --version | --help]\n"
+      "\n"
+      "Runs this robot's part of a couplet deployment: the model, identity, peer table and key\n"
+      "are embedded in the binary by `couplet deploy`. Without options it boots, connects to its\n"
+      "peers and to the host named in the record, and runs until the host sends Stop.\n"
+      "\n"
+      "  --info     identity, model sizes, capacities and the static memory footprint\n"
+      "  --version  the version of this runtime\n"
+      "  --help     this text\n"
+      "\n"
+      "exit codes: 0 stopped by the host, 2 refused at boot (invalid record or image, bad usage),\n"
+      "3 lost the host during the run, 4 cannot listen on its port\n");
+}
+
+int refuse(const BootMessage& msg) {
+  std::fprintf(stderr, "couplet-agent: %s\n", msg.text);
+  return net::kExitBadImage;
+}
+
 int print_info() {
-  std::printf("couplet-agent %s\n", couplet::kVersion);
-  auto dep = couplet::firmware::load_embedded();
-  if (!dep.ok()) {
-    if (dep.status() == couplet::Status::kNotFound) {
-      std::printf("identity: none (not deployed; build agents with couplet deploy)\n");
-      return 0;
-    }
-    std::fprintf(stderr, "couplet-agent: embedded deployment is invalid: %s\n",
-                 couplet::to_string(dep.status()));
-    return 2;
+  std::printf("couplet-agent %s\n", kVersion);
+  register_static_blocks();
+  BootInfo info;
+  BootMessage msg;
+  const Status st = boot_agent(embedded_record(), false, info, msg);
+  if (st == Status::kNotFound && std::strncmp(msg.text, "no deployment", 13) == 0) {
+    std::printf("identity: none (not deployed; build agents with couplet deploy)\n");
+  } else if (st != Status::kOk) {
+    return refuse(msg);
+  } else {
+    const auto d = *load_embedded();
+    const auto& me = d.peer(d.self());
+    const auto id = deploy::name_view(me.id, deploy::kNameBytes);
+    const auto group = deploy::name_view(d.group(me.group).name, deploy::kNameBytes);
+    const auto& h = d.header();
+    std::printf("identity: %.*s (agent %u of %u), group %.*s, listens on %s:%u\n",
+                static_cast<int>(id.size()), id.data(), d.self(), d.agent_count(),
+                static_cast<int>(group.size()), group.data(), me.host,
+                static_cast<unsigned>(me.port));
+    std::printf("host: %s:%u, tick %.3g s, horizon %.3g s, ultimate time %.3g s\n", h.control_host,
+                static_cast<unsigned>(h.control_port), h.tick, h.horizon, h.ultimate_time);
+    std::printf(
+        "model: %u product states, %u product edges, %u regions, %u Buchi states, %u "
+        "requirements, image %u bytes\n",
+        info.product_states, info.product_edges, info.regions, info.buchi_states, info.requirements,
+        info.image_bytes);
+    std::printf("images: %u (all valid)\n", info.images);
   }
-  const auto& d = *dep;
-  const auto& me = d.peer(d.self());
-  const auto id = couplet::deploy::name_view(me.id, couplet::deploy::kNameBytes);
-  const auto& g = d.group(me.group);
-  const auto group = couplet::deploy::name_view(g.name, couplet::deploy::kNameBytes);
-  std::printf("identity: %.*s (agent %u of %u), group %.*s\n", static_cast<int>(id.size()),
-              id.data(), d.self(), d.agent_count(), static_cast<int>(group.size()), group.data());
-  std::printf("images: %zu\n", d.image_count());
+  std::printf(
+      "capacities: product states %zu, product edges %zu, regions %zu, Buchi states %zu, "
+      "agents %zu, plan length %zu, peer links %zu, inbox %zu, outbox %zu, traces/tick %zu, "
+      "frame %zu bytes\n",
+      kMaxProductStates, kMaxProductEdges, kMaxRegions, kMaxBuchiStates, kMaxAgents, kMaxPlanLength,
+      net::kPoolLinks, net::kMaxInbox, kMaxOutbox, kMaxTraces, wire::kMaxFrameSize);
+  std::printf("static memory:\n");
+  for (std::size_t i = 0; i < footprint_count(); ++i) {
+    const FootprintEntry e = footprint_entry(i);
+    std::printf("  %-24s %10zu bytes\n", e.name, e.bytes);
+  }
+  const std::size_t total = total_footprint();
+  std::printf("  %-24s %10zu bytes (%.2f MiB)\n", "total", total,
+              static_cast<double>(total) / (1024.0 * 1024.0));
   return 0;
+}
+
+void raise_descriptor_limit(std::size_t agents) {
+  rlimit lim{};
+  if (getrlimit(RLIMIT_NOFILE, &lim) != 0) return;
+  const rlim_t need = static_cast<rlim_t>(agents + 2 * net::kMaxPending + 64);
+  if (lim.rlim_cur >= need) return;
+  lim.rlim_cur = lim.rlim_max == RLIM_INFINITY || lim.rlim_max >= need ? need : lim.rlim_max;
+  (void)setrlimit(RLIMIT_NOFILE, &lim);
+}
+
+int run_agent() {
+  if (wire::init() != Status::kOk) {
+    std::fprintf(stderr, "couplet-agent: cannot initialise libsodium\n");
+    return net::kExitBadImage;
+  }
+  BootInfo info;
+  BootMessage msg;
+  if (boot_agent(embedded_record(), true, info, msg) != Status::kOk) return refuse(msg);
+  const auto d = *load_embedded();
+  raise_descriptor_limit(d.agent_count());
+  ::signal(SIGPIPE, SIG_IGN);
+
+  static net::NodeConfig config;
+  config.self = d.self();
+  config.agent_count = d.agent_count();
+  std::memcpy(config.key.bytes.data(), d.key().data(), config.key.bytes.size());
+  for (std::uint16_t a = 0; a < d.agent_count(); ++a) {
+    const auto& p = d.peer(a);
+    boost::system::error_code ec;
+    const auto address = boost::asio::ip::make_address(p.host, ec);
+    if (ec) {
+      std::snprintf(msg.text, sizeof msg.text,
+                    "peer table: host '%.40s' of agent %u is not a numeric address", p.host, a);
+      return refuse(msg);
+    }
+    config.peers[a] = net::Tcp::endpoint(address, p.port);
+  }
+  const auto& h = d.header();
+  if (h.control_port != 0) {
+    boost::system::error_code ec;
+    const auto address = boost::asio::ip::make_address(h.control_host, ec);
+    if (ec) {
+      std::snprintf(msg.text, sizeof msg.text, "control host '%.40s' is not a numeric address",
+                    h.control_host);
+      return refuse(msg);
+    }
+    config.host = net::Tcp::endpoint(address, h.control_port);
+  }
+  const auto me = deploy::name_view(d.peer(d.self()).id, deploy::kNameBytes);
+  std::fprintf(stderr,
+               "couplet-agent %s: %.*s (agent %u of %u), start state %u, plan of %u states\n",
+               kVersion, static_cast<int>(me.size()), me.data(), d.self(), d.agent_count(),
+               info.start, storage().core.plan().size());
+
+  g_io.emplace(1);
+  const auto tick_ms = static_cast<std::uint32_t>(h.tick * 1000.0f + 0.5f);
+  if (g_runtime.start(*g_io, g_node, config, storage().core, info.model, tick_ms) != Status::kOk) {
+    std::fprintf(stderr, "couplet-agent: %s\n",
+                 g_node.last_error()[0] ? g_node.last_error() : "cannot start the network");
+    return net::kExitNetwork;
+  }
+  g_io->run();
+  return g_runtime.exit_code();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  set_allocation_probe(&counted_allocations);
+  bool info = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--version") == 0) {
-      std::printf("couplet-agent %s\n", couplet::kVersion);
+      std::printf("couplet-agent %s\n", kVersion);
       return 0;
     }
-    if (std::strcmp(argv[i], "--info") == 0) return print_info();
     if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      std::printf("usage: couplet-agent [--version | --info | --help]\n");
+      print_usage();
       return 0;
     }
+    if (std::strcmp(argv[i], "--info") == 0) {
+      info = true;
+      continue;
+    }
+    std::fprintf(stderr, "couplet-agent: unknown option '%s' (see couplet-agent --help)\n",
+                 argv[i]);
+    return 2;
   }
-  std::fprintf(stderr, "couplet-agent: no deployment embedded (build one with couplet deploy)\n");
-  return 2;
+  if (info) return print_info();
+  return run_agent();
 }

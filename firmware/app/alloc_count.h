@@ -1,0 +1,11 @@
+// The allocation counter of the couplet-agent executable (see alloc_count.cpp).
+#pragma once
+
+#include <cstdint>
+
+namespace couplet::firmware {
+
+// Heap allocations (malloc, calloc, realloc, aligned forms; operator new included) so far.
+[[nodiscard]] std::uint64_t counted_allocations();
+
+}  // namespace couplet::firmware

@@ -1,0 +1,142 @@
+#include "firmware/boot/boot.h"
+
+#include <cstdarg>
+#include <cstdio>
+#include <string_view>
+
+namespace couplet::firmware {
+namespace {
+
+AgentStorage g_storage;
+
+void say(BootMessage& msg, const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(msg.text, sizeof msg.text, fmt, args);
+  va_end(args);
+}
+
+// A name field as a printable C string (fields are NUL-padded, at most kNameBytes).
+struct Name {
+  char text[deploy::kNameBytes + 1] = {};
+  explicit Name(const char* field) {
+    const std::string_view v = deploy::name_view(field, deploy::kNameBytes);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const char c = v[i];
+      text[i] = (c >= 0x20 && c < 0x7f) ? c : '?';
+    }
+  }
+};
+
+}  // namespace
+
+AgentStorage& storage() {
+  return g_storage;
+}
+
+Status boot_agent(std::span<const std::uint8_t> record, bool plan, BootInfo& out,
+                  BootMessage& msg) {
+  bool any = false;
+  for (std::size_t i = 0; i < 16 && i < record.size() && !any; ++i) any = record[i] != 0;
+  if (!any) {
+    say(msg, "no deployment embedded (build the agents with couplet deploy)");
+    return Status::kNotFound;
+  }
+  const Result<deploy::DeploymentView> dep = deploy::DeploymentView::from_bytes(record);
+  if (!dep.ok()) {
+    say(msg, "embedded deployment record is invalid: %s", to_string(dep.status()));
+    return dep.status();
+  }
+  const deploy::DeploymentView& d = *dep;
+  if (d.prop_count() > kMaxPropositions) {
+    say(msg, "embedded deployment record is invalid: %zu propositions (at most %zu)",
+        d.prop_count(), static_cast<std::size_t>(kMaxPropositions));
+    return Status::kCapacityExceeded;
+  }
+  const deploy::PeerEntry& me = d.peer(d.self());
+  const Name my_id(me.id);
+  const Name my_group(d.group(me.group).name);
+
+  // Every image, the inheritable tasks' too: a damaged one must not wait for a failure to show.
+  for (std::size_t i = 0; i < d.image_count(); ++i) {
+    const Result<image::ImageView> img = image::ImageView::from_bytes(d.image(i));
+    if (img.ok()) continue;
+    const char* owner = nullptr;
+    for (std::size_t g = 0; g < d.group_count() && owner == nullptr; ++g)
+      if (d.group(g).image_index == i) owner = d.group(g).name;
+    if (owner != nullptr) {
+      say(msg, "embedded model image for group '%s' is invalid: %s", Name(owner).text,
+          to_string(img.status()));
+    } else {
+      say(msg, "embedded model image %zu is invalid: %s", i, to_string(img.status()));
+    }
+    return img.status();
+  }
+  const std::uint32_t image_index = d.group(me.group).image_index;
+  if (image_index == deploy::kNoImage || image_index >= d.image_count()) {
+    say(msg, "no model image for group '%s' in the deployment record", my_group.text);
+    return Status::kNotFound;
+  }
+  const Result<image::ImageView> own = image::ImageView::from_bytes(d.image(image_index));
+  if (!own.ok()) return own.status();  // validated above
+  const image::ImageView& img = *own;
+  if (img.group_index() != me.group) {
+    say(msg, "embedded model image for group '%s' belongs to group %u", my_group.text,
+        img.group_index());
+    return Status::kCorrupt;
+  }
+  bool found = false;
+  for (std::uint32_t i = 0; i < img.start_count() && !found; ++i)
+    if (img.start_agent_index(i) == d.self()) {
+      out.start = img.start_state(i);
+      found = true;
+    }
+  if (!found) {
+    say(msg, "no start state for agent '%s' in the model image of group '%s'", my_id.text,
+        my_group.text);
+    return Status::kNotFound;
+  }
+
+  out.self = d.self();
+  out.group = me.group;
+  out.image_index = image_index;
+  out.images = static_cast<std::uint32_t>(d.image_count());
+  out.image_bytes = img.size_bytes();
+  out.product_states = img.product_state_count();
+  out.product_edges = img.product_edge_count();
+  out.regions = img.region_count();
+  out.buchi_states = img.buchi_state_count();
+  out.requirements = img.requirement_count();
+
+  AgentStorage& s = g_storage;
+  for (std::size_t a = 0; a < d.agent_count(); ++a) s.agent_group[a] = d.peer(a).group;
+  for (std::size_t p = 0; p < d.prop_count(); ++p) s.prop_providers[p] = d.prop(p).provider_groups;
+  const deploy::Header& h = d.header();
+  TeamView& team = out.team;
+  team.self = d.self();
+  team.agent_count = d.agent_count();
+  team.agent_group = {s.agent_group, d.agent_count()};
+  team.prop_providers = {s.prop_providers, d.prop_count()};
+  team.tick = h.tick;
+  team.horizon = h.horizon;
+  team.ultimate_time = h.ultimate_time;
+  team.alpha = h.suffix_weight;
+  team.beta = h.help_weight;
+  if (!plan) return Status::kOk;
+
+  if (const Status st = s.model.load(img, me.group); st != Status::kOk) {
+    say(msg, "model image for group '%s' does not fit this firmware: %s", my_group.text,
+        to_string(st));
+    return st;
+  }
+  out.model = s.model.view();
+  if (const Status st = s.core.boot(team, out.model, out.start, s.planner.workspace());
+      st != Status::kOk) {
+    say(msg, "cannot plan the task of group '%s' from the start of agent '%s': %s", my_group.text,
+        my_id.text, to_string(st));
+    return st;
+  }
+  return Status::kOk;
+}
+
+}  // namespace couplet::firmware

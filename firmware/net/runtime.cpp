@@ -1,0 +1,381 @@
+#include "firmware/net/runtime.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "firmware/info/allocations.h"
+#include "firmware/net/handler_memory.h"
+
+namespace couplet::firmware::net {
+namespace {
+
+std::int64_t unix_ms() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+std::int32_t clamp32(std::uint64_t v) {
+  return v > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max())
+             ? std::numeric_limits<std::int32_t>::max()
+             : static_cast<std::int32_t>(v);
+}
+
+wire::Mode wire_mode(AgentMode m) {
+  switch (m) {
+    case AgentMode::kNormal:
+      return wire::Mode::kNormal;
+    case AgentMode::kRequesting:
+      return wire::Mode::kWaiting;
+    case AgentMode::kLocked:
+      return wire::Mode::kLocked;
+    case AgentMode::kBroken:
+      return wire::Mode::kBroken;
+  }
+  return wire::Mode::kNormal;
+}
+
+}  // namespace
+
+Status Runtime::start(asio::io_context& io, Node& node, const NodeConfig& config, AgentCore& core,
+                      const ModelView& model, std::uint32_t tick_ms) {
+  if (tick_ms == 0) return Status::kInvalidArgument;
+  io_ = &io;
+  node_ = &node;
+  core_ = &core;
+  model_ = model;
+  self_ = config.self;
+  agent_count_ = config.agent_count;
+  have_host_ = config.host.has_value();
+  tick_ms_ = tick_ms;
+  period_ms_ = tick_ms;
+  started_ms_ = steady_ms();
+  COUPLET_TRY(node.start(io, config, *this));
+  if (agent_count_ == 1 && !have_host_) become_ready();
+  return Status::kOk;
+}
+
+// --- boot -------------------------------------------------------------------------------------
+
+void Runtime::on_link_up(std::uint16_t peer) {
+  if (phase_ == Phase::kBooting) {
+    if (node_->mesh_complete()) become_ready();
+    return;
+  }
+  if (phase_ == Phase::kStopping || peer == wire::kHostSender) return;
+  if (link_events_.push_back({peer, true}) != Status::kOk) ++stats_.ignored;
+}
+
+void Runtime::on_link_down(std::uint16_t peer) {
+  if (phase_ == Phase::kStopping) return;
+  if (peer == wire::kHostSender) {
+    if (phase_ == Phase::kBooting) return;  // the node dials again
+    std::fprintf(stderr, "couplet-agent: lost the host link at tick %u; stopping\n", last_tick_);
+    exit_code_ = kExitHostLost;
+    phase_ = Phase::kStopping;
+    node_->shutdown();
+    return;
+  }
+  if (phase_ == Phase::kBooting) return;
+  if (link_events_.push_back({peer, false}) != Status::kOk) ++stats_.ignored;
+}
+
+void Runtime::become_ready() {
+  phase_ = Phase::kReady;
+  stats_.mesh_ms = steady_ms() - started_ms_;
+  stats_.boot_allocations = allocations_so_far().value_or(0);
+  reported_drops_ = drop_totals();  // strangers refused during boot are not the run's business
+  std::fprintf(stderr, "couplet-agent: mesh complete (%zu peers) after %lld ms\n",
+               node_->open_peers(), static_cast<long long>(stats_.mesh_ms));
+  core_->trace_boot(0);
+  for (const wire::Trace& t : core_->traces()) send_trace(0, t);
+  if (have_host_) (void)node_->send_host(0, wire::TickDone{});
+}
+
+// --- messages ---------------------------------------------------------------------------------
+
+void Runtime::on_peer_message(std::uint16_t peer, const wire::Received& m) {
+  if (phase_ == Phase::kStopping) return;
+  const auto as_incoming = [&](auto&& msg) {
+    using T = std::decay_t<decltype(msg)>;
+    if constexpr (std::is_same_v<T, wire::Request> || std::is_same_v<T, wire::Bid> ||
+                  std::is_same_v<T, wire::Reply> || std::is_same_v<T, wire::Confirm>) {
+      Entry e;
+      e.sequence = m.header.sequence;
+      e.in.sender = peer;
+      e.in.tick = clock_ == wire::ClockMode::kLockstep ? m.header.tick : m.header.tick / tick_ms_;
+      e.in.message = msg;
+      // Counted even when it does not fit, so the lockstep count still adds up.
+      if (clock_ == wire::ClockMode::kLockstep) count_arrival(m.header.tick);
+      if (entries_.push_back(e) != Status::kOk) ++stats_.inbox_full;
+      return true;
+    } else {
+      return false;
+    }
+  };
+  if (std::holds_alternative<wire::Heartbeat>(m.message)) return;
+  if (!std::visit(as_incoming, m.message)) {
+    ++stats_.ignored;  // Warning / Inherit / Return: failures are not handled by this runtime yet
+    return;
+  }
+  if (clock_ == wire::ClockMode::kLockstep) try_step();
+}
+
+void Runtime::on_host_message(const wire::Received& m) {
+  if (phase_ == Phase::kStopping) return;
+  if (const auto* s = std::get_if<wire::Start>(&m.message)) {
+    clock_ = s->clock;
+    if (s->tick_ms != tick_ms_)
+      std::fprintf(stderr, "couplet-agent: host tick %u ms differs from the deployment's %u ms\n",
+                   s->tick_ms, tick_ms_);
+    phase_ = Phase::kRunning;
+    if (clock_ == wire::ClockMode::kRealtime) {
+      period_ms_ = static_cast<double>(tick_ms_) * 1000.0 / s->scale_milli;
+      origin_ms_ = steady_ms() + (static_cast<std::int64_t>(s->start_time_ms) - unix_ms());
+      next_step_ = 1;
+      next_heartbeat_ms_ = steady_ms();
+      node_->wake_at(origin_ms_ + static_cast<std::int64_t>(std::llround(period_ms_)));
+    }
+    return;
+  }
+  if (const auto* t = std::get_if<wire::Tick>(&m.message)) {
+    if (clock_ != wire::ClockMode::kLockstep) return;
+    phase_ = Phase::kRunning;
+    pending_ = *t;
+    tick_pending_ = true;
+    try_step();
+    return;
+  }
+  if (std::holds_alternative<wire::Stop>(m.message)) {
+    finish();
+    return;
+  }
+  ++stats_.ignored;  // Break / Repair come with failure handling (not in this runtime yet)
+}
+
+std::uint32_t Runtime::arrived(std::uint32_t tick) const {
+  const Arrivals& a = arrivals_[tick % arrivals_.size()];
+  return a.tick == tick ? a.count : 0;
+}
+
+void Runtime::count_arrival(std::uint32_t tick) {
+  Arrivals& a = arrivals_[tick % arrivals_.size()];
+  if (a.tick != tick) a = Arrivals{tick, 0};
+  ++a.count;
+}
+
+// --- stepping ---------------------------------------------------------------------------------
+
+void Runtime::try_step() {
+  if (!tick_pending_ || phase_ != Phase::kRunning) return;
+  const std::uint32_t t = pending_.t;
+  if (t > 0 && arrived(t - 1) < pending_.expected) return;  // more are on their way
+  tick_pending_ = false;
+  step(t, t);
+  if (have_host_) {
+    wire::TickDone done;
+    done.t = t;
+    for (std::uint16_t p = 0; p < agent_count_; ++p)
+      if (sent_to_[p] > 0) (void)done.sent.push_back({p, sent_to_[p]});
+    (void)node_->send_host(t, done);
+  }
+}
+
+void Runtime::collect_inbox(std::uint32_t before_tick, bool everything) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < entries_.size(); ++i)
+    if (everything || entries_[i].in.tick < before_tick)
+      order_[n++] = static_cast<std::uint16_t>(i);
+  std::sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(n),
+            [&](std::uint16_t a, std::uint16_t b) {
+              const Entry& x = entries_[a];
+              const Entry& y = entries_[b];
+              if (x.in.sender != y.in.sender) return x.in.sender < y.in.sender;
+              return x.sequence < y.sequence;
+            });
+  inbox_.clear();
+  for (std::size_t k = 0; k < n; ++k) (void)inbox_.push_back(entries_[order_[k]].in);
+  if (everything) {
+    entries_.clear();
+    return;
+  }
+  // Keep the early ones (stamped with the tick being run), in arrival order.
+  std::size_t keep = 0;
+  for (std::size_t i = 0; i < entries_.size(); ++i)
+    if (entries_[i].in.tick >= before_tick) {
+      if (keep != i) entries_[keep] = entries_[i];
+      ++keep;
+    }
+  while (entries_.size() > keep) entries_.pop_back();
+}
+
+void Runtime::step(std::uint32_t tick, std::uint32_t stamp) {
+  const auto t0 = SteadyClock::now();
+  const bool lockstep = clock_ == wire::ClockMode::kLockstep;
+  collect_inbox(tick, !lockstep);
+  last_tick_ = tick;
+  report_network_events(stamp);
+  (void)core_->step(tick, inbox_.span());  // the core counts its own errors (status_errors)
+  sent_to_.fill(0);
+  for (const Outgoing& o : core_->outbox()) {
+    const wire::Message msg = std::visit([](const auto& x) { return wire::Message(x); }, o.message);
+    if (node_->send_peer(o.to, stamp, msg) == Status::kOk && o.to < sent_to_.size())
+      ++sent_to_[o.to];
+  }
+  for (const wire::Trace& t : core_->traces()) send_trace(stamp, t);
+  const auto ns = static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(SteadyClock::now() - t0).count());
+  ++stats_.steps;
+  stats_.step_ns_total += ns;
+  stats_.step_ns_max = std::max(stats_.step_ns_max, ns);
+}
+
+void Runtime::send_trace(std::uint32_t stamp, wire::Trace t) {
+  // A depart names the next region in `other`, which the wire only takes below kMaxAgents; the
+  // host reads it from the next product state anyway.
+  if (t.other && *t.other >= kMaxAgents) t.other.reset();
+  if (have_host_) (void)node_->send_host(stamp, t);
+}
+
+wire::Trace Runtime::event_trace(wire::TraceEvent ev, std::uint32_t stamp) const {
+  wire::Trace t;
+  t.time_ms = clock_ == wire::ClockMode::kLockstep ? stamp * tick_ms_ : stamp;
+  t.agent = self_;
+  t.event = ev;
+  const planner::StateId s = core_->state();
+  t.product_state = s;
+  if (s < model_.state_region.size()) t.region = model_.region_global[model_.state_region[s]];
+  return t;
+}
+
+std::array<std::uint32_t, static_cast<std::size_t>(wire::DropReason::kCount)> Runtime::drop_totals()
+    const {
+  using R = wire::DropReason;
+  std::array<std::uint32_t, static_cast<std::size_t>(R::kCount)> d{};
+  const wire::DropCounters c = node_->all_drops();
+  const NetStats& s = node_->stats();
+  const auto at = [&](R r) -> std::uint32_t& { return d[static_cast<std::size_t>(r)]; };
+  at(R::kTruncated) = c.truncated;
+  at(R::kOversized) = c.oversized;
+  at(R::kBadMagic) = c.bad_magic;
+  at(R::kBadVersion) = c.bad_version;
+  at(R::kUnauthenticated) = c.unauthenticated;
+  at(R::kUnknownType) = c.unknown_type;
+  at(R::kCorrupt) = c.corrupt;
+  at(R::kReplay) = c.replay;
+  at(R::kWrongSender) = c.wrong_sender;
+  at(R::kUnexpected) = c.unexpected;
+  at(R::kHandshake) = s.handshake_failures;
+  at(R::kRefused) = s.refused;
+  at(R::kClosedForDrops) = s.closed_for_drops;
+  at(R::kTxOverflow) = s.tx_overflow;
+  at(R::kNotConnected) = s.not_connected;
+  at(R::kInboxFull) = stats_.inbox_full;
+  return d;
+}
+
+void Runtime::report_network_events(std::uint32_t stamp) {
+  for (const PendingLink& l : link_events_) {
+    wire::Trace t =
+        event_trace(l.up ? wire::TraceEvent::kPeerUp : wire::TraceEvent::kPeerLost, stamp);
+    t.other = l.peer;
+    send_trace(stamp, t);
+  }
+  link_events_.clear();
+  const auto now = drop_totals();
+  for (std::size_t r = 0; r < now.size(); ++r) {
+    if (now[r] == reported_drops_[r]) continue;
+    wire::Trace t = event_trace(wire::TraceEvent::kFrameDropped, stamp);
+    t.value = static_cast<std::int32_t>(r);
+    t.request_id = now[r] - reported_drops_[r];
+    send_trace(stamp, t);
+  }
+  reported_drops_ = now;
+}
+
+void Runtime::on_wakeup() {
+  if (phase_ != Phase::kRunning || clock_ != wire::ClockMode::kRealtime) return;
+  const std::int64_t now = steady_ms();
+  const auto due = [&](std::uint32_t k) {
+    return origin_ms_ + static_cast<std::int64_t>(std::llround(period_ms_ * k));
+  };
+  for (std::uint32_t n = 0; n < kMaxCatchUpSteps && due(next_step_) <= now; ++n) {
+    step(next_step_, next_step_ * tick_ms_);
+    ++next_step_;
+  }
+  if (now >= next_heartbeat_ms_) {
+    send_heartbeats();
+    next_heartbeat_ms_ = now + kHeartbeatMs;
+  }
+  node_->wake_at(std::min(due(next_step_), next_heartbeat_ms_));
+}
+
+void Runtime::send_heartbeats() {
+  wire::Heartbeat hb;
+  hb.product_state = core_->state();
+  if (hb.product_state < model_.state_region.size())
+    hb.region = model_.region_global[model_.state_region[hb.product_state]];
+  hb.mode = wire_mode(core_->mode());
+  for (std::uint16_t p = 0; p < agent_count_; ++p)
+    if (p != self_ && node_->peer_open(p)) (void)node_->send_peer(p, last_tick_ * tick_ms_, hb);
+}
+
+// --- the end ----------------------------------------------------------------------------------
+
+void Runtime::finish() {
+  if (phase_ == Phase::kStopping) return;
+  const std::uint64_t allocations =
+      phase_ == Phase::kBooting ? 0 : allocations_so_far().value_or(0) - stats_.boot_allocations;
+  phase_ = Phase::kStopping;
+  const std::uint32_t stamp =
+      clock_ == wire::ClockMode::kLockstep ? last_tick_ : last_tick_ * tick_ms_;
+  send_stats(stamp);
+  wire::Trace a = event_trace(wire::TraceEvent::kStats, stamp);
+  a.request_id = static_cast<std::uint32_t>(wire::StatsKind::kAllocations);
+  a.value = clamp32(allocations);
+  send_trace(stamp, a);
+  std::fprintf(
+      stderr,
+      "couplet-agent: stopped after tick %u: %u steps, %.1f us mean step, %llu "
+      "allocations after boot, %u handler memory fallbacks (largest op %u bytes)\n",
+      last_tick_, stats_.steps,
+      stats_.steps ? static_cast<double>(stats_.step_ns_total) / stats_.steps / 1000.0 : 0.0,
+      static_cast<unsigned long long>(allocations), handler_memory_stats().fallbacks,
+      handler_memory_stats().largest_request);
+  exit_code_ = kExitStopped;
+  node_->shutdown();
+}
+
+void Runtime::send_stats(std::uint32_t stamp) {
+  const NetStats& s = node_->stats();
+  const auto emit = [&](wire::StatsKind kind, std::optional<std::uint16_t> other,
+                        std::uint64_t value) {
+    wire::Trace t = event_trace(wire::TraceEvent::kStats, stamp);
+    if (kind != wire::StatsKind::kSent) t.request_id = static_cast<std::uint32_t>(kind);
+    t.other = other;
+    t.value = clamp32(value);
+    send_trace(stamp, t);
+  };
+  for (std::uint8_t type = static_cast<std::uint8_t>(wire::MessageType::kHeartbeat);
+       type <= static_cast<std::uint8_t>(wire::MessageType::kReturn); ++type) {
+    if (s.sent[type] > 0) emit(wire::StatsKind::kSent, type, s.sent[type]);
+    if (s.received[type] > 0) emit(wire::StatsKind::kReceived, type, s.received[type]);
+  }
+  const auto drops = drop_totals();
+  for (std::size_t r = 0; r < drops.size(); ++r)
+    if (drops[r] > 0) emit(wire::StatsKind::kDropped, static_cast<std::uint16_t>(r), drops[r]);
+  emit(wire::StatsKind::kResent, std::nullopt, core_->stats().resent_request);
+  emit(wire::StatsKind::kHandlerFallbacks, std::nullopt, handler_memory_stats().fallbacks);
+  emit(wire::StatsKind::kHandlerBytes, std::nullopt, handler_memory_stats().largest_request);
+  emit(wire::StatsKind::kStepMicros, std::nullopt, stats_.step_ns_total / 1000);
+  emit(wire::StatsKind::kSteps, std::nullopt, stats_.steps);
+  emit(wire::StatsKind::kStepMicrosMax, std::nullopt, stats_.step_ns_max / 1000);
+  emit(wire::StatsKind::kErrors, std::nullopt, core_->status_errors());
+  emit(wire::StatsKind::kConnectFailures, std::nullopt, s.connect_failures);
+  emit(wire::StatsKind::kLinksLost, std::nullopt, s.links_lost);
+}
+
+}  // namespace couplet::firmware::net

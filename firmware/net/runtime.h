@@ -1,0 +1,132 @@
+// The agent's main loop around its collaboration core (control-protocol.md): boot handshake
+// with the host (TickDone(0) and the boot traces once the mesh is complete), the lockstep loop
+// (act on Tick(t, n) once n peer messages stamped t-1 have arrived, in (sender, sequence)
+// order; send the outbox stamped t, the traces, TickDone), the realtime loop (step on the own
+// steady clock every tick/scale), heartbeats in realtime, and the final stats on Stop.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "firmware/core/agent.h"
+#include "firmware/net/node.h"
+#include "shared/core/fixed_vector.h"
+#include "shared/model/model_view.h"
+#include "shared/wire/messages.h"
+#include "shared/wire/run_stats.h"
+
+namespace couplet::firmware::net {
+
+inline constexpr std::size_t kMaxInbox = 1024;        // peer messages buffered between steps
+inline constexpr std::int64_t kHeartbeatMs = 1000;    // realtime: wall time between heartbeats
+inline constexpr std::uint32_t kMaxCatchUpSteps = 8;  // realtime: steps run back to back when late
+
+// Exit codes of couplet-agent.
+inline constexpr int kExitStopped = 0;   // Stop from the host
+inline constexpr int kExitBadImage = 2;  // refused at boot (record, image, start state)
+inline constexpr int kExitHostLost = 3;  // the control link died during the run
+inline constexpr int kExitNetwork = 4;   // cannot listen
+
+enum class Phase : std::uint8_t { kBooting, kReady, kRunning, kStopping };
+
+struct RuntimeStats {
+  std::uint32_t steps = 0;
+  std::uint64_t step_ns_total = 0;
+  std::uint64_t step_ns_max = 0;
+  std::uint32_t inbox_full = 0;
+  std::uint32_t ignored = 0;  // peer messages the core does not handle (Warning, ...) and strays
+  std::uint64_t boot_allocations = 0;
+  std::int64_t mesh_ms = 0;  // from start() to a complete mesh
+};
+
+class Runtime final : public NodeEvents {
+ public:
+  Runtime() = default;
+  Runtime(const Runtime&) = delete;
+  Runtime& operator=(const Runtime&) = delete;
+
+  // `core` is booted on `model`; `tick_ms` is the deployment's tick. Starts the node (errors of
+  // Node::start).
+  [[nodiscard]] Status start(asio::io_context& io, Node& node, const NodeConfig& config,
+                             AgentCore& core, const ModelView& model, std::uint32_t tick_ms);
+
+  [[nodiscard]] int exit_code() const { return exit_code_; }
+  [[nodiscard]] Phase phase() const { return phase_; }
+  [[nodiscard]] const RuntimeStats& stats() const { return stats_; }
+  [[nodiscard]] std::uint32_t last_tick() const { return last_tick_; }
+  [[nodiscard]] wire::ClockMode clock() const { return clock_; }
+
+  void on_peer_message(std::uint16_t peer, const wire::Received& m) override;
+  void on_host_message(const wire::Received& m) override;
+  void on_link_up(std::uint16_t peer) override;
+  void on_link_down(std::uint16_t peer) override;
+  void on_wakeup() override;
+
+ private:
+  struct Entry {
+    std::uint32_t sequence = 0;
+    Incoming in;
+  };
+  struct Arrivals {
+    std::uint32_t tick = 0xFFFFFFFFu;
+    std::uint32_t count = 0;
+  };
+  struct PendingLink {
+    std::uint16_t peer = 0;
+    bool up = false;
+  };
+
+  void become_ready();
+  void try_step();
+  void step(std::uint32_t tick, std::uint32_t stamp);
+  void collect_inbox(std::uint32_t before_tick, bool everything);
+  void report_network_events(std::uint32_t stamp);
+  void send_trace(std::uint32_t stamp, wire::Trace t);
+  [[nodiscard]] wire::Trace event_trace(wire::TraceEvent ev, std::uint32_t stamp) const;
+  void send_heartbeats();
+  void finish();
+  void send_stats(std::uint32_t stamp);
+  [[nodiscard]] std::uint32_t arrived(std::uint32_t tick) const;
+  void count_arrival(std::uint32_t tick);
+  [[nodiscard]] std::array<std::uint32_t, static_cast<std::size_t>(wire::DropReason::kCount)>
+  drop_totals() const;
+
+  asio::io_context* io_ = nullptr;
+  Node* node_ = nullptr;
+  AgentCore* core_ = nullptr;
+  ModelView model_{};
+  std::uint16_t self_ = 0;
+  std::uint16_t agent_count_ = 0;
+  bool have_host_ = false;
+  std::uint32_t tick_ms_ = 500;
+
+  Phase phase_ = Phase::kBooting;
+  int exit_code_ = kExitStopped;
+  std::int64_t started_ms_ = 0;
+  wire::ClockMode clock_ = wire::ClockMode::kLockstep;
+
+  // Lockstep.
+  bool tick_pending_ = false;
+  wire::Tick pending_{};
+  std::array<Arrivals, 4> arrivals_{};
+  std::uint32_t last_tick_ = 0;
+  std::array<std::uint16_t, kMaxAgents> sent_to_{};
+
+  // Realtime.
+  std::int64_t origin_ms_ = 0;  // steady clock reading at simulated time 0
+  double period_ms_ = 500.0;
+  std::uint32_t next_step_ = 1;
+  std::int64_t next_heartbeat_ms_ = 0;
+
+  FixedVector<Entry, kMaxInbox> entries_;
+  FixedVector<Incoming, kMaxInbox> inbox_;
+  std::array<std::uint16_t, kMaxInbox> order_{};
+
+  // Network events reported with the next step's traces.
+  FixedVector<PendingLink, 2 * kMaxAgents> link_events_;
+  std::array<std::uint32_t, static_cast<std::size_t>(wire::DropReason::kCount)> reported_drops_{};
+
+  RuntimeStats stats_{};
+};
+
+}  // namespace couplet::firmware::net

@@ -1,0 +1,745 @@
+#include "host/run/run.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <boost/asio.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <set>
+
+#include "host/run/deployment_info.h"
+#include "host/run/process.h"
+#include "host/run/trace_json.h"
+#include "host/util/error.h"
+#include "shared/wire/codec.h"
+#include "shared/wire/handshake.h"
+#include "shared/wire/session.h"
+
+namespace couplet::run {
+namespace {
+
+namespace asio = boost::asio;
+using Tcp = asio::ip::tcp;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::size_t kHostRxBytes = 1 << 16;
+constexpr auto kPollPeriod = std::chrono::milliseconds(20);
+constexpr auto kProgressPeriod = std::chrono::milliseconds(200);
+constexpr std::int64_t kRealtimeLeadMs = 300;  // Start → simulated time 0
+constexpr double kEofGrace = 1.0;  // seconds to wait for the last bytes after a process ended
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::int64_t unix_ms() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+std::string join_ids(const std::vector<std::string>& ids) {
+  std::string out;
+  for (const auto& id : ids) out += (out.empty() ? "" : ", ") + id;
+  return out;
+}
+
+struct StoredTrace {
+  std::uint32_t stamp = 0;
+  wire::Trace trace;
+};
+
+// One agent's control connection on the host side.
+struct Connection {
+  explicit Connection(asio::io_context& io) : socket(io) {}
+  Tcp::socket socket;
+  std::unique_ptr<wire::PeerSessionBuffer<kHostRxBytes>> rx =
+      std::make_unique<wire::PeerSessionBuffer<kHostRxBytes>>();
+  wire::Handshake handshake;
+  wire::Key tx_key;
+  std::optional<std::uint16_t> agent;  // once authenticated
+  std::vector<std::uint8_t> pending;   // frames waiting for the socket
+  std::vector<std::uint8_t> in_flight;
+  bool writing = false;
+  bool closed = false;
+};
+
+struct AgentState {
+  AgentProcess process;
+  AgentOutcome outcome;
+  Connection* connection = nullptr;
+  bool eof = false;  // its control connection ended
+  std::optional<Clock::time_point> ended_at;
+  std::uint32_t done_tick = 0;  // last TickDone
+  bool done_current = false;
+  std::vector<StoredTrace> traces;
+};
+
+enum class Phase { kBoot, kRunning, kStopping, kDone };
+
+class Orchestrator {
+ public:
+  Orchestrator(const scenario::Scenario& sc, DeploymentInfo info, TraceContext trace_ctx,
+               const RunOptions& options, std::uint32_t ticks, double duration)
+      : sc_(sc),
+        info_(std::move(info)),
+        trace_ctx_(std::move(trace_ctx)),
+        options_(options),
+        ticks_(ticks),
+        duration_(duration),
+        acceptor_(io_),
+        poll_timer_(io_),
+        signals_(io_, SIGINT, SIGTERM),
+        encoder_(wire::kHostSender) {
+    agents_.resize(info_.agents.size());
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+      AgentOutcome& o = agents_[i].outcome;
+      o.id = info_.agents[i].id;
+      o.group = info_.agents[i].group_name;
+      o.index = static_cast<std::uint16_t>(i);
+    }
+    expected_.assign(agents_.size(), 0);
+    next_expected_.assign(agents_.size(), 0);
+    progress_ = !options.quiet && ::isatty(STDERR_FILENO) == 1;
+  }
+
+  RunResult run();
+
+ private:
+  void listen();
+  void start_accept();
+  void spawn_all();
+  void start_read(Connection* c);
+  void on_frame(Connection* c, const wire::Received& m);
+  void send(Connection* c, std::uint32_t tick, const wire::Message& m);
+  void start_write(Connection* c);
+  void close(Connection* c);
+  void on_agent_message(std::uint16_t agent, const wire::Received& m);
+  void all_booted();
+  void send_tick();
+  void begin_stop(const std::string& error);
+  void on_poll();
+  void check_processes();
+  void show_progress(bool final);
+  [[nodiscard]] RunView view() const;
+  RunResult finish();
+
+  const scenario::Scenario& sc_;
+  DeploymentInfo info_;
+  TraceContext trace_ctx_;
+  const RunOptions& options_;
+  std::uint32_t ticks_;
+  double duration_;
+
+  asio::io_context io_;
+  Tcp::acceptor acceptor_;
+  asio::steady_timer poll_timer_;
+  asio::signal_set signals_;
+  wire::FrameEncoder encoder_;
+  std::vector<std::unique_ptr<Connection>> connections_;
+  std::vector<AgentState> agents_;
+
+  Phase phase_ = Phase::kBoot;
+  Clock::time_point started_;
+  Clock::time_point boot_deadline_;
+  Clock::time_point tick_sent_;
+  Clock::time_point stop_deadline_;
+  Clock::time_point realtime_end_;
+  Clock::time_point last_progress_;
+  std::uint32_t tick_ = 0;  // last Tick sent (lockstep)
+  std::uint32_t done_count_ = 0;
+  std::vector<std::uint32_t> expected_;       // for the Tick being answered
+  std::vector<std::uint32_t> next_expected_;  // summed from TickDone(tick_)
+  double tick_wall_total_ = 0.0;
+  std::uint32_t ticks_timed_ = 0;
+  double boot_seconds_ = 0.0;
+  std::vector<std::string> errors_;
+  bool progress_ = false;
+  bool progress_shown_ = false;
+};
+
+void Orchestrator::listen() {
+  boost::system::error_code ec;
+  const Tcp::endpoint at(
+      asio::ip::make_address(info_.control_host.empty() ? "127.0.0.1" : info_.control_host, ec),
+      info_.control_port);
+  if (ec) throw UserError("control host '" + info_.control_host + "' is not a numeric address");
+  acceptor_.open(at.protocol(), ec);
+  if (!ec) acceptor_.set_option(Tcp::acceptor::reuse_address(true), ec);
+  if (!ec) acceptor_.bind(at, ec);
+  if (!ec) acceptor_.listen(asio::socket_base::max_listen_connections, ec);
+  if (ec)
+    throw UserError("cannot listen for the agents on " + at.address().to_string() + ":" +
+                    std::to_string(at.port()) + ": " + ec.message());
+  start_accept();
+}
+
+void Orchestrator::start_accept() {
+  auto c = std::make_unique<Connection>(io_);
+  Connection* raw = c.get();
+  connections_.push_back(std::move(c));
+  acceptor_.async_accept(raw->socket, [this, raw](const boost::system::error_code& ec) {
+    if (ec) {
+      raw->closed = true;
+      return;
+    }
+    boost::system::error_code ignored;
+    raw->socket.set_option(Tcp::no_delay(true), ignored);
+    raw->rx->reset(info_.key);
+    raw->tx_key = info_.key;
+    raw->handshake.start_responder(info_.key, wire::kHostSender, wire::random_nonce());
+    start_read(raw);
+    if (phase_ != Phase::kDone) start_accept();
+  });
+}
+
+void Orchestrator::spawn_all() {
+  const std::filesystem::path logs = std::filesystem::path(options_.rundir) / "logs";
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    AgentState& a = agents_[i];
+    a.outcome.log_path = (logs / (a.outcome.id + ".log")).string();
+    a.process.spawn(info_.agents[i].path, a.outcome.log_path);
+    a.outcome.pid = a.process.pid();
+    a.outcome.exit = "running";
+  }
+}
+
+void Orchestrator::start_read(Connection* c) {
+  const auto space = c->rx->writable();
+  if (space.empty()) {
+    close(c);
+    return;
+  }
+  c->socket.async_read_some(
+      asio::buffer(space.data(), space.size()),
+      [this, c](const boost::system::error_code& ec, std::size_t n) {
+        if (c->closed) return;
+        if (ec) {
+          c->rx->end_of_stream();
+          close(c);
+          return;
+        }
+        c->rx->commit(n);
+        wire::Received m;
+        for (;;) {
+          const std::uint64_t before = c->rx->drops().frames();
+          const wire::StreamEvent ev = c->rx->poll(m);
+          if (ev == wire::StreamEvent::kClose || (!c->agent && c->rx->drops().frames() != before)) {
+            close(c);  // a stranger or a broken stream on the control port
+            return;
+          }
+          if (ev == wire::StreamEvent::kNeedMore) break;
+          on_frame(c, m);
+          if (c->closed) return;
+        }
+        start_read(c);
+      });
+}
+
+void Orchestrator::on_frame(Connection* c, const wire::Received& m) {
+  if (c->agent) {
+    on_agent_message(*c->agent, m);
+    return;
+  }
+  const std::uint16_t sender = m.header.sender;
+  if (const auto* hello = std::get_if<wire::Hello>(&m.message)) {
+    const auto ack = c->handshake.on_hello(sender, *hello);
+    if (!ack.ok() || hello->agent >= agents_.size()) {
+      close(c);
+      return;
+    }
+    send(c, 0, *ack);
+    return;
+  }
+  if (const auto* proof = std::get_if<wire::HelloProof>(&m.message)) {
+    if (c->handshake.on_proof(sender, *proof) != Status::kOk) {
+      close(c);
+      return;
+    }
+    const std::uint16_t agent = *c->handshake.peer();
+    AgentState& a = agents_[agent];
+    if (a.connection != nullptr && !a.connection->closed) {
+      close(c);  // one control link per agent
+      return;
+    }
+    c->agent = agent;
+    c->rx->set_session_key(c->handshake.session_key());
+    c->tx_key = c->handshake.session_key();
+    a.connection = c;
+    a.outcome.connected = true;
+    return;
+  }
+  close(c);
+}
+
+void Orchestrator::send(Connection* c, std::uint32_t tick, const wire::Message& m) {
+  if (c == nullptr || c->closed) return;
+  std::array<std::uint8_t, wire::kMaxFrameSize> frame;
+  const auto n = encoder_.encode(c->tx_key, tick, m, frame);
+  if (!n.ok())
+    throw std::logic_error(std::string("cannot encode a control frame: ") + to_string(n.status()));
+  c->pending.insert(c->pending.end(), frame.begin(), frame.begin() + static_cast<long>(*n));
+  start_write(c);
+}
+
+void Orchestrator::start_write(Connection* c) {
+  if (c->writing || c->pending.empty() || c->closed) return;
+  c->in_flight.swap(c->pending);
+  c->pending.clear();
+  c->writing = true;
+  asio::async_write(c->socket, asio::buffer(c->in_flight),
+                    [this, c](const boost::system::error_code& ec, std::size_t) {
+                      c->writing = false;
+                      c->in_flight.clear();
+                      if (c->closed) return;
+                      if (ec) {
+                        close(c);
+                        return;
+                      }
+                      start_write(c);
+                    });
+}
+
+void Orchestrator::close(Connection* c) {
+  if (c->closed) return;
+  c->closed = true;
+  boost::system::error_code ignored;
+  c->socket.close(ignored);
+  if (c->agent) {
+    AgentState& a = agents_[*c->agent];
+    if (a.connection == c) a.eof = true;
+  }
+}
+
+void Orchestrator::on_agent_message(std::uint16_t agent, const wire::Received& m) {
+  AgentState& a = agents_[agent];
+  if (const auto* t = std::get_if<wire::Trace>(&m.message)) {
+    if (t->agent != agent) return;  // an agent speaks for itself only
+    a.traces.push_back({m.header.tick, *t});
+    return;
+  }
+  const auto* done = std::get_if<wire::TickDone>(&m.message);
+  if (done == nullptr) return;
+  if (phase_ == Phase::kBoot) {
+    if (done->t != 0 || a.outcome.booted) return;
+    a.outcome.booted = true;
+    if (std::all_of(agents_.begin(), agents_.end(),
+                    [](const AgentState& s) { return s.outcome.booted; }))
+      all_booted();
+    return;
+  }
+  if (phase_ != Phase::kRunning || options_.clock != wire::ClockMode::kLockstep) return;
+  if (done->t != tick_ || a.done_current) {
+    errors_.push_back(a.outcome.id + " answered tick " + std::to_string(done->t) + " while tick " +
+                      std::to_string(tick_) + " was running");
+    begin_stop("");
+    return;
+  }
+  a.done_current = true;
+  a.done_tick = done->t;
+  for (const auto& pc : done->sent)
+    if (pc.peer < next_expected_.size()) next_expected_[pc.peer] += pc.count;
+  if (++done_count_ < agents_.size()) return;
+  tick_wall_total_ += seconds_since(tick_sent_) * 1000.0;
+  ++ticks_timed_;
+  if (tick_ >= ticks_) {
+    begin_stop("");
+    return;
+  }
+  send_tick();
+}
+
+void Orchestrator::all_booted() {
+  boot_seconds_ = seconds_since(started_);
+  phase_ = Phase::kRunning;
+  wire::Start start;
+  start.clock = options_.clock;
+  start.seed = options_.seed;
+  start.tick_ms = trace_ctx_.tick_ms;
+  start.scale_milli = static_cast<std::uint32_t>(std::llround(options_.scale * 1000.0));
+  if (start.scale_milli == 0) start.scale_milli = 1;
+  if (options_.clock == wire::ClockMode::kRealtime) {
+    start.start_time_ms = static_cast<std::uint64_t>(unix_ms() + kRealtimeLeadMs);
+    realtime_end_ = Clock::now() + std::chrono::milliseconds(kRealtimeLeadMs) +
+                    std::chrono::duration_cast<Clock::duration>(
+                        std::chrono::duration<double>(duration_ / options_.scale));
+  }
+  for (AgentState& a : agents_) send(a.connection, 0, start);
+  if (options_.clock == wire::ClockMode::kRealtime) {
+    if (options_.on_tick) options_.on_tick(0, view());
+    return;
+  }
+  send_tick();
+}
+
+void Orchestrator::send_tick() {
+  ++tick_;
+  expected_ = next_expected_;
+  std::fill(next_expected_.begin(), next_expected_.end(), 0);
+  done_count_ = 0;
+  for (AgentState& a : agents_) a.done_current = false;
+  if (options_.on_tick) options_.on_tick(tick_, view());
+  tick_sent_ = Clock::now();
+  for (std::size_t k = 0; k < agents_.size(); ++k) {
+    wire::Tick t;
+    t.t = tick_;
+    t.expected = static_cast<std::uint16_t>(std::min<std::uint32_t>(expected_[k], 0xFFFF));
+    send(agents_[k].connection, tick_, t);
+  }
+}
+
+void Orchestrator::begin_stop(const std::string& error) {
+  if (!error.empty()) errors_.push_back(error);
+  if (phase_ == Phase::kStopping || phase_ == Phase::kDone) return;
+  phase_ = Phase::kStopping;
+  stop_deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(options_.stop_grace));
+  const std::uint32_t stamp = options_.clock == wire::ClockMode::kLockstep ? tick_ : 0;
+  for (AgentState& a : agents_) send(a.connection, stamp, wire::Stop{});
+}
+
+RunView Orchestrator::view() const {
+  RunView v;
+  v.control_port = info_.control_port;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    v.agent_ids.push_back(info_.agents[i].id);
+    v.agent_ports.push_back(info_.agents[i].port);
+    v.pids.push_back(agents_[i].process.pid());
+  }
+  return v;
+}
+
+void Orchestrator::check_processes() {
+  for (AgentState& a : agents_) {
+    if (a.ended_at || !a.process.running()) continue;
+    const auto st = a.process.poll();
+    if (!st) continue;
+    a.ended_at = Clock::now();
+    a.outcome.exit_code = st->code;
+    a.outcome.exit_signal = st->signal;
+    const bool clean = phase_ == Phase::kStopping && st->code == 0 && st->signal == 0 &&
+                       a.outcome.exit != "killed";
+    if (a.outcome.exit != "killed") a.outcome.exit = clean ? "ok" : "crashed";
+    if (!clean && phase_ != Phase::kStopping) {
+      std::string when =
+          phase_ == Phase::kBoot ? "during boot" : "during tick " + std::to_string(tick_);
+      begin_stop("agent " + a.outcome.id + " died unexpectedly " + when + " (" + describe(*st) +
+                 "); its log: " + a.outcome.log_path);
+    } else if (!clean && a.outcome.exit == "crashed") {
+      errors_.push_back("agent " + a.outcome.id + " did not stop cleanly (" + describe(*st) +
+                        "); its log: " + a.outcome.log_path);
+    }
+  }
+}
+
+void Orchestrator::on_poll() {
+  const auto now = Clock::now();
+  check_processes();
+  if (phase_ == Phase::kBoot && now >= boot_deadline_) {
+    std::vector<std::string> never, incomplete;
+    for (const AgentState& a : agents_) {
+      if (!a.outcome.connected)
+        never.push_back(a.outcome.id);
+      else if (!a.outcome.booted)
+        incomplete.push_back(a.outcome.id);
+    }
+    std::string msg = "boot timeout after " +
+                      std::to_string(static_cast<int>(std::lround(seconds_since(started_)))) +
+                      " s:";
+    if (!never.empty()) msg += " agents that never connected: " + join_ids(never) + ";";
+    if (!incomplete.empty())
+      msg += " agents connected but without a complete mesh: " + join_ids(incomplete) + ";";
+    msg.pop_back();
+    begin_stop(msg);
+  }
+  if (phase_ == Phase::kRunning && options_.clock == wire::ClockMode::kLockstep &&
+      seconds_since(tick_sent_) > options_.tick_timeout) {
+    std::vector<std::string> silent;
+    for (const AgentState& a : agents_)
+      if (!a.done_current) silent.push_back(a.outcome.id);
+    begin_stop("tick " + std::to_string(tick_) + " timed out after " +
+               std::to_string(static_cast<int>(options_.tick_timeout)) +
+               " s; agents that did not answer: " + join_ids(silent));
+  }
+  if (phase_ == Phase::kRunning && options_.clock == wire::ClockMode::kRealtime &&
+      now >= realtime_end_)
+    begin_stop("");
+  if (phase_ == Phase::kStopping) {
+    if (now >= stop_deadline_)
+      for (AgentState& a : agents_)
+        if (a.process.running()) {
+          a.outcome.exit = "killed";
+          const ExitStatus st = a.process.kill_and_reap();
+          a.ended_at = now;
+          a.outcome.exit_code = st.code;
+          a.outcome.exit_signal = st.signal;
+          errors_.push_back("agent " + a.outcome.id + " did not exit within " +
+                            std::to_string(options_.stop_grace) + " s of Stop; killed");
+        }
+    const bool all_done = std::all_of(agents_.begin(), agents_.end(), [&](const AgentState& a) {
+      if (a.process.running()) return false;
+      const bool waited =
+          a.ended_at && std::chrono::duration<double>(now - *a.ended_at).count() > kEofGrace;
+      return a.connection == nullptr || a.eof || waited;
+    });
+    if (all_done) {
+      phase_ = Phase::kDone;
+      io_.stop();
+      return;
+    }
+  }
+  if (progress_ && now - last_progress_ >= kProgressPeriod) {
+    last_progress_ = now;
+    show_progress(false);
+  }
+  poll_timer_.expires_after(kPollPeriod);
+  poll_timer_.async_wait([this](const boost::system::error_code& ec) {
+    if (!ec) on_poll();
+  });
+}
+
+void Orchestrator::show_progress(bool final) {
+  if (final) {
+    if (progress_shown_) std::fprintf(stderr, "\r\033[K");
+    return;
+  }
+  std::size_t booted = 0;
+  for (const AgentState& a : agents_) booted += a.outcome.booted ? 1 : 0;
+  char line[160];
+  if (phase_ == Phase::kBoot) {
+    std::snprintf(line, sizeof line, "couplet run: booting %zu/%zu agents", booted, agents_.size());
+  } else if (options_.clock == wire::ClockMode::kLockstep) {
+    std::snprintf(line, sizeof line, "couplet run: tick %u/%u (%.0f%%), %zu agents, %.1f s", tick_,
+                  ticks_, 100.0 * tick_ / std::max<std::uint32_t>(ticks_, 1), agents_.size(),
+                  seconds_since(started_));
+  } else {
+    const double left =
+        std::max(0.0, std::chrono::duration<double>(realtime_end_ - Clock::now()).count());
+    std::snprintf(line, sizeof line, "couplet run: realtime x%.3g, %.1f s left, %zu agents",
+                  options_.scale, left, agents_.size());
+  }
+  std::fprintf(stderr, "\r\033[K%s", line);
+  std::fflush(stderr);
+  progress_shown_ = true;
+}
+
+RunResult Orchestrator::run() {
+  started_ = Clock::now();
+  const double boot_timeout = options_.boot_timeout > 0.0
+                                  ? options_.boot_timeout
+                                  : 10.0 + 0.05 * static_cast<double>(agents_.size());
+  boot_deadline_ = started_ + std::chrono::duration_cast<Clock::duration>(
+                                  std::chrono::duration<double>(boot_timeout));
+  listen();
+  signals_.async_wait([this](const boost::system::error_code& ec, int sig) {
+    if (!ec) begin_stop(std::string("interrupted by signal ") + std::to_string(sig));
+  });
+  try {
+    spawn_all();
+  } catch (const UserError& e) {
+    errors_.push_back(e.what());
+    begin_stop("");
+  }
+  on_poll();
+  io_.run();
+  // Anything still alive (an early exit of io.run) is not left behind.
+  for (AgentState& a : agents_)
+    if (a.process.running()) {
+      a.outcome.exit = "killed";
+      const ExitStatus st = a.process.kill_and_reap();
+      a.outcome.exit_code = st.code;
+      a.outcome.exit_signal = st.signal;
+    }
+  if (progress_) show_progress(true);
+  return finish();
+}
+
+RunResult Orchestrator::finish() {
+  RunResult r;
+  r.clock = options_.clock == wire::ClockMode::kLockstep ? "lockstep" : "realtime";
+  r.wall_seconds = seconds_since(started_);
+  r.boot_seconds = boot_seconds_;
+  r.tick_wall_ms_mean = ticks_timed_ ? tick_wall_total_ / ticks_timed_ : 0.0;
+
+  // trace.jsonl: (tick, agent index, the agent's own order); stats last for each agent.
+  TraceConverter conv(trace_ctx_);
+  struct Line {
+    std::uint32_t tick;
+    std::uint16_t agent;
+    std::size_t order;
+    OrderedJson json;
+  };
+  std::vector<Line> lines;
+  std::uint32_t last_tick = 0;
+  for (std::uint16_t i = 0; i < agents_.size(); ++i) {
+    AgentState& a = agents_[i];
+    for (std::size_t k = 0; k < a.traces.size(); ++k) {
+      const StoredTrace& st = a.traces[k];
+      auto j = conv.convert(st.stamp, st.trace);
+      if (!j) continue;
+      const std::uint32_t tick = conv.tick_of(st.stamp);
+      last_tick = std::max(last_tick, tick);
+      if ((*j)["event"] == "arrive" && (*j)["accepting"] == true) ++a.outcome.deliveries;
+      lines.push_back({tick, i, k, std::move(*j)});
+    }
+    const AgentCounters& c = conv.counters(i);
+    if (c.seen) {
+      lines.push_back({conv.tick_of(c.stamp), i, a.traces.size(), conv.stats_event(i)});
+      AgentOutcome& o = a.outcome;
+      o.stats_received = true;
+      o.allocations_after_boot = c.allocations_after_boot;
+      o.handler_fallbacks = c.handler_fallbacks;
+      o.handler_bytes = c.handler_bytes;
+      o.steps = c.steps;
+      o.step_us_mean = c.steps ? static_cast<double>(c.step_micros) / static_cast<double>(c.steps) : 0.0;
+      o.step_us_max = c.step_micros_max;
+      o.connect_failures = c.connect_failures;
+      o.dropped = c.dropped;
+      for (const auto& [type, n] : c.sent) r.messages[type] += n;
+    }
+  }
+  std::stable_sort(lines.begin(), lines.end(), [](const Line& x, const Line& y) {
+    if (x.tick != y.tick) return x.tick < y.tick;
+    if (x.agent != y.agent) return x.agent < y.agent;
+    return x.order < y.order;
+  });
+  r.trace_path = (std::filesystem::path(options_.rundir) / "trace.jsonl").string();
+  {
+    std::ofstream out(r.trace_path, std::ios::binary | std::ios::trunc);
+    for (const Line& l : lines) {
+      const std::string s = l.json.dump();
+      out << s << '\n';
+      r.events.push_back(nlohmann::json::parse(s));
+    }
+    if (!out) errors_.push_back(r.trace_path + ": cannot write the trace");
+  }
+
+  r.ticks = options_.clock == wire::ClockMode::kLockstep ? (phase_ == Phase::kBoot ? 0 : tick_)
+                                                         : last_tick;
+  r.sim_seconds = r.ticks * trace_ctx_.tick_seconds;
+  for (AgentState& a : agents_) {
+    if (!a.outcome.booted && errors_.empty())
+      errors_.push_back("agent " + a.outcome.id + " never booted");
+    if (a.outcome.exit == "ok" && !a.outcome.stats_received)
+      errors_.push_back("agent " + a.outcome.id + " stopped without sending its stats");
+    r.agents.push_back(a.outcome);
+  }
+  const bool all_ok = std::all_of(r.agents.begin(), r.agents.end(),
+                                  [](const AgentOutcome& o) { return o.exit == "ok"; });
+  if (options_.clock == wire::ClockMode::kLockstep && tick_ < ticks_ && errors_.empty())
+    errors_.push_back("the run ended at tick " + std::to_string(tick_) + " of " +
+                      std::to_string(ticks_));
+  r.errors = errors_;
+  r.ok = errors_.empty() && all_ok;
+  r.summary_path = (std::filesystem::path(options_.rundir) / "summary.json").string();
+  std::ofstream(r.summary_path, std::ios::binary | std::ios::trunc)
+      << summary_json(sc_, r).dump(2) << "\n";
+  return r;
+}
+
+}  // namespace
+
+nlohmann::json summary_json(const scenario::Scenario& scenario, const RunResult& r) {
+  nlohmann::ordered_json j;
+  j["scenario"] = scenario.name;
+  j["ticks"] = r.ticks;
+  j["duration"] = r.sim_seconds;
+  j["clock"] = r.clock;
+  j["ok"] = r.ok;
+  j["errors"] = r.errors;
+  j["agents"] = nlohmann::ordered_json::array();
+  for (const auto& a : r.agents) {
+    nlohmann::ordered_json o;
+    o["id"] = a.id;
+    o["group"] = a.group;
+    o["deliveries"] = a.deliveries;
+    o["exit"] = a.exit;
+    o["exit_code"] = a.exit_code;
+    if (a.exit_signal != 0) o["signal"] = a.exit_signal;
+    o["allocations_after_boot"] =
+        a.allocations_after_boot ? nlohmann::ordered_json(*a.allocations_after_boot) : nullptr;
+    o["handler_fallbacks"] = a.handler_fallbacks;
+    o["steps"] = a.steps;
+    o["step_us_mean"] = a.step_us_mean;
+    o["step_us_max"] = a.step_us_max;
+    o["connect_failures"] = a.connect_failures;
+    o["dropped"] = a.dropped;
+    o["log"] = a.log_path;
+    j["agents"].push_back(o);
+  }
+  j["wall_seconds"] = r.wall_seconds;
+  j["boot_seconds"] = r.boot_seconds;
+  j["tick_wall_ms_mean"] = r.tick_wall_ms_mean;
+  j["messages"] = r.messages;
+  return nlohmann::json::parse(j.dump());
+}
+
+RunResult run_deployment(const scenario::Scenario& scenario,
+                         const std::vector<image::ModelData>& models,
+                         const std::vector<deploy::AgentBinary>& agents,
+                         const RunOptions& options) {
+  if (options.rundir.empty()) throw UserError("run: no run directory given");
+  if (options.clock == wire::ClockMode::kRealtime && !(options.scale > 0.0))
+    throw UserError("run: --scale must be positive");
+  if (options.ticks && options.duration)
+    throw UserError("run: give either a number of ticks or a duration, not both");
+  std::error_code fec;
+  std::filesystem::create_directories(std::filesystem::path(options.rundir) / "logs", fec);
+  if (fec) throw UserError(options.rundir + ": cannot create the run directory: " + fec.message());
+
+  DeploymentInfo info = read_deployment(agents);
+  // The deployment must be the scenario's: same agents, groups by name, a model for each.
+  if (info.agents.size() != scenario.agent_count())
+    throw UserError("run: the deployment has " + std::to_string(info.agents.size()) +
+                    " agents, the scenario " + std::to_string(scenario.agent_count()));
+  TraceContext ctx;
+  ctx.scenario = &scenario;
+  ctx.prop_names = global_prop_names(models);
+  ctx.tick_seconds = scenario.run.tick;
+  ctx.tick_ms = static_cast<std::uint32_t>(std::lround(info.tick * 1000.0));
+  ctx.realtime = options.clock == wire::ClockMode::kRealtime;
+  for (const auto& a : info.agents) {
+    const auto g = std::find_if(scenario.groups.begin(), scenario.groups.end(),
+                                [&](const scenario::Group& x) { return x.name == a.group_name; });
+    if (g == scenario.groups.end())
+      throw UserError("run: agent " + a.id + " belongs to group '" + a.group_name +
+                      "', which the scenario does not have");
+    if (std::none_of(g->agents.begin(), g->agents.end(),
+                     [&](const scenario::Agent& x) { return x.id == a.id; }))
+      throw UserError("run: agent " + a.id + " is not in group '" + a.group_name +
+                      "' of the scenario");
+    const auto m = std::find_if(models.begin(), models.end(),
+                                [&](const image::ModelData& x) { return x.group == a.group_name; });
+    if (m == models.end()) throw UserError("run: no model for group '" + a.group_name + "'");
+    ctx.agents.push_back({a.id, a.group_name, &*m});
+  }
+
+  const double tick_s = scenario.run.tick > 0 ? scenario.run.tick : info.tick;
+  std::uint32_t ticks = 100;
+  double duration = ticks * tick_s;
+  if (options.ticks) {
+    ticks = *options.ticks;
+    duration = ticks * tick_s;
+  } else if (options.duration) {
+    if (!(*options.duration > 0.0)) throw UserError("run: the duration must be positive");
+    duration = *options.duration;
+    ticks = static_cast<std::uint32_t>(std::ceil(duration / tick_s - 1e-9));
+  }
+  if (ticks == 0) throw UserError("run: the run needs at least one tick");
+
+  if (options.assign_ports) {
+    const auto ports = pick_free_ports(info.agents.size() + 1);
+    assign_loopback_ports(info, std::vector<std::uint16_t>(ports.begin(), ports.end() - 1),
+                          ports.back());
+  }
+  if (info.control_port == 0) throw UserError("run: the deployment names no host control port");
+  Orchestrator o(scenario, std::move(info), std::move(ctx), options, ticks, duration);
+  return o.run();
+}
+
+}  // namespace couplet::run

@@ -1,0 +1,105 @@
+// The orchestrator behind `couplet run` (DESIGN.md, Time in a run; control-protocol.md): starts
+// every deployed agent binary as its own process on loopback, serves the control link, keeps
+// lockstep time (Tick / TickDone) or starts and ends a realtime run, collects the agents' trace
+// events into RUNDIR/trace.jsonl and writes RUNDIR/summary.json, and stops the agents cleanly
+// (Stop, then SIGKILL after a grace period). The agents talk to each other directly.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "host/deploy/agents.h"
+#include "host/image/model_data.h"
+#include "host/scenario/scenario.h"
+#include "shared/wire/messages.h"
+
+namespace couplet::run {
+
+// What a test hook sees of a run in progress.
+struct RunView {
+  std::vector<std::string> agent_ids;      // by deployment index
+  std::vector<std::uint16_t> agent_ports;  // where each agent listens (127.0.0.1)
+  std::vector<int> pids;
+  std::uint16_t control_port = 0;
+};
+
+struct RunOptions {
+  // Length of the run: `ticks` lockstep ticks, or `duration` simulated seconds (either clock);
+  // neither gives 100 ticks.
+  std::optional<std::uint32_t> ticks;
+  std::optional<double> duration;
+  wire::ClockMode clock = wire::ClockMode::kLockstep;
+  std::uint64_t seed = 0;
+  double scale = 1.0;  // realtime: simulated seconds per wall second
+  std::string rundir;  // created if missing; logs/, trace.jsonl, summary.json go here
+  bool quiet = false;  // no progress line even on a terminal
+  // Patch fresh loopback ports into the binaries' records before starting them.
+  bool assign_ports = true;
+  double boot_timeout = 0.0;   // seconds until every agent reports TickDone(0); 0: 10 + 0.05/agent
+  double tick_timeout = 10.0;  // seconds an agent may take to answer one Tick
+  double stop_grace = 3.0;     // seconds between Stop and SIGKILL
+  // Test hook, called on the host's thread: in lockstep before Tick(t) is sent (t >= 1), in
+  // realtime once after Start (t = 0). The agents wait while it runs.
+  std::function<void(std::uint32_t tick, const RunView& view)> on_tick;
+};
+
+struct AgentOutcome {
+  std::string id;
+  std::string group;
+  std::uint16_t index = 0;
+  int pid = -1;
+  // "ok" (stopped by Stop, exit 0), "crashed" (ended before Stop, or non-zero exit), "killed"
+  // (still running after the grace period), "not_started".
+  std::string exit = "not_started";
+  int exit_code = -1;
+  int exit_signal = 0;
+  bool connected = false;      // completed the control handshake
+  bool booted = false;         // reported TickDone(0)
+  std::size_t deliveries = 0;  // accepting visits
+  bool stats_received = false;
+  std::optional<std::uint64_t> allocations_after_boot;
+  std::uint64_t handler_fallbacks = 0;
+  std::uint64_t handler_bytes = 0;  // largest async operation state seen
+  std::uint64_t steps = 0;
+  double step_us_mean = 0.0;
+  std::uint64_t step_us_max = 0;
+  std::uint64_t connect_failures = 0;
+  std::map<std::string, std::uint64_t> dropped;  // by reason
+  std::string log_path;
+};
+
+struct RunResult {
+  bool ok = false;                  // every agent booted, ran to the end and stopped cleanly
+  std::vector<std::string> errors;  // why not, one line each
+  std::string clock;
+  std::uint32_t ticks = 0;  // ticks completed (lockstep) or simulated (realtime)
+  double sim_seconds = 0.0;
+  double wall_seconds = 0.0;
+  double boot_seconds = 0.0;           // wall time until every agent reported TickDone(0)
+  double tick_wall_ms_mean = 0.0;      // lockstep: Tick(t) sent → last TickDone(t), mean
+  std::vector<AgentOutcome> agents;    // by deployment index
+  std::vector<nlohmann::json> events;  // the lines of trace.jsonl, in order
+  std::map<std::string, std::uint64_t> messages;  // peer messages sent, by type, all agents
+  std::string trace_path;
+  std::string summary_path;
+};
+
+// Runs a deployment. `models` are the groups' ModelData (any order; matched by group name) and
+// `agents` the binaries written by deploy. Throws UserError when the inputs do not fit together
+// (a scenario agent without a binary, a group without a model, a bad run length or rundir);
+// everything that goes wrong while running ends up in RunResult::errors.
+[[nodiscard]] RunResult run_deployment(const scenario::Scenario& scenario,
+                                       const std::vector<image::ModelData>& models,
+                                       const std::vector<deploy::AgentBinary>& agents,
+                                       const RunOptions& options);
+
+[[nodiscard]] nlohmann::json summary_json(const scenario::Scenario& scenario,
+                                          const RunResult& result);
+
+}  // namespace couplet::run

@@ -1,0 +1,92 @@
+// Turns the agents' wire::Trace events into the JSON lines of RUNDIR/trace.jsonl
+// (control-protocol.md, "Trace conversion"; trace-format.md): product states become region ids
+// and Büchi states through each group's ModelData, proposition bits become names, agent indices
+// become ids; the end-of-run kStats counters fold into one `stats` event per agent.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "host/image/model_data.h"
+#include "host/scenario/scenario.h"
+#include "shared/wire/messages.h"
+
+namespace couplet::run {
+
+using OrderedJson = nlohmann::ordered_json;
+
+struct TraceAgent {
+  std::string id;
+  std::string group;                        // group name
+  const image::ModelData* model = nullptr;  // the group's model
+};
+
+struct TraceContext {
+  const scenario::Scenario* scenario = nullptr;
+  std::vector<TraceAgent> agents;       // by deployment index
+  std::vector<std::string> prop_names;  // global proposition bit → name
+  double tick_seconds = 0.5;
+  bool realtime = false;
+  std::uint32_t tick_ms = 500;
+};
+
+// The global proposition names of a deployment, from the groups' models (prop_global).
+[[nodiscard]] std::vector<std::string> global_prop_names(
+    const std::vector<image::ModelData>& models);
+
+// End-of-run counters of one agent (its kStats events).
+struct AgentCounters {
+  bool seen = false;
+  std::map<std::string, std::uint64_t> sent;
+  std::map<std::string, std::uint64_t> received;
+  std::map<std::string, std::uint64_t> dropped;
+  std::uint64_t resent = 0;
+  std::optional<std::uint64_t> allocations_after_boot;
+  std::uint64_t handler_fallbacks = 0;
+  std::uint64_t handler_bytes = 0;
+  std::uint64_t step_micros = 0;
+  std::uint64_t steps = 0;
+  std::uint64_t step_micros_max = 0;
+  std::uint64_t errors = 0;
+  std::uint64_t connect_failures = 0;
+  std::uint64_t links_lost = 0;
+  std::uint32_t stamp = 0;  // the tick (lockstep) or ms (realtime) the counters were sent at
+};
+
+class TraceConverter {
+ public:
+  explicit TraceConverter(TraceContext context);
+
+  // One event stamped `stamp` (the frame's tick: a lockstep tick, or ms in realtime). kStats
+  // events are absorbed into counters() and give nothing here.
+  [[nodiscard]] std::optional<OrderedJson> convert(std::uint32_t stamp, const wire::Trace& t);
+  // The `stats` event of an agent whose counters arrived.
+  [[nodiscard]] OrderedJson stats_event(std::uint16_t agent) const;
+  [[nodiscard]] const AgentCounters& counters(std::uint16_t agent) const {
+    return counters_.at(agent);
+  }
+  // The tick an event stamped `stamp` belongs to.
+  [[nodiscard]] std::uint32_t tick_of(std::uint32_t stamp) const;
+
+ private:
+  [[nodiscard]] OrderedJson common(std::uint32_t stamp, const wire::Trace& t,
+                                   const char* event) const;
+  [[nodiscard]] std::string region_of(std::uint16_t agent, std::uint32_t state,
+                                      std::uint16_t fallback) const;
+  [[nodiscard]] std::optional<std::uint32_t> q_of(std::uint16_t agent, std::uint32_t state) const;
+  [[nodiscard]] OrderedJson props(PropSet set) const;
+  [[nodiscard]] std::string prop(PropSet set) const;
+  [[nodiscard]] OrderedJson agent_id(const std::optional<std::uint16_t>& a) const;
+  void absorb_stats(std::uint32_t stamp, const wire::Trace& t);
+
+  TraceContext ctx_;
+  std::vector<std::string> modes_;  // current mode per agent, for `previous`
+  std::vector<AgentCounters> counters_;
+};
+
+}  // namespace couplet::run

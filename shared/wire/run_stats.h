@@ -1,0 +1,88 @@
+// How an agent reports its end-of-run counters to the host as kStats trace events
+// (control-protocol.md, kStats): `request_id` holds the StatsKind (absent means kSent), `other`
+// the message type (kSent, kReceived) or the DropReason (kDropped), `value` the count. The same
+// DropReason codes name the reasons of kFrameDropped events during a run.
+#pragma once
+
+#include <cstdint>
+
+namespace couplet::wire {
+
+enum class StatsKind : std::uint32_t {
+  kSent = 0,              // peer frames queued, by message type
+  kReceived = 1,          // peer frames accepted, by message type
+  kDropped = 2,           // refused frames and connections, by DropReason
+  kResent = 3,            // Requests re-sent after T_u
+  kAllocations = 4,       // heap allocations after boot (the memory budget requires 0)
+  kHandlerFallbacks = 5,  // async operations whose handler memory block was busy or too small
+  kStepMicros = 6,        // wall time spent in steps, microseconds (saturating)
+  kSteps = 7,
+  kStepMicrosMax = 8,
+  kErrors = 9,            // status errors inside the collaboration core
+  kConnectFailures = 10,  // dial attempts that failed (peers not listening yet, ...)
+  kLinksLost = 11,
+  kHandlerBytes = 12,  // the largest operation the handler memory was asked for, bytes
+  kCount
+};
+
+enum class DropReason : std::uint8_t {
+  kTruncated,
+  kOversized,
+  kBadMagic,
+  kBadVersion,
+  kUnauthenticated,
+  kUnknownType,
+  kCorrupt,
+  kReplay,
+  kWrongSender,
+  kUnexpected,
+  kHandshake,       // a failed or timed-out handshake
+  kRefused,         // authenticated, but not someone this end accepts (e.g. wrong dial direction)
+  kClosedForDrops,  // an open link closed after too many refused frames
+  kTxOverflow,      // an outgoing frame did not fit its ring (not sent)
+  kNotConnected,    // an outgoing frame for a peer with no open link (not sent)
+  kInboxFull,       // an incoming message did not fit the inbox
+  kCount
+};
+
+[[nodiscard]] constexpr const char* to_string(DropReason r) {
+  switch (r) {
+    case DropReason::kTruncated:
+      return "truncated";
+    case DropReason::kOversized:
+      return "oversized";
+    case DropReason::kBadMagic:
+      return "bad_magic";
+    case DropReason::kBadVersion:
+      return "bad_version";
+    case DropReason::kUnauthenticated:
+      return "unauthenticated";
+    case DropReason::kUnknownType:
+      return "unknown_type";
+    case DropReason::kCorrupt:
+      return "corrupt";
+    case DropReason::kReplay:
+      return "replay";
+    case DropReason::kWrongSender:
+      return "wrong_sender";
+    case DropReason::kUnexpected:
+      return "unexpected";
+    case DropReason::kHandshake:
+      return "handshake";
+    case DropReason::kRefused:
+      return "refused";
+    case DropReason::kClosedForDrops:
+      return "closed_for_drops";
+    case DropReason::kTxOverflow:
+      return "tx_overflow";
+    case DropReason::kNotConnected:
+      return "not_connected";
+    case DropReason::kInboxFull:
+      return "inbox_full";
+    case DropReason::kCount:
+      break;
+  }
+  return "unknown";
+}
+
+}  // namespace couplet::wire
