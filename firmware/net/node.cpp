@@ -485,7 +485,7 @@ void Node::close_link(std::uint16_t li) {
     }
   }
   release_if_done(li);
-  if (!stopping_) arm_timer();
+  arm_timer();
 }
 
 void Node::schedule_redial(std::uint16_t peer, std::int64_t now) {
@@ -507,6 +507,7 @@ void Node::release_if_done(std::uint16_t li) {
 void Node::shutdown() {
   if (stopping_) return;
   stopping_ = true;
+  wake_ms_ = -1;
   boost::system::error_code ec;
   if (acceptor_) (void)acceptor_->close(ec);
   for (std::uint16_t i = 0; i < pool_.size(); ++i) close_link(i);
@@ -552,7 +553,12 @@ void Node::arm_timer() {
       next = std::min(next, host_dial_.next_ms);
     if (!accepting_) next = std::min(next, steady_ms() + kAcceptRetryMs);
   }
-  if (next == kNever) return;
+  boost::system::error_code ignored;
+  if (next == kNever) {
+    // Nothing to wait for: a pending wait would keep the io_context (and a stopping agent) alive.
+    if (timer_waiting_) timer_->cancel(ignored);
+    return;
+  }
   if (timer_waiting_) {
     if (next < timer_at_ms_) {
       boost::system::error_code ec;

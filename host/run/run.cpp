@@ -43,6 +43,15 @@ std::int64_t unix_ms() {
       .count();
 }
 
+// The last non-empty line of an agent's log: a refusal at boot says there why.
+std::string last_log_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
 std::string join_ids(const std::vector<std::string>& ids) {
   std::string out;
   for (const auto& id : ids) out += (out.empty() ? "" : ", ") + id;
@@ -428,8 +437,9 @@ void Orchestrator::check_processes() {
     if (!clean && phase_ != Phase::kStopping) {
       std::string when =
           phase_ == Phase::kBoot ? "during boot" : "during tick " + std::to_string(tick_);
+      const std::string said = last_log_line(a.outcome.log_path);
       begin_stop("agent " + a.outcome.id + " died unexpectedly " + when + " (" + describe(*st) +
-                 "); its log: " + a.outcome.log_path);
+                 (said.empty() ? "" : ": " + said) + "); its log: " + a.outcome.log_path);
     } else if (!clean && a.outcome.exit == "crashed") {
       errors_.push_back("agent " + a.outcome.id + " did not stop cleanly (" + describe(*st) +
                         "); its log: " + a.outcome.log_path);
@@ -541,6 +551,7 @@ RunResult Orchestrator::run() {
   });
   try {
     spawn_all();
+    if (options_.on_spawned) options_.on_spawned(view());
   } catch (const UserError& e) {
     errors_.push_back(e.what());
     begin_stop("");
@@ -596,7 +607,8 @@ RunResult Orchestrator::finish() {
       o.handler_fallbacks = c.handler_fallbacks;
       o.handler_bytes = c.handler_bytes;
       o.steps = c.steps;
-      o.step_us_mean = c.steps ? static_cast<double>(c.step_micros) / static_cast<double>(c.steps) : 0.0;
+      o.step_us_mean =
+          c.steps ? static_cast<double>(c.step_micros) / static_cast<double>(c.steps) : 0.0;
       o.step_us_max = c.step_micros_max;
       o.connect_failures = c.connect_failures;
       o.dropped = c.dropped;

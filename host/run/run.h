@@ -47,6 +47,8 @@ struct RunOptions {
   // Test hook, called on the host's thread: in lockstep before Tick(t) is sent (t >= 1), in
   // realtime once after Start (t = 0). The agents wait while it runs.
   std::function<void(std::uint32_t tick, const RunView& view)> on_tick;
+  // Test hook: called once every agent process has been started, before any has booted.
+  std::function<void(const RunView& view)> on_spawned;
 };
 
 struct AgentOutcome {

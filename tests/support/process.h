@@ -53,8 +53,8 @@ inline ProcessResult couplet(const std::string& args) {
 // Writes `text` to a fresh temporary file with the given suffix and returns its path.
 inline std::string temp_file(const std::string& text, const std::string& suffix = ".json") {
   static int counter = 0;
-  const std::string path = "/tmp/couplet-test-" + std::to_string(getpid()) + "-" +
-                           std::to_string(counter++) + suffix;
+  const std::string path =
+      "/tmp/couplet-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + suffix;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

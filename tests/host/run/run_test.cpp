@@ -1,15 +1,26 @@
+// Runs the hand-built door deployment (tests/support/door.h) as real agent processes through
+// run_deployment: lockstep and realtime, determinism, the memory budget (no heap allocation after
+// boot), hostile peers, agents that die or stall, and that nothing is left running afterwards.
 #include <doctest/doctest.h>
 
 #include <signal.h>
 
+#include <atomic>
+#include <cerrno>
 #include <filesystem>
+#include <set>
+#include <thread>
 
 #include "host/run/run.h"
+#include "host/util/error.h"
 #include "host/verify/verifier.h"
+#include "shared/wire/run_stats.h"
 #include "tests/support/door.h"
+#include "tests/support/hostile.h"
 #include "tests/support/process.h"
 
 using namespace couplet;
+using nlohmann::json;
 
 namespace {
 
@@ -21,20 +32,322 @@ std::string fresh_dir(const std::string& name) {
   return dir.string();
 }
 
+run::RunOptions lockstep(const std::string& rundir, std::uint32_t ticks) {
+  run::RunOptions opt;
+  opt.ticks = ticks;
+  opt.rundir = rundir;
+  opt.quiet = true;
+  return opt;
+}
+
+bool process_gone(int pid) {
+  return pid > 0 && ::kill(pid, 0) == -1 && errno == ESRCH;
+}
+
+std::size_t count(const std::vector<json>& events, const std::string& agent,
+                  const std::string& event) {
+  std::size_t n = 0;
+  for (const auto& e : events) n += e["agent"] == agent && e["event"] == event ? 1 : 0;
+  return n;
+}
+
+// The events without what a stranger's visit adds (drop reports, the stats' drop counters).
+std::vector<json> without_drops(const std::vector<json>& events) {
+  std::vector<json> out;
+  for (auto e : events) {
+    if (e["event"] == "dropped") continue;
+    if (e["event"] == "stats") e.erase("dropped");
+    out.push_back(e);
+  }
+  return out;
+}
+
+void print_errors(const run::RunResult& r) {
+  for (const auto& e : r.errors) MESSAGE(e);
+}
+
 }  // namespace
 
-TEST_CASE("a lockstep run of the door deployment boots every agent and verifies") {
+TEST_CASE("a lockstep run boots every agent, records a complete trace that verifies, and stops") {
   const std::string dir = fresh_dir("lockstep");
-  auto dep = testing::make_door_deployment(dir + "/agents");
+  const auto dep = testing::make_door_deployment(dir + "/agents");
+  const auto r =
+      run::run_deployment(dep.scenario, dep.models, dep.binaries, lockstep(dir + "/run", 80));
+  print_errors(r);
+  REQUIRE(r.ok);
+  CHECK(r.ticks == 80);
+  CHECK(r.clock == "lockstep");
+  CHECK(r.sim_seconds == doctest::Approx(40.0));
+  REQUIRE(r.agents.size() == 3);
+  for (const auto& a : r.agents) {
+    CHECK(a.exit == "ok");
+    CHECK(a.booted);
+    CHECK(a.stats_received);
+    CHECK(a.steps == 80);
+    CHECK(count(r.events, a.id, "boot") == 1);
+    CHECK(count(r.events, a.id, "arrive") >= 1);
+    CHECK(count(r.events, a.id, "stats") == 1);
+    CHECK(process_gone(a.pid));  // reaped: Stop left nothing behind
+  }
+  // The collector crossed the door and came back: deliveries need both switches held.
+  CHECK(r.agents[0].deliveries >= 2);
+  CHECK(count(r.events, "c1", "request") >= 2);
+  CHECK(count(r.events, "b1", "reply") >= 1);
+  CHECK(count(r.events, "m1", "reply") >= 1);
+  CHECK(r.messages.at("request") >= 2);
+
+  // The files: one JSON object per line, sorted by (tick, agent index), stats last per agent.
+  const std::string text = testing::read_file(r.trace_path);
+  std::size_t lines = 0, last_tick = 0;
+  const std::vector<std::string> order = {"c1", "b1", "m1"};
+  std::string last_agent;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t nl = text.find('\n', at);
+    REQUIRE(nl != std::string::npos);
+    const json e = json::parse(text.substr(at, nl - at));
+    const std::size_t tick = e["tick"].get<std::size_t>();
+    CHECK(tick >= last_tick);
+    CHECK(e["t"].get<double>() == doctest::Approx(0.5 * static_cast<double>(tick)));
+    if (tick == last_tick && !last_agent.empty()) {
+      const auto pos = [&](const std::string& id) {
+        return std::find(order.begin(), order.end(), id) - order.begin();
+      };
+      CHECK(pos(e["agent"].get<std::string>()) >= pos(last_agent));
+    }
+    last_tick = tick;
+    last_agent = e["agent"].get<std::string>();
+    ++lines;
+    at = nl + 1;
+  }
+  CHECK(lines == r.events.size());
+  const json summary = json::parse(testing::read_file(r.summary_path));
+  CHECK(summary["scenario"] == "door");
+  CHECK(summary["ticks"] == 80);
+  CHECK(summary["clock"] == "lockstep");
+  CHECK(summary["agents"].size() == 3);
+  CHECK(summary["agents"][0]["exit"] == "ok");
+  CHECK(summary["agents"][0]["deliveries"] == r.agents[0].deliveries);
+
+  const auto report = verify::verify_trace(dep.scenario, dep.nbas, r.events);
+  if (!report.ok) MESSAGE(verify::to_text(report));
+  CHECK(report.ok);
+  CHECK(report.agents[0].accepting_visits == r.agents[0].deliveries);
+  CHECK(report.agents[0].requests_answered >= 2);
+}
+
+TEST_CASE("the same lockstep run twice gives a byte-identical trace.jsonl") {
+  const std::string dir = fresh_dir("twice");
+  const auto dep = testing::make_door_deployment(dir + "/agents");
+  const auto a =
+      run::run_deployment(dep.scenario, dep.models, dep.binaries, lockstep(dir + "/run1", 70));
+  const auto b =
+      run::run_deployment(dep.scenario, dep.models, dep.binaries, lockstep(dir + "/run2", 70));
+  print_errors(a);
+  print_errors(b);
+  REQUIRE(a.ok);
+  REQUIRE(b.ok);
+  const std::string ta = testing::read_file(a.trace_path);
+  CHECK(ta.size() > 1000);
+  CHECK(ta == testing::read_file(b.trace_path));
+}
+
+TEST_CASE("memory budget: no agent allocates on the heap after boot in a whole lockstep run") {
+  const std::string dir = fresh_dir("budget");
+  const auto dep = testing::make_door_deployment(dir + "/agents");
+  const auto r =
+      run::run_deployment(dep.scenario, dep.models, dep.binaries, lockstep(dir + "/run", 120));
+  print_errors(r);
+  REQUIRE(r.ok);
+  for (const auto& a : r.agents) {
+    INFO(a.id);
+    REQUIRE(a.allocations_after_boot.has_value());
+    CHECK(*a.allocations_after_boot == 0);
+    CHECK(a.handler_fallbacks == 0);  // every async operation fit its static block
+    CHECK(a.handler_bytes > 0);
+    CHECK(a.handler_bytes <= 256);
+  }
+  // The counter is real: the agents do allocate while booting (libsodium, Asio's reactor).
+  const std::string log = testing::read_file(r.agents[0].log_path);
+  CHECK(log.find("0 allocations after boot") != std::string::npos);
+  CHECK(r.agents[0].deliveries >= 3);
+}
+
+TEST_CASE("hostile peers are refused or dropped and the mission runs as without them") {
+  const std::string dir = fresh_dir("hostile");
+  const auto dep = testing::make_door_deployment(dir + "/agents");
+  const auto clean =
+      run::run_deployment(dep.scenario, dep.models, dep.binaries, lockstep(dir + "/clean", 60));
+  REQUIRE(clean.ok);
+
+  auto opt = lockstep(dir + "/attacked", 60);
+  std::vector<bool> closed;
+  std::vector<std::thread> host_attacks;
+  std::atomic<int> host_closed{0};
+  opt.on_tick = [&](std::uint32_t tick, const run::RunView& v) {
+    if (tick == 50) {
+      // Had the host not hung up on them while running, they would still be waiting now.
+      for (auto& t : host_attacks) t.join();
+      host_attacks.clear();
+    }
+    if (tick != 5 && tick != 20) return;
+    const std::uint16_t c1 = v.agent_ports[0], b1 = v.agent_ports[1];
+    {  // garbage at the agent nobody dials
+      testing::RawClient s(c1);
+      s.send(testing::garbage(3000));
+      closed.push_back(s.closed_within(2000));
+    }
+    {  // a Hello under a key nobody deployed
+      testing::RawClient s(b1);
+      s.send(testing::frame(testing::wrong_key(), 0, 1, wire::Hello{0, wire::Nonce{}}));
+      closed.push_back(s.closed_within(2000));
+    }
+    {  // a flood of frames sealed with the wrong key
+      testing::RawClient s(b1);
+      s.send(testing::flood(2000, 0));
+      closed.push_back(s.closed_within(2000));
+    }
+    {  // a header announcing an oversized payload
+      testing::RawClient s(c1);
+      std::vector<std::uint8_t> h = {0x43, 0x4C, 1, 5, 0xFF, 0xFF, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0};
+      s.send(h);
+      closed.push_back(s.closed_within(2000));
+    }
+    // Garbage at the host's control port, from another thread: the host serves it while the
+    // run goes on (this hook runs on the host's own thread).
+    host_attacks.emplace_back([port = v.control_port, &host_closed] {
+      testing::RawClient s(port);
+      s.send(testing::garbage(500, 3));
+      host_closed += s.closed_within(5000) ? 1 : 0;
+    });
+  };
+  const auto r = run::run_deployment(dep.scenario, dep.models, dep.binaries, opt);
+  for (auto& t : host_attacks) t.join();
+  print_errors(r);
+  REQUIRE(r.ok);
+  CHECK(host_closed == 2);
+  REQUIRE(closed.size() == 8);
+  for (std::size_t i = 0; i < closed.size(); ++i) {
+    INFO("attack " << i);
+    CHECK(closed[i]);
+  }
+  CHECK(r.agents[0].dropped.count("handshake"));
+  CHECK(r.agents[1].dropped.count("unauthenticated"));
+  CHECK(r.agents[1].dropped.at("handshake") >= 4);
+  CHECK(count(r.events, "c1", "dropped") >= 1);
+  CHECK(without_drops(r.events) == without_drops(clean.events));
+  const auto report = verify::verify_trace(dep.scenario, dep.nbas, r.events);
+  CHECK(report.ok);
+}
+
+TEST_CASE("a realtime run on the agents' own clocks completes and verifies") {
+  const std::string dir = fresh_dir("realtime");
+  const auto dep = testing::make_door_deployment(dir + "/agents");
   run::RunOptions opt;
-  opt.ticks = 60;
+  opt.clock = wire::ClockMode::kRealtime;
+  opt.duration = 20.0;  // simulated seconds
+  opt.scale = 10.0;     // so about 2 s of wall time
   opt.rundir = dir + "/run";
   opt.quiet = true;
   const auto r = run::run_deployment(dep.scenario, dep.models, dep.binaries, opt);
-  for (const auto& e : r.errors) MESSAGE(e);
-  CHECK(r.ok);
-  CHECK(r.ticks == 60);
+  print_errors(r);
+  REQUIRE(r.ok);
+  CHECK(r.clock == "realtime");
+  CHECK(r.wall_seconds < 8.0);
+  CHECK(r.ticks >= 30);
+  for (const auto& a : r.agents) {
+    CHECK(a.exit == "ok");
+    CHECK(count(r.events, a.id, "boot") == 1);
+    CHECK(a.steps >= 30);
+    CHECK(process_gone(a.pid));
+  }
+  CHECK(r.agents[0].deliveries >= 1);
   const auto report = verify::verify_trace(dep.scenario, dep.nbas, r.events);
-  MESSAGE(verify::to_text(report));
+  if (!report.ok) MESSAGE(verify::to_text(report));
   CHECK(report.ok);
+}
+
+TEST_CASE("an agent stalled before boot is named by the boot timeout") {
+  const std::string dir = fresh_dir("boot-timeout");
+  const auto dep = testing::make_door_deployment(dir + "/agents");
+  auto opt = lockstep(dir + "/run", 10);
+  opt.boot_timeout = 1.5;
+  opt.stop_grace = 0.5;
+  std::vector<int> pids;
+  opt.on_spawned = [&](const run::RunView& v) {
+    pids = v.pids;
+    ::kill(v.pids[2], SIGSTOP);  // m1 never gets to connect
+  };
+  const auto r = run::run_deployment(dep.scenario, dep.models, dep.binaries, opt);
+  CHECK_FALSE(r.ok);
+  REQUIRE_FALSE(r.errors.empty());
+  CHECK(r.errors[0].find("boot timeout") != std::string::npos);
+  CHECK(r.errors[0].find("m1") != std::string::npos);
+  CHECK(r.agents[2].exit == "killed");
+  for (int pid : pids) CHECK(process_gone(pid));
+}
+
+TEST_CASE("an agent that stops answering is named by the tick timeout and killed") {
+  const std::string dir = fresh_dir("tick-timeout");
+  const auto dep = testing::make_door_deployment(dir + "/agents");
+  auto opt = lockstep(dir + "/run", 40);
+  opt.tick_timeout = 1.0;
+  opt.stop_grace = 1.0;
+  opt.on_tick = [&](std::uint32_t tick, const run::RunView& v) {
+    if (tick == 6) ::kill(v.pids[1], SIGSTOP);
+  };
+  const auto r = run::run_deployment(dep.scenario, dep.models, dep.binaries, opt);
+  CHECK_FALSE(r.ok);
+  REQUIRE_FALSE(r.errors.empty());
+  CHECK(r.errors[0] == "tick 6 timed out after 1 s; agents that did not answer: b1");
+  CHECK(r.agents[1].exit == "killed");
+  CHECK(r.agents[0].exit == "ok");
+  for (const auto& a : r.agents) CHECK(process_gone(a.pid));
+}
+
+TEST_CASE("an agent that dies during the run is reported with its exit") {
+  const std::string dir = fresh_dir("dies");
+  const auto dep = testing::make_door_deployment(dir + "/agents");
+  auto opt = lockstep(dir + "/run", 40);
+  opt.on_tick = [&](std::uint32_t tick, const run::RunView& v) {
+    if (tick == 8) ::kill(v.pids[0], SIGKILL);
+  };
+  const auto r = run::run_deployment(dep.scenario, dep.models, dep.binaries, opt);
+  CHECK_FALSE(r.ok);
+  REQUIRE_FALSE(r.errors.empty());
+  CHECK(r.errors[0].find("agent c1 died unexpectedly during tick 8 (killed by signal 9") == 0);
+  CHECK(r.agents[0].exit == "crashed");
+  for (const auto& a : r.agents) CHECK(process_gone(a.pid));
+}
+
+TEST_CASE("a deployment with a corrupted image fails at boot with the agent's reason") {
+  const std::string dir = fresh_dir("corrupt");
+  auto dep = testing::make_door_deployment(dir + "/agents");
+  auto records = dep.records;
+  records[1].images[1][100] ^= 0x40;  // b1's own image
+  const auto bad = deploy::write_agents(dir + "/agents", COUPLET_AGENT, {records[1]});
+  auto opt = lockstep(dir + "/run", 10);
+  opt.boot_timeout = 5.0;
+  const auto r = run::run_deployment(dep.scenario, dep.models, dep.binaries, opt);
+  CHECK_FALSE(r.ok);
+  REQUIRE_FALSE(r.errors.empty());
+  CHECK(r.errors[0].find("agent b1 died unexpectedly during boot (exit code 2: couplet-agent: "
+                         "embedded model image for group 'belt_t' is invalid: checksum "
+                         "mismatch)") == 0);
+  for (const auto& a : r.agents) CHECK(process_gone(a.pid));
+}
+
+TEST_CASE("run inputs that do not fit together are refused") {
+  const std::string dir = fresh_dir("inputs");
+  const auto dep = testing::make_door_deployment(dir + "/agents");
+  auto opt = lockstep(dir + "/run", 10);
+  auto binaries = dep.binaries;
+  binaries.pop_back();
+  CHECK_THROWS_WITH_AS(run::run_deployment(dep.scenario, dep.models, binaries, opt),
+                       "no binary for agent 'm1'", UserError);
+  auto models = dep.models;
+  models.pop_back();
+  CHECK_THROWS_WITH_AS(run::run_deployment(dep.scenario, models, dep.binaries, opt),
+                       "run: no model for group 'belt_m'", UserError);
+  opt.duration = 3.0;
+  CHECK_THROWS_AS(run::run_deployment(dep.scenario, dep.models, dep.binaries, opt), UserError);
 }
