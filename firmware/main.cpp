@@ -108,6 +108,8 @@ int print_info() {
   const std::size_t total = total_footprint();
   std::printf("  %-24s %10zu bytes (%.2f MiB)\n", "total", total,
               static_cast<double>(total) / (1024.0 * 1024.0));
+  std::printf("  %-24s %10zu bytes (%.2f MiB)\n", "budget", kFootprintBudget,
+              static_cast<double>(kFootprintBudget) / (1024.0 * 1024.0));
   return 0;
 }
 

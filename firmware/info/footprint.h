@@ -5,6 +5,11 @@
 
 namespace couplet::firmware {
 
+// The static memory an agent may use (docs/runtime.md): the deployment block, one model store at
+// the firmware's capacities, the planner's search storage, the collaboration core, a link per
+// possible peer and the inbox. --info reports the total; a test holds it under this budget.
+inline constexpr std::size_t kFootprintBudget = 6 * 1024 * 1024;
+
 struct FootprintEntry {
   const char* name;
   std::size_t bytes;
