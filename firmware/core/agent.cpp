@@ -350,9 +350,15 @@ void AgentCore::win(Election& e) {
   planner::Detour d;
   double cost_minus = 0.0, offset = 0.0;
   std::uint32_t target_index = 0;
-  if (on_detour_ || compute_detour(e.prop, d, cost_minus, target_index, offset) != Status::kOk) {
-    detour_.clear();
+  if (on_detour_) {
+    // Still walking back along detour_: keep it (clearing it here made the agent jump to its
+    // resume state on the next arrival).
     ++stats_.ignored;  // the requester re-sends after T_u and a new election follows
+    return;
+  }
+  if (compute_detour(e.prop, d, cost_minus, target_index, offset) != Status::kOk) {
+    detour_.clear();
+    ++stats_.ignored;
     return;
   }
   detour_via_ = d.via_index;
