@@ -1,0 +1,119 @@
+// `couplet run SCENARIO -o RUNDIR`: builds and deploys the scenario into RUNDIR/agents, runs every
+// agent as its own process on loopback (host/run), verifies the recorded trace against the true
+// products (host/verify) and prints both summaries.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "host/build/pipeline.h"
+#include "host/cli/command.h"
+#include "host/deploy/deploy.h"
+#include "host/run/run.h"
+#include "host/scenario/loader.h"
+#include "host/util/error.h"
+#include "host/util/text.h"
+#include "host/verify/verifier.h"
+
+namespace couplet::cli {
+namespace {
+
+int run_run(const Args& args) {
+  po::options_description options("options");
+  options.add_options()("scenario", po::value<std::string>()->required(), "scenario JSON file")(
+      "output,o", po::value<std::string>()->required(), "run directory")(
+      "ticks", po::value<long long>(), "lockstep ticks to run (default 100)")(
+      "duration", po::value<double>(), "simulated seconds to run (instead of --ticks)")(
+      "clock", po::value<std::string>()->default_value("lockstep"), "lockstep | realtime")(
+      "seed", po::value<unsigned long long>()->default_value(0), "seed handed to the agents")(
+      "scale", po::value<double>()->default_value(1.0),
+      "realtime: simulated seconds per wall second")("quiet,q", "no progress line")(
+      "json", "print the run and verification summaries as JSON");
+  po::positional_options_description positional;
+  positional.add("scenario", 1);
+  const auto vm = parse_args(
+      "couplet run SCENARIO -o RUNDIR [--ticks N | --duration S] [--clock lockstep|realtime] "
+      "[--seed N] [--scale X]",
+      "Deploys the scenario into RUNDIR/agents, starts every agent as its own process on "
+      "loopback, keeps time (lockstep) or lets the agents run on their own clocks (realtime), "
+      "records RUNDIR/trace.jsonl and RUNDIR/summary.json, stops the agents, and verifies the "
+      "run (RUNDIR/verify.json). Exit 1 if an agent failed or the run violated a task.",
+      options, positional, args);
+  if (!vm) return kExitOk;
+
+  const std::string path = (*vm)["scenario"].as<std::string>();
+  const std::string rundir = (*vm)["output"].as<std::string>();
+  run::RunOptions o;
+  o.rundir = rundir;
+  o.quiet = vm->count("quiet") > 0 || vm->count("json") > 0;
+  o.seed = (*vm)["seed"].as<unsigned long long>();
+  o.scale = (*vm)["scale"].as<double>();
+  const std::string clock = (*vm)["clock"].as<std::string>();
+  if (clock == "lockstep")
+    o.clock = wire::ClockMode::kLockstep;
+  else if (clock == "realtime")
+    o.clock = wire::ClockMode::kRealtime;
+  else
+    throw UserError("--clock must be lockstep or realtime, not '" + clock + "'");
+  if (vm->count("ticks") && vm->count("duration"))
+    throw UserError("give --ticks or --duration, not both");
+  if (vm->count("ticks")) {
+    const long long n = (*vm)["ticks"].as<long long>();
+    if (n < 1 || n > 100000000) throw UserError("--ticks must be between 1 and 100000000");
+    o.ticks = static_cast<std::uint32_t>(n);
+  }
+  if (vm->count("duration")) {
+    const double d = (*vm)["duration"].as<double>();
+    if (!(d > 0.0) || d > 1e8) throw UserError("--duration must be a positive number of seconds");
+    o.duration = d;
+  }
+  if (!(o.scale > 0.0) || o.scale > 1e6) throw UserError("--scale must be positive");
+
+  const auto s = scenario::load_scenario(path);
+  for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
+  const auto models = build::build_models(s);
+  std::error_code ec;
+  std::filesystem::create_directories(rundir, ec);
+  if (ec) throw UserError(rundir + ": cannot create the run directory: " + ec.message());
+  std::filesystem::copy_file(path, std::filesystem::path(rundir) / "scenario.json",
+                             std::filesystem::copy_options::overwrite_existing, ec);
+  if (ec) throw UserError(rundir + ": cannot copy the scenario: " + ec.message());
+  // Ports are patched in by the run itself (fresh loopback ports), so these are placeholders.
+  const auto dep = deploy::deploy_scenario(
+      s, models, (std::filesystem::path(rundir) / "agents").string(), deploy::DeployOptions{});
+
+  std::vector<image::ModelData> data;
+  std::vector<automata::Buchi> nbas;
+  for (const auto& g : models.groups) {
+    data.push_back(g.data);
+    nbas.push_back(g.nba);
+  }
+  const run::RunResult r = run::run_deployment(s, data, dep.agents, o);
+  const verify::Report report = verify::verify_trace(s, nbas, r.events);
+  std::ofstream(std::filesystem::path(rundir) / "verify.json")
+      << verify::to_json(report).dump(2) << "\n";
+
+  if (vm->count("json")) {
+    nlohmann::json out;
+    out["run"] = run::summary_json(s, r);
+    out["verify"] = verify::to_json(report);
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << "run: " << (r.ok ? "ok" : "FAILED") << ", " << r.clock << ", " << r.ticks
+              << " ticks (" << format_number(r.sim_seconds, 1) << " s simulated) in "
+              << format_number(r.wall_seconds, 2) << " s wall, " << r.agents.size() << " agents";
+    if (r.clock == "lockstep")
+      std::cout << ", " << format_number(r.tick_wall_ms_mean, 3) << " ms per tick";
+    std::cout << "\n";
+    for (const auto& e : r.errors) std::cout << "  error: " << e << "\n";
+    std::cout << verify::to_text(report);
+    std::cout << "trace: " << r.trace_path << "\nsummary: " << r.summary_path << "\n";
+  }
+  for (const auto& e : r.errors) std::cerr << "couplet run: " << e << "\n";
+  return r.ok && report.ok ? kExitOk : kExitInfeasible;
+}
+
+const bool registered = register_command(
+    {"run", "deploy, run every agent as a process, record and verify the trace", &run_run});
+
+}  // namespace
+}  // namespace couplet::cli
