@@ -36,7 +36,7 @@ void register_static_blocks() {
   register_footprint("planner storage", sizeof(planner::PlannerStorage<kMaxProductStates>));
   register_footprint("agent core", sizeof(AgentCore));
   register_footprint("team tables",
-                     sizeof(AgentStorage::agent_group) + sizeof(AgentStorage::prop_providers));
+                     kMaxAgents * sizeof(std::uint8_t) + kMaxPropositions * sizeof(std::uint64_t));
   register_footprint("peer links", net::Node::pool_bytes());
   register_footprint("host link", net::Node::host_link_bytes());
   register_footprint("network shell (other)",

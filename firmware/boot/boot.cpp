@@ -7,7 +7,11 @@
 namespace couplet::firmware {
 namespace {
 
-AgentStorage g_storage;
+constinit model::ModelStore<> g_model;
+constinit planner::PlannerStorage<kMaxProductStates> g_planner;
+AgentCore g_core;
+constinit std::uint8_t g_agent_group[kMaxAgents] = {};
+constinit std::uint64_t g_prop_providers[kMaxPropositions] = {};
 
 void say(BootMessage& msg, const char* fmt, ...) {
   va_list args;
@@ -30,8 +34,9 @@ struct Name {
 
 }  // namespace
 
-AgentStorage& storage() {
-  return g_storage;
+AgentStorage storage() {
+  return {g_model, g_planner, g_core, std::span<std::uint8_t, kMaxAgents>(g_agent_group),
+          std::span<std::uint64_t, kMaxPropositions>(g_prop_providers)};
 }
 
 Status boot_agent(std::span<const std::uint8_t> record, bool plan, BootInfo& out,
@@ -108,15 +113,15 @@ Status boot_agent(std::span<const std::uint8_t> record, bool plan, BootInfo& out
   out.buchi_states = img.buchi_state_count();
   out.requirements = img.requirement_count();
 
-  AgentStorage& s = g_storage;
+  const AgentStorage s = storage();
   for (std::size_t a = 0; a < d.agent_count(); ++a) s.agent_group[a] = d.peer(a).group;
   for (std::size_t p = 0; p < d.prop_count(); ++p) s.prop_providers[p] = d.prop(p).provider_groups;
   const deploy::Header& h = d.header();
   TeamView& team = out.team;
   team.self = d.self();
   team.agent_count = d.agent_count();
-  team.agent_group = {s.agent_group, d.agent_count()};
-  team.prop_providers = {s.prop_providers, d.prop_count()};
+  team.agent_group = s.agent_group.first(d.agent_count());
+  team.prop_providers = s.prop_providers.first(d.prop_count());
   team.tick = h.tick;
   team.horizon = h.horizon;
   team.ultimate_time = h.ultimate_time;

@@ -18,16 +18,18 @@
 
 namespace couplet::firmware {
 
-// The big objects of an agent, in static storage (one instance per process; see storage()).
+// The big objects of an agent, each its own global (one instance per process): the model store
+// and the planner's buffers are constant-initialised, so they cost nothing until boot touches
+// the part a model needs.
 struct AgentStorage {
-  model::ModelStore<> model;
-  planner::PlannerStorage<kMaxProductStates> planner;
-  AgentCore core;
-  std::uint8_t agent_group[kMaxAgents] = {};
-  std::uint64_t prop_providers[kMaxPropositions] = {};
+  model::ModelStore<>& model;
+  planner::PlannerStorage<kMaxProductStates>& planner;
+  AgentCore& core;
+  std::span<std::uint8_t, kMaxAgents> agent_group;
+  std::span<std::uint64_t, kMaxPropositions> prop_providers;
 };
 
-[[nodiscard]] AgentStorage& storage();
+[[nodiscard]] AgentStorage storage();
 
 struct BootInfo {
   std::uint16_t self = 0;

@@ -52,7 +52,9 @@ Status Node::start(asio::io_context& io, const NodeConfig& config, NodeEvents& e
   events_ = &events;
   config_ = config;
   encoder_ = wire::FrameEncoder(config.self);
+  jitter_ = 0x9E3779B9u ^ config.self;
   peer_link_.fill(kNoLink);
+  pool_.construct(std::size_t{config.agent_count} + 2 * kMaxPending);
   for (auto& l : pool_) l.socket.emplace(io.get_executor());
   host_.socket.emplace(io.get_executor());
   host_.host = true;
@@ -61,7 +63,7 @@ Status Node::start(asio::io_context& io, const NodeConfig& config, NodeEvents& e
   // Open (and close) as many sockets as the mesh can hold at once, so the reactor's per-socket
   // state pool is filled now and a reconnect or an accepted stranger later reuses it.
   boost::system::error_code ec;
-  const std::size_t warm = std::min<std::size_t>(kPoolLinks, config.agent_count + 2 * kMaxPending);
+  const std::size_t warm = pool_.size();
   for (std::size_t i = 0; i < warm; ++i) (void)pool_[i].socket->open(Tcp::v4(), ec);
   for (std::size_t i = 0; i < warm; ++i) (void)pool_[i].socket->close(ec);
   (void)host_.socket->open(Tcp::v4(), ec);
@@ -224,7 +226,7 @@ void Node::begin_link(std::uint16_t li, bool initiator) {
   l.rx.reset_drops();
   l.tx.clear();
   l.tx_key = config_.key;
-  l.deadline_ms = steady_ms() + kHandshakeTimeoutMs;
+  l.deadline_ms = steady_ms() + (initiator ? kDialHandshakeTimeoutMs : kHandshakeTimeoutMs);
   if (initiator) {
     const wire::Hello hello = l.handshake.start_initiator(
         config_.key, config_.self, l.peer, wire::random_nonce(), config_.hello_flags);
@@ -491,7 +493,10 @@ void Node::close_link(std::uint16_t li) {
 void Node::schedule_redial(std::uint16_t peer, std::int64_t now) {
   Dial& d = dial_[peer];
   d.link = kNoLink;
-  d.next_ms = now + d.backoff_ms;
+  // Jitter (up to a quarter of the wait) keeps a team that boots together from dialling in waves.
+  jitter_ = jitter_ * 1103515245u + 12345u;
+  const auto spread = static_cast<std::int64_t>((jitter_ >> 16) % (d.backoff_ms / 4 + 1));
+  d.next_ms = now + d.backoff_ms + spread;
   d.backoff_ms = std::min(d.backoff_ms * 2, kBackoffMaxMs);
 }
 
@@ -568,6 +573,8 @@ void Node::arm_timer() {
   }
   timer_waiting_ = true;
   timer_at_ms_ = next;
+  // The one call here without an error_code overload (outside Asio's deprecated API): the
+  // reactor's timer service reports no errors, so it cannot throw.
   timer_->expires_at(SteadyClock::time_point(std::chrono::milliseconds(next)));
   timer_->async_wait(
       bind_memory(timer_memory_, [this](const boost::system::error_code& e) { on_timer(e); }));

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <optional>
 #include <span>
 
@@ -43,9 +44,12 @@ inline constexpr std::size_t kRxBytes = 2048;      // >= one largest frame (wire
 inline constexpr std::size_t kPeerTxBytes = 4096;  // a tick's frames to one peer, many times over
 inline constexpr std::size_t kHostTxBytes = 64 * 1024;  // a tick's traces (kMaxTraces frames) x 4
 inline constexpr std::uint32_t kMaxDropsPerLink = 64;   // refused frames before an open link closes
-inline constexpr std::int64_t kHandshakeTimeoutMs = 3000;
-inline constexpr std::int64_t kBackoffFirstMs = 20;
-inline constexpr std::int64_t kBackoffMaxMs = 1000;
+inline constexpr std::int64_t kHandshakeTimeoutMs = 3000;  // an accepted stranger must be quick
+// A peer we dialled may sit in a busy responder's accept backlog for a while (200 agents booting
+// on two cores); giving up early only costs a redial and another wait.
+inline constexpr std::int64_t kDialHandshakeTimeoutMs = 10000;
+inline constexpr std::int64_t kBackoffFirstMs = 200;
+inline constexpr std::int64_t kBackoffMaxMs = 2000;
 inline constexpr std::int64_t kFlushTimeoutMs = 2000;  // host link drain at shutdown
 inline constexpr std::uint16_t kNoLink = 0xFFFF;
 
@@ -126,6 +130,39 @@ class LinkBuffer : private ByteRingStorage<kTx>, public Link {
   LinkBuffer() : Link(std::span<std::uint8_t>(this->byte_ring_storage_)) {}
 };
 
+// The peer links, constructed at start() for the deployment's size only: a global Node then
+// costs no start-up time and no resident memory for links a small team never uses.
+class LinkPool {
+ public:
+  using Item = LinkBuffer<kPeerTxBytes>;
+
+  LinkPool() = default;
+  LinkPool(const LinkPool&) = delete;
+  LinkPool& operator=(const LinkPool&) = delete;
+  ~LinkPool() {
+    for (std::size_t i = 0; i < size_; ++i) (*this)[i].~Item();
+  }
+
+  // Constructs links up to `n` (at most kPoolLinks).
+  void construct(std::size_t n) {
+    for (; size_ < n && size_ < kPoolLinks; ++size_) new (storage_ + size_ * sizeof(Item)) Item();
+  }
+  [[nodiscard]] Item& operator[](std::size_t i) { return begin()[i]; }
+  [[nodiscard]] const Item& operator[](std::size_t i) const { return begin()[i]; }
+  [[nodiscard]] Item* begin() { return std::launder(reinterpret_cast<Item*>(storage_)); }
+  [[nodiscard]] Item* end() { return begin() + size_; }
+  [[nodiscard]] const Item* begin() const {
+    return std::launder(reinterpret_cast<const Item*>(storage_));
+  }
+  [[nodiscard]] const Item* end() const { return begin() + size_; }
+  [[nodiscard]] std::size_t size() const { return size_; }
+  [[nodiscard]] static constexpr std::size_t bytes() { return kPoolLinks * sizeof(Item); }
+
+ private:
+  alignas(Item) unsigned char storage_[kPoolLinks * sizeof(Item)];
+  std::size_t size_ = 0;
+};
+
 class Node {
  public:
   Node() = default;
@@ -163,7 +200,7 @@ class Node {
   [[nodiscard]] std::uint16_t listen_port() const { return listen_port_; }
 
   // Bytes of static storage this shell holds (for --info).
-  [[nodiscard]] static constexpr std::size_t pool_bytes() { return sizeof(pool_); }
+  [[nodiscard]] static constexpr std::size_t pool_bytes() { return LinkPool::bytes(); }
   [[nodiscard]] static constexpr std::size_t host_link_bytes() {
     return sizeof(LinkBuffer<kHostTxBytes>);
   }
@@ -224,8 +261,9 @@ class Node {
   bool started_ = false;
   bool stopping_ = false;
   std::uint16_t listen_port_ = 0;
+  std::uint32_t jitter_ = 0;
 
-  std::array<LinkBuffer<kPeerTxBytes>, kPoolLinks> pool_;
+  LinkPool pool_;
   LinkBuffer<kHostTxBytes> host_;
   std::array<std::uint16_t, kMaxAgents> peer_link_{};  // open link of each peer, or kNoLink
   std::array<Dial, kMaxAgents> dial_{};

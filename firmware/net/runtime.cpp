@@ -54,6 +54,8 @@ Status Runtime::start(asio::io_context& io, Node& node, const NodeConfig& config
   period_ms_ = tick_ms;
   started_ms_ = steady_ms();
   COUPLET_TRY(node.start(io, config, *this));
+  std::fprintf(stderr, "couplet-agent: listening on port %u (unix ms %lld)\n", node.listen_port(),
+               static_cast<long long>(unix_ms()));
   if (agent_count_ == 1 && !have_host_) become_ready();
   return Status::kOk;
 }
@@ -88,8 +90,9 @@ void Runtime::become_ready() {
   stats_.mesh_ms = steady_ms() - started_ms_;
   stats_.boot_allocations = allocations_so_far().value_or(0);
   reported_drops_ = drop_totals();  // strangers refused during boot are not the run's business
-  std::fprintf(stderr, "couplet-agent: mesh complete (%zu peers) after %lld ms\n",
-               node_->open_peers(), static_cast<long long>(stats_.mesh_ms));
+  std::fprintf(stderr, "couplet-agent: mesh complete (%zu peers) after %lld ms (unix ms %lld)\n",
+               node_->open_peers(), static_cast<long long>(stats_.mesh_ms),
+               static_cast<long long>(unix_ms()));
   core_->trace_boot(0);
   for (const wire::Trace& t : core_->traces()) send_trace(0, t);
   if (have_host_) (void)node_->send_host(0, wire::TickDone{});

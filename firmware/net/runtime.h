@@ -17,7 +17,7 @@
 
 namespace couplet::firmware::net {
 
-inline constexpr std::size_t kMaxInbox = 1024;        // peer messages buffered between steps
+inline constexpr std::size_t kMaxInbox = 4096;        // peer messages buffered between steps
 inline constexpr std::int64_t kHeartbeatMs = 1000;    // realtime: wall time between heartbeats
 inline constexpr std::uint32_t kMaxCatchUpSteps = 8;  // realtime: steps run back to back when late
 

@@ -8,7 +8,6 @@
 #include <cstddef>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <set>
 
 #include "host/util/error.h"
@@ -19,9 +18,14 @@ namespace couplet::run {
 namespace {
 
 std::vector<std::uint8_t> read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw UserError(path + ": cannot read the agent binary");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::streamoff size = in.tellg();
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size > 0 ? size : 0));
+  in.seekg(0);
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if (!in) throw UserError(path + ": cannot read the agent binary");
+  return bytes;
 }
 
 // Offset of the record (just after the single marker) in the binary's bytes.

@@ -209,7 +209,9 @@ void Orchestrator::start_accept() {
 
 void Orchestrator::spawn_all() {
   const std::filesystem::path logs = std::filesystem::path(options_.rundir) / "logs";
-  for (std::size_t i = 0; i < agents_.size(); ++i) {
+  // Highest index first: an agent dials only higher ones, which are then already listening, so a
+  // large team boots without a storm of refused connections and retries.
+  for (std::size_t i = agents_.size(); i-- > 0;) {
     AgentState& a = agents_[i];
     a.outcome.log_path = (logs / (a.outcome.id + ".log")).string();
     a.process.spawn(info_.agents[i].path, a.outcome.log_path);
@@ -542,7 +544,7 @@ RunResult Orchestrator::run() {
   started_ = Clock::now();
   const double boot_timeout = options_.boot_timeout > 0.0
                                   ? options_.boot_timeout
-                                  : 10.0 + 0.05 * static_cast<double>(agents_.size());
+                                  : 10.0 + 0.1 * static_cast<double>(agents_.size());
   boot_deadline_ = started_ + std::chrono::duration_cast<Clock::duration>(
                                   std::chrono::duration<double>(boot_timeout));
   listen();
@@ -611,6 +613,7 @@ RunResult Orchestrator::finish() {
           c.steps ? static_cast<double>(c.step_micros) / static_cast<double>(c.steps) : 0.0;
       o.step_us_max = c.step_micros_max;
       o.connect_failures = c.connect_failures;
+      o.core_errors = c.errors;
       o.dropped = c.dropped;
       for (const auto& [type, n] : c.sent) r.messages[type] += n;
     }
@@ -680,6 +683,7 @@ nlohmann::json summary_json(const scenario::Scenario& scenario, const RunResult&
     o["step_us_mean"] = a.step_us_mean;
     o["step_us_max"] = a.step_us_max;
     o["connect_failures"] = a.connect_failures;
+    o["core_errors"] = a.core_errors;
     o["dropped"] = a.dropped;
     o["log"] = a.log_path;
     j["agents"].push_back(o);

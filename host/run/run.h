@@ -41,7 +41,7 @@ struct RunOptions {
   bool quiet = false;  // no progress line even on a terminal
   // Patch fresh loopback ports into the binaries' records before starting them.
   bool assign_ports = true;
-  double boot_timeout = 0.0;   // seconds until every agent reports TickDone(0); 0: 10 + 0.05/agent
+  double boot_timeout = 0.0;   // seconds until every agent reports TickDone(0); 0: 10 + 0.1/agent
   double tick_timeout = 10.0;  // seconds an agent may take to answer one Tick
   double stop_grace = 3.0;     // seconds between Stop and SIGKILL
   // Test hook, called on the host's thread: in lockstep before Tick(t) is sent (t >= 1), in
@@ -72,6 +72,7 @@ struct AgentOutcome {
   double step_us_mean = 0.0;
   std::uint64_t step_us_max = 0;
   std::uint64_t connect_failures = 0;
+  std::uint64_t core_errors = 0;  // status errors inside the collaboration core (full tables, ...)
   std::map<std::string, std::uint64_t> dropped;  // by reason
   std::string log_path;
 };
