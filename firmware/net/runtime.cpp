@@ -106,14 +106,16 @@ void Runtime::on_peer_message(std::uint16_t peer, const wire::Received& m) {
     using T = std::decay_t<decltype(msg)>;
     if constexpr (std::is_same_v<T, wire::Request> || std::is_same_v<T, wire::Bid> ||
                   std::is_same_v<T, wire::Reply> || std::is_same_v<T, wire::Confirm>) {
-      Entry e;
-      e.sequence = m.header.sequence;
-      e.in.sender = peer;
-      e.in.tick = clock_ == wire::ClockMode::kLockstep ? m.header.tick : m.header.tick / tick_ms_;
-      e.in.message = msg;
       // Counted even when it does not fit, so the lockstep count still adds up.
       if (clock_ == wire::ClockMode::kLockstep) count_arrival(m.header.tick);
-      if (entries_.push_back(e) != Status::kOk) ++stats_.inbox_full;
+      if (inbox_.full()) {
+        ++stats_.inbox_full;
+        return true;
+      }
+      sequence_[inbox_.size()] = m.header.sequence;
+      const std::uint32_t tick =
+          clock_ == wire::ClockMode::kLockstep ? m.header.tick : m.header.tick / tick_ms_;
+      (void)inbox_.push_back(Incoming{peer, tick, PeerMessage(msg)});
       return true;
     } else {
       return false;
@@ -187,41 +189,66 @@ void Runtime::try_step() {
   }
 }
 
-void Runtime::collect_inbox(std::uint32_t before_tick, bool everything) {
+std::size_t Runtime::collect_inbox(std::uint32_t before_tick) {
+  const std::size_t m = inbox_.size();
   std::size_t n = 0;
-  for (std::size_t i = 0; i < entries_.size(); ++i)
-    if (everything || entries_[i].in.tick < before_tick)
-      order_[n++] = static_cast<std::uint16_t>(i);
-  std::sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(n),
-            [&](std::uint16_t a, std::uint16_t b) {
-              const Entry& x = entries_[a];
-              const Entry& y = entries_[b];
-              if (x.in.sender != y.in.sender) return x.in.sender < y.in.sender;
-              return x.sequence < y.sequence;
-            });
-  inbox_.clear();
-  for (std::size_t k = 0; k < n; ++k) (void)inbox_.push_back(entries_[order_[k]].in);
-  if (everything) {
-    entries_.clear();
-    return;
+  const auto now = [&](std::size_t i) { return inbox_[i].tick < before_tick; };
+  for (std::size_t i = 0; i < m; ++i) {
+    order_[i] = static_cast<std::uint16_t>(i);
+    n += now(i) ? 1 : 0;
   }
-  // Keep the early ones (stamped with the tick being run), in arrival order.
-  std::size_t keep = 0;
-  for (std::size_t i = 0; i < entries_.size(); ++i)
-    if (entries_[i].in.tick >= before_tick) {
-      if (keep != i) entries_[keep] = entries_[i];
-      ++keep;
+  // This step's messages first, by (sender, sequence); the early ones after, as they came.
+  std::sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(m),
+            [&](std::uint16_t a, std::uint16_t b) {
+              const bool na = now(a), nb = now(b);
+              if (na != nb) return na;
+              if (!na) return a < b;
+              if (inbox_[a].sender != inbox_[b].sender) return inbox_[a].sender < inbox_[b].sender;
+              return sequence_[a] < sequence_[b];
+            });
+  // Apply the permutation in place, cycle by cycle (order_[k] = where position k's entry is now).
+  for (std::size_t i = 0; i < m; ++i) {
+    if (order_[i] == i) continue;
+    const Incoming held = inbox_[i];
+    const std::uint32_t held_seq = sequence_[i];
+    std::size_t j = i;
+    for (;;) {
+      const std::size_t k = order_[j];
+      order_[j] = static_cast<std::uint16_t>(j);
+      if (k == i) {
+        inbox_[j] = held;
+        sequence_[j] = held_seq;
+        break;
+      }
+      inbox_[j] = inbox_[k];
+      sequence_[j] = sequence_[k];
+      j = k;
     }
-  while (entries_.size() > keep) entries_.pop_back();
+  }
+  return n;
+}
+
+void Runtime::drop_front(std::size_t n) {
+  const std::size_t m = inbox_.size();
+  for (std::size_t i = n; i < m; ++i) {
+    inbox_[i - n] = inbox_[i];
+    sequence_[i - n] = sequence_[i];
+  }
+  while (inbox_.size() > m - n) inbox_.pop_back();
 }
 
 void Runtime::step(std::uint32_t tick, std::uint32_t stamp) {
   const auto t0 = SteadyClock::now();
   const bool lockstep = clock_ == wire::ClockMode::kLockstep;
-  collect_inbox(tick, !lockstep);
+  // Lockstep: the messages stamped t-1. Realtime: those stamped up to now on the sender's clock;
+  // one from a sender whose clock runs ahead waits, so no agent acts on a message before the
+  // simulated time it was sent at, however late its own steps run.
+  const std::size_t n = collect_inbox(lockstep ? tick : tick + 1);
   last_tick_ = tick;
   report_network_events(stamp);
-  (void)core_->step(tick, inbox_.span());  // the core counts its own errors (status_errors)
+  // The core counts its own errors (status_errors).
+  (void)core_->step(tick, inbox_.span().first(n));
+  drop_front(n);
   sent_to_.fill(0);
   for (const Outgoing& o : core_->outbox()) {
     const wire::Message msg = std::visit([](const auto& x) { return wire::Message(x); }, o.message);

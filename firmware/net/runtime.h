@@ -63,10 +63,6 @@ class Runtime final : public NodeEvents {
   void on_wakeup() override;
 
  private:
-  struct Entry {
-    std::uint32_t sequence = 0;
-    Incoming in;
-  };
   struct Arrivals {
     std::uint32_t tick = 0xFFFFFFFFu;
     std::uint32_t count = 0;
@@ -79,7 +75,10 @@ class Runtime final : public NodeEvents {
   void become_ready();
   void try_step();
   void step(std::uint32_t tick, std::uint32_t stamp);
-  void collect_inbox(std::uint32_t before_tick, bool everything);
+  // Puts the messages of this step (stamped before `before_tick`) at the front of inbox_ in
+  // (sender, sequence) order and returns how many; the others follow in arrival order.
+  [[nodiscard]] std::size_t collect_inbox(std::uint32_t before_tick);
+  void drop_front(std::size_t n);
   void report_network_events(std::uint32_t stamp);
   void send_trace(std::uint32_t stamp, wire::Trace t);
   [[nodiscard]] wire::Trace event_trace(wire::TraceEvent ev, std::uint32_t stamp) const;
@@ -118,8 +117,10 @@ class Runtime final : public NodeEvents {
   std::uint32_t next_step_ = 1;
   std::int64_t next_heartbeat_ms_ = 0;
 
-  FixedVector<Entry, kMaxInbox> entries_;
+  // Received peer messages and their frame sequence numbers (parallel arrays, so the front of
+  // inbox_ can be handed to the core as it is, after an in-place sort).
   FixedVector<Incoming, kMaxInbox> inbox_;
+  std::array<std::uint32_t, kMaxInbox> sequence_{};
   std::array<std::uint16_t, kMaxInbox> order_{};
 
   // Network events reported with the next step's traces.
