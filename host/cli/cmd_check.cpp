@@ -1,5 +1,6 @@
-// `couplet check SCENARIO [--json]`: loads a scenario, reports what it holds (workspace, groups,
-// partial workspaces, task propositions, bordering between groups) and its warnings.
+// `couplet check SCENARIO [--json] [--svg map.svg]`: loads a scenario, reports what it holds
+// (workspace, groups, partial workspaces, task propositions, bordering between groups) and its
+// warnings; --svg draws the workspace before any run (Fig. 1).
 #include <algorithm>
 #include <iostream>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "host/build/propositions.h"
 #include "host/cli/command.h"
+#include "host/report/report.h"
 #include "host/scenario/analysis.h"
 #include "host/scenario/loader.h"
 #include "host/util/error.h"
@@ -158,10 +160,11 @@ void print_text(const sc::Scenario& s, const std::vector<GroupFacts>& facts,
 int run_check(const Args& args) {
   po::options_description options("options");
   options.add_options()("scenario", po::value<std::string>()->required(), "scenario JSON file")(
-      "json", "print the summary as JSON (keys: docs/scenario-format.md)");
+      "json", "print the summary as JSON (keys: docs/scenario-format.md)")(
+      "svg", po::value<std::string>(), "also draw the workspace and start positions to FILE (SVG)");
   po::positional_options_description positional;
   positional.add("scenario", 1);
-  const auto vm = parse_args("couplet check SCENARIO [--json]",
+  const auto vm = parse_args("couplet check SCENARIO [--json] [--svg map.svg]",
                              "Loads a scenario, checks it and prints a summary: workspace, groups "
                              "with their partial workspaces, agents and task propositions, and "
                              "where groups' partial workspaces border. Warnings go to stderr.",
@@ -182,11 +185,13 @@ int run_check(const Args& args) {
   }
   const auto borders = sc::bordering(s);
   for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
+  if (vm->count("svg")) report::write_scenario_svg(s, (*vm)["svg"].as<std::string>());
   if (vm->count("json")) {
     std::cout << to_json(s, facts, borders).dump(2, ' ', false, json::error_handler_t::replace)
               << "\n";
   } else {
     print_text(s, facts, borders);
+    if (vm->count("svg")) std::cout << "\nmap: " << (*vm)["svg"].as<std::string>() << "\n";
   }
   return kExitOk;
 }

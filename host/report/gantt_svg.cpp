@@ -1,0 +1,196 @@
+#include "host/report/gantt_svg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <unordered_map>
+
+#include "host/report/style.h"
+#include "host/util/text.h"
+
+namespace couplet::report {
+namespace {
+
+constexpr const char* kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
+constexpr double kLeft = 118.0;     // px: agent names
+constexpr double kTop = 30.0;       // px: time axis
+constexpr double kRow = 24.0;       // px per agent row
+constexpr double kGroupRow = 20.0;  // px per group header
+constexpr double kBar = 12.0;       // px bar height
+constexpr double kBarTop = 9.0;     // px from the row's top
+constexpr double kRight = 24.0;
+
+// 1, 2 or 5 times a power of ten, at least `min`.
+double nice_step(double min) {
+  const double p = std::pow(10.0, std::floor(std::log10(std::max(min, 1e-9))));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * p >= min) return m * p;
+  return 10.0 * p;
+}
+
+std::string seconds(double t) {
+  return format_number(t, 2) + " s";
+}
+
+}  // namespace
+
+double gantt_scale(double duration) {
+  if (duration <= 0.0) return 10.0;
+  return std::max(900.0 / duration, std::min(4.0, 3000.0 / duration));
+}
+
+std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const GanttOptions& opt) {
+  const double pps = opt.px_per_second > 0.0 ? opt.px_per_second : gantt_scale(tl.duration);
+  auto x_of = [&](double t) { return kLeft + t * pps; };
+
+  // Rows: a header per group, then its agents.
+  std::vector<double> row_y(tl.agents.size(), 0.0);
+  std::vector<std::pair<std::size_t, double>> headers;
+  double y = kTop;
+  for (std::size_t g = 0; g < s.groups.size(); ++g) {
+    headers.push_back({g, y});
+    y += kGroupRow;
+    for (std::size_t i = 0; i < tl.agents.size(); ++i)
+      if (tl.agents[i].group == g) {
+        row_y[i] = y;
+        y += kRow;
+      }
+  }
+  const double rows_end = y;
+  const double height = rows_end + 26.0;
+  const double width = x_of(tl.duration) + kRight;
+  std::unordered_map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < tl.agents.size(); ++i) index[tl.agents[i].id] = i;
+
+  std::ostringstream o;
+  if (opt.standalone) o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  o << "<svg" << (opt.standalone ? " xmlns=\"http://www.w3.org/2000/svg\"" : "")
+    << " class=\"cp-gantt\" width=\"" << num(width) << "\" height=\"" << num(height)
+    << "\" viewBox=\"0 0 " << num(width) << " " << num(height) << "\" font-family=\"" << kFont
+    << "\" data-left=\"" << num(kLeft) << "\" data-pps=\"" << num(pps) << "\" data-top=\""
+    << num(kTop) << "\" data-bottom=\"" << num(rows_end) << "\">\n";
+  o << "<title>" << xml_escape(s.name) << ": agent states over time</title>\n";
+  o << "<rect width=\"" << num(width) << "\" height=\"" << num(height) << "\" fill=\"#ffffff\"/>\n";
+
+  // Zebra rows and group headers.
+  o << "<g class=\"rows\">\n";
+  for (std::size_t i = 0; i < tl.agents.size(); ++i)
+    if (i % 2 == 1)
+      o << "<rect x=\"0\" y=\"" << num(row_y[i]) << "\" width=\"" << num(width) << "\" height=\""
+        << num(kRow) << "\" fill=\"#f5f6f8\"/>\n";
+  for (const auto& [g, hy] : headers)
+    o << "<text class=\"group-name\" x=\"6\" y=\"" << num(hy + 14) << "\" font-size=\"11\" "
+      << "font-weight=\"700\" fill=\"" << group_color(s, g) << "\">" << xml_escape(s.groups[g].name)
+      << "</text><line x1=\"0\" x2=\"" << num(width) << "\" y1=\"" << num(hy + 0.5) << "\" y2=\""
+      << num(hy + 0.5) << "\" stroke=\"#d0d4da\"/>\n";
+  o << "</g>\n";
+
+  // Time axis with a grid.
+  const double step = nice_step(70.0 / pps);
+  o << "<g class=\"axis\" font-size=\"10\" fill=\"#555\" text-anchor=\"middle\">\n";
+  for (double t = 0.0; t <= tl.duration + 1e-9; t += step) {
+    const double x = x_of(t);
+    o << "<line x1=\"" << num(x) << "\" x2=\"" << num(x) << "\" y1=\"" << num(kTop - 4)
+      << "\" y2=\"" << num(rows_end) << "\" stroke=\"#e3e6ea\"/><text x=\"" << num(x) << "\" y=\""
+      << num(kTop - 9) << "\">" << format_number(t, 2) << "</text><text x=\"" << num(x) << "\" y=\""
+      << num(rows_end + 16) << "\">" << format_number(t, 2) << "</text>\n";
+  }
+  o << "<text x=\"" << num(kLeft - 8) << "\" y=\"" << num(kTop - 9)
+    << "\" text-anchor=\"end\">t (s)</text>\n</g>\n";
+
+  // Agent names.
+  o << "<g class=\"names\" font-size=\"12\">\n";
+  for (std::size_t i = 0; i < tl.agents.size(); ++i) {
+    const auto& a = tl.agents[i];
+    o << "<rect x=\"14\" y=\"" << num(row_y[i] + kBarTop + 1) << "\" width=\"10\" height=\"10\" "
+      << "rx=\"2\" fill=\"" << group_color(s, a.group) << "\"/><text class=\"agent-name\" "
+      << "data-agent=\"" << xml_escape(a.id) << "\" x=\"30\" y=\"" << num(row_y[i] + kBarTop + 10)
+      << "\" fill=\"#222\">" << xml_escape(a.id) << "</text>\n";
+  }
+  o << "</g>\n";
+
+  // State segments and their labels.
+  o << "<g class=\"segments\">\n";
+  for (std::size_t i = 0; i < tl.agents.size(); ++i) {
+    const auto& a = tl.agents[i];
+    for (const auto& sg : a.segments) {
+      const bool normal = sg.state == AgentState::kNormal;
+      const double x0 = x_of(sg.t0), w = std::max((sg.t1 - sg.t0) * pps, 0.0);
+      std::string tip =
+          a.id + " " + to_string(sg.state) + " " + format_number(sg.t0, 2) + "–" + seconds(sg.t1);
+      if (!sg.partners.empty())
+        tip += (sg.state == AgentState::kLocked ? " serving " : " helped by ") +
+               join(sg.partners, ", ");
+      o << "<rect class=\"seg\" data-agent=\"" << xml_escape(a.id) << "\" data-state=\""
+        << to_string(sg.state) << "\" data-t0=\"" << num(sg.t0) << "\" data-t1=\"" << num(sg.t1)
+        << "\" x=\"" << num(x0) << "\" y=\"" << num(row_y[i] + kBarTop) << "\" width=\"" << num(w)
+        << "\" height=\"" << num(kBar) << "\" fill=\"" << state_color(s, a.group, sg.state) << "\""
+        << (normal ? " fill-opacity=\"0.4\"" : "") << "><title>" << xml_escape(tip)
+        << "</title></rect>\n";
+    }
+    for (const auto& sg : a.segments) {
+      if (sg.partners.empty() ||
+          (sg.state != AgentState::kLocked && sg.state != AgentState::kRequesting))
+        continue;
+      o << "<text class=\"seg-label\" data-agent=\"" << xml_escape(a.id) << "\" data-t=\""
+        << num(sg.t0) << "\" x=\"" << num(x_of(sg.t0) + 1) << "\" y=\""
+        << num(row_y[i] + kBarTop - 1.5) << "\" font-size=\"8.5\" fill=\""
+        << (sg.state == AgentState::kLocked ? "#111" : kRequestingColor) << "\">"
+        << xml_escape(join(sg.partners, ",")) << "</text>\n";
+    }
+  }
+  o << "</g>\n";
+
+  // Ties at each Reply: helper row to requester row.
+  o << "<g class=\"ties\" stroke=\"" << kLinkColor
+    << "\" stroke-width=\"1\" stroke-opacity=\"0.6\">\n";
+  for (const auto& g : tl.engagements) {
+    auto r = index.find(g.requester), h = index.find(g.helper);
+    if (r == index.end() || h == index.end() || g.t_reply == kNever) continue;
+    const double x = x_of(g.t_reply);
+    const double y1 = row_y[h->second] + kBarTop + kBar / 2,
+                 y2 = row_y[r->second] + kBarTop + kBar / 2;
+    o << "<line class=\"tie\" data-requester=\"" << xml_escape(g.requester) << "\" data-helper=\""
+      << xml_escape(g.helper) << "\" x1=\"" << num(x) << "\" x2=\"" << num(x) << "\" y1=\""
+      << num(y1) << "\" y2=\"" << num(y2) << "\"><title>" << xml_escape(g.helper) << " replies to "
+      << xml_escape(g.requester) << " at " << seconds(g.t_reply) << "</title></line>\n";
+  }
+  o << "</g>\n";
+
+  // Failures, repairs, inheritance and returns.
+  o << "<g class=\"marks\">\n";
+  for (std::size_t i = 0; i < tl.agents.size(); ++i) {
+    for (const auto& m : tl.agents[i].marks) {
+      const double x = x_of(m.t), cy = row_y[i] + kBarTop + kBar / 2;
+      o << "<g class=\"mark\" data-kind=\"" << m.kind << "\" data-agent=\""
+        << xml_escape(tl.agents[i].id) << "\" data-t=\"" << num(m.t) << "\"><title>" << seconds(m.t)
+        << ": " << xml_escape(m.text) << "</title>";
+      if (m.kind == "break" || m.kind == "crash") {
+        const char* c = m.kind == "crash" ? kCrashedColor : kBrokenColor;
+        o << "<path d=\"M" << num(x - 6) << " " << num(cy - 6) << "l12 12m0 -12l-12 12\" stroke=\""
+          << c << "\" stroke-width=\"3\" stroke-linecap=\"round\"/>";
+      } else if (m.kind == "repair") {
+        o << "<path d=\"M" << num(x - 5) << " " << num(cy) << "l4 4l7 -9\" fill=\"none\" "
+          << "stroke=\"#2ca02c\" stroke-width=\"2.5\" stroke-linecap=\"round\"/>";
+      } else {
+        const double dir = m.kind == "return" ? 1.0 : -1.0;  // inherit ▲, return ▼
+        o << "<path d=\"M" << num(x) << " " << num(cy + dir * 7) << "l6 " << num(-dir * 11)
+          << "h-12z\" fill=\"" << kInheritingColor << "\" stroke=\"#fff\"/>";
+      }
+      o << "</g>\n";
+    }
+  }
+  o << "</g>\n";
+
+  if (opt.replay)
+    o << "<rect id=\"cp-gantt-col\" x=\"" << num(kLeft) << "\" y=\"" << num(kTop) << "\" width=\""
+      << num(std::max(tl.tick * pps, 2.0)) << "\" height=\"" << num(rows_end - kTop) << "\" fill=\""
+      << kLinkColor << "\" fill-opacity=\"0.18\" pointer-events=\"none\"/>"
+      << "<line id=\"cp-gantt-cursor\" x1=\"" << num(kLeft) << "\" x2=\"" << num(kLeft)
+      << "\" y1=\"" << num(kTop - 4) << "\" y2=\"" << num(rows_end) << "\" stroke=\"" << kLinkColor
+      << "\" stroke-width=\"1.5\" pointer-events=\"none\"/>\n";
+  o << "</svg>\n";
+  return o.str();
+}
+
+}  // namespace couplet::report
