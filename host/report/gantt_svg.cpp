@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <unordered_map>
 
@@ -36,7 +37,7 @@ std::string seconds(double t) {
 
 double gantt_scale(double duration) {
   if (duration <= 0.0) return 10.0;
-  return std::max(900.0 / duration, std::min(4.0, 3000.0 / duration));
+  return std::max(1200.0 / duration, std::min(4.0, 3600.0 / duration));
 }
 
 std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const GanttOptions& opt) {
@@ -128,15 +129,58 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
         << (normal ? " fill-opacity=\"0.4\"" : "") << "><title>" << xml_escape(tip)
         << "</title></rect>\n";
     }
-    for (const auto& sg : a.segments) {
-      if (sg.partners.empty() ||
-          (sg.state != AgentState::kLocked && sg.state != AgentState::kRequesting))
-        continue;
-      o << "<text class=\"seg-label\" data-agent=\"" << xml_escape(a.id) << "\" data-t=\""
-        << num(sg.t0) << "\" x=\"" << num(x_of(sg.t0) + 1) << "\" y=\""
-        << num(row_y[i] + kBarTop - 1.5) << "\" font-size=\"8.5\" fill=\""
-        << (sg.state == AgentState::kLocked ? "#111" : kRequestingColor) << "\">"
-        << xml_escape(join(sg.partners, ",")) << "</text>\n";
+  }
+  o << "</g>\n";
+
+  // Fig. 3's ids, one per collaboration: on a helper's row the requester at its election, on a
+  // requester's row the helpers that replied, at the start of that request. A label that would
+  // run into the previous one on its row is left to the segment's tooltip.
+  struct Label {
+    double t;
+    std::string text;
+    bool helper;
+  };
+  std::vector<std::vector<Label>> labels(tl.agents.size());
+  std::map<std::pair<std::string, long long>, std::pair<double, std::vector<std::string>>> asks;
+  for (const auto& g : tl.engagements) {
+    auto h = index.find(g.helper);
+    if (h != index.end()) labels[h->second].push_back({g.t0, g.requester, true});
+    auto& ask =
+        asks.try_emplace({g.requester, g.request}, g.t0, std::vector<std::string>{}).first->second;
+    ask.first = std::min(ask.first, g.t0);
+    if (g.t_reply != kNever &&
+        std::find(ask.second.begin(), ask.second.end(), g.helper) == ask.second.end())
+      ask.second.push_back(g.helper);
+  }
+  for (const auto& [key, ask] : asks) {
+    auto r = index.find(key.first);
+    if (r != index.end() && !ask.second.empty())
+      labels[r->second].push_back({ask.first, join(ask.second, ","), false});
+  }
+  o << "<g class=\"seg-labels\" font-size=\"8.5\">\n";
+  for (std::size_t i = 0; i < tl.agents.size(); ++i) {
+    auto& row = labels[i];
+    std::stable_sort(row.begin(), row.end(),
+                     [](const Label& a, const Label& b) { return a.t < b.t; });
+    // Labels of one instant become one.
+    std::vector<Label> merged;
+    for (const auto& l : row) {
+      if (!merged.empty() && merged.back().t == l.t && merged.back().helper == l.helper) {
+        if (("," + merged.back().text + ",").find("," + l.text + ",") == std::string::npos)
+          merged.back().text += "," + l.text;
+      } else {
+        merged.push_back(l);
+      }
+    }
+    double free_from = -1e9;
+    for (const auto& l : merged) {
+      const double x = x_of(l.t) + 1;
+      if (x < free_from) continue;
+      free_from = x + 5.2 * static_cast<double>(l.text.size()) + 3;
+      o << "<text class=\"seg-label\" data-agent=\"" << xml_escape(tl.agents[i].id)
+        << "\" data-t=\"" << num(l.t) << "\" x=\"" << num(x) << "\" y=\""
+        << num(row_y[i] + kBarTop - 1.5) << "\" fill=\"" << (l.helper ? "#111" : kRequestingColor)
+        << "\">" << xml_escape(l.text) << "</text>\n";
     }
   }
   o << "</g>\n";

@@ -38,7 +38,8 @@ main { padding:14px 24px 24px; display:grid; gap:16px;
   padding:14px 16px; min-width:0; }
 .card h2 { margin:0 0 10px; font-size:15px; }
 .replay { grid-column:1; }
-.side { grid-column:2; grid-row:1 / span 1; font-size:13px; }
+.side { grid-column:2; grid-row:1 / span 1; font-size:13px; position:relative; min-height:420px; }
+.side-inner { position:absolute; inset:14px 16px; overflow:auto; }
 .wide { grid-column:1 / span 2; }
 .map-wrap { display:flex; justify-content:center; background:#fafbfc; border:1px solid var(--line);
   border-radius:8px; padding:6px; }
@@ -130,13 +131,23 @@ constexpr const char* kScript = R"js(
     var k = lastAtOrBefore(a.segs, t);
     return a.segs[Math.max(k, 0)];
   }
+  /* An engagement [elected, released); one still open at the end shows to the last instant. */
+  function active(l) {
+    return now >= l[2] && (now < l[4] || (l[4] >= D.duration && now <= l[4]));
+  }
   function colour(a, state) { return state === 0 ? a.color : D.states[state][1]; }
 
   function setTime(t) {
     now = Math.min(Math.max(t, 0), D.duration);
     slider.value = String(now);
     timeText.textContent = 't = ' + now.toFixed(2) + ' s / ' + D.duration.toFixed(1) + ' s';
-    var places = [];
+    var places = [], partners = D.agents.map(function () { return []; });
+    D.links.forEach(function (l) {
+      if (active(l)) {
+        partners[l[0]].push(D.agents[l[1]].id);
+        partners[l[1]].push(D.agents[l[0]].id);
+      }
+    });
     D.agents.forEach(function (a, i) {
       var p = place(a, now), s = segmentAt(a, now);
       places.push(p);
@@ -146,15 +157,15 @@ constexpr const char* kScript = R"js(
       var row = liveRows[i];
       if (row) {
         row.children[0].firstChild.style.background = colour(a, s[2]);
-        row.children[2].textContent = D.states[s[2]][0] + (s[3] ? ' (' + s[3] + ')' : '');
+        var with_ = partners[i].filter(function (id, k, all) { return all.indexOf(id) === k; });
+        row.children[2].textContent = D.states[s[2]][0] + (with_.length ? ' (' + with_.join(', ') + ')' : '');
         row.children[3].textContent = p.where;
       }
     });
     D.links.forEach(function (l, k) {
       var line = links[k];
       if (!line) return;
-      var on = now >= l[2] && (now < l[4] || (l[4] >= D.duration && now <= l[4]));
-      if (!on) { line.setAttribute('visibility', 'hidden'); return; }
+      if (!active(l)) { line.setAttribute('visibility', 'hidden'); return; }
       var a = places[l[0]], b = places[l[1]];
       line.setAttribute('x1', a.x); line.setAttribute('y1', a.y);
       line.setAttribute('x2', b.x); line.setAttribute('y2', b.y);
@@ -209,7 +220,9 @@ constexpr const char* kScript = R"js(
   document.getElementById('cp-show-links').addEventListener('change', function (ev) {
     map.classList.toggle('show-links', ev.target.checked);
   });
-  setTime(0);
+  /* report.html#t=42 opens the replay at 42 s (a link to a moment for an issue thread). */
+  var m = /[#&]t=([0-9.]+)/.exec(window.location.hash);
+  setTime(m ? parseFloat(m[1]) : 0);
   window.coupletReport = { setTime: setTime, time: function () { return now; }, ready: true };
 })();
 )js";
@@ -226,7 +239,8 @@ std::string secs(double t) {
 
 std::string messages_text(const std::map<std::string, std::size_t>& m) {
   std::vector<std::string> parts;
-  for (const auto& [type, n] : m) parts.push_back(type + " " + std::to_string(n));
+  for (const auto& [type, n] : m)
+    if (n > 0) parts.push_back(type + " " + std::to_string(n));
   return parts.empty() ? "–" : join(parts, ", ");
 }
 
@@ -465,10 +479,10 @@ std::string report_html(const RunData& run, const Timeline& tl, const Summary& s
       << "×</option>";
   }
   o << "</select></label><label><input type=\"checkbox\" id=\"cp-show-paths\" checked> paths"
-    << "</label><label><input type=\"checkbox\" id=\"cp-show-links\"> every reply</label></div>"
+    << "</label><label><input type=\"checkbox\" id=\"cp-show-links\"> all Reply links</label></div>"
     << "</section>\n";
-  o << "<aside class=\"card side\"><h2>Legend</h2>" << legend_html(s) << live_table(s, tl)
-    << "</aside>\n";
+  o << "<aside class=\"card side\"><div class=\"side-inner\"><h2>Legend</h2>" << legend_html(s)
+    << live_table(s, tl) << "</div></aside>\n";
   o << "<section class=\"card wide\"><h2>Agent states over time</h2><p class=\"hint\">One row "
        "per agent. On a replying/locked bar the requester it serves is written at its start, on a "
        "requesting bar the helpers that replied; red ticks tie a helper's Reply to its requester. "

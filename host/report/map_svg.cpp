@@ -282,8 +282,8 @@ struct Writer {
         << xml_escape(a->id) << " (" << xml_escape(s.groups[g].name) << ") starts at "
         << xml_escape(s.workspace.regions[start].id) << "</title><circle cx=\"" << num(p.x())
         << "\" cy=\"" << num(p.y()) << "\" r=\"" << num(radius) << "\" fill=\""
-        << (hollow ? "#ffffff" : colour) << "\" stroke=\"" << (hollow ? colour : "#ffffff")
-        << "\" stroke-width=\"" << num(u() * 0.06) << "\""
+        << (hollow ? "none" : colour) << "\" stroke=\"" << (hollow ? colour : "#ffffff")
+        << "\" stroke-width=\"" << num(u() * (hollow ? 0.05 : 0.06)) << "\""
         << (hollow ? " stroke-dasharray=\"" + num(u() * 0.12) + " " + num(u() * 0.06) + "\"" : "")
         << "/>";
       if (!opt.replay) {
