@@ -58,7 +58,8 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
       }
   }
   const double rows_end = y;
-  const double height = rows_end + 26.0;
+  const double legend_y = rows_end + 40.0;
+  const double height = opt.standalone ? legend_y + 18.0 : rows_end + 26.0;
   const double width = x_of(tl.duration) + kRight;
   std::unordered_map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < tl.agents.size(); ++i) index[tl.agents[i].id] = i;
@@ -226,6 +227,23 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
   }
   o << "</g>\n";
 
+  if (opt.standalone) {
+    // A key for the picture on its own (the page has its legend beside the map).
+    o << "<g class=\"legend\" font-size=\"11\" fill=\"#333\">";
+    double x = 14.0;
+    for (std::size_t k = 1; k < kStateCount; ++k) {
+      const auto st = static_cast<AgentState>(k);
+      o << "<rect x=\"" << num(x) << "\" y=\"" << num(legend_y - 9)
+        << "\" width=\"18\" height=\"10\" "
+        << "fill=\"" << state_color(s, 0, st) << "\"/><text x=\"" << num(x + 23) << "\" y=\""
+        << num(legend_y) << "\">" << state_label(st) << "</text>";
+      x += 34.0 + 6.3 * static_cast<double>(std::string(state_label(st)).size());
+    }
+    o << "<text x=\"" << num(x) << "\" y=\"" << num(legend_y)
+      << "\">normal: the group's colour · ids: requester served / helpers that replied · red tie: "
+         "a "
+         "Reply · ✕ failure ✓ repair ▲ inherit ▼ return</text></g>\n";
+  }
   if (opt.replay)
     o << "<rect id=\"cp-gantt-col\" x=\"" << num(kLeft) << "\" y=\"" << num(kTop) << "\" width=\""
       << num(std::max(tl.tick * pps, 2.0)) << "\" height=\"" << num(rows_end - kTop) << "\" fill=\""

@@ -313,14 +313,22 @@ std::string legend_html(const scenario::Scenario& s) {
       << ";opacity:.55\"></span><span><b>" << xml_escape(s.groups[g].name) << "</b> · "
       << s.groups[g].agents.size() << (s.groups[g].agents.size() == 1 ? " agent" : " agents")
       << "</span>";
-  o << "<h3>Map</h3>"
-    << "<span class=\"sw\" style=\"background:repeating-linear-gradient(90deg,#2f6db5 0 5px,"
-       "#8db8ec 5px 6px)\"></span><span>belt (b)</span>"
-    << "<span class=\"sw\" style=\"background:#c8864a\"></span><span>door (d)</span>"
-    << "<span class=\"sw\" style=\"background:#fff;border:1.5px solid #2b2b2b\"></span>"
-       "<span>labelled region</span>"
-    << "<span class=\"sw\" style=\"background:#3c4048\"></span><span>wall / blocked</span>"
-    << "<span class=\"sw\" style=\"border:2px dashed #888;border-radius:50%;width:14px;"
+  bool belt = false, door = false;
+  for (const auto& r : s.workspace.regions)
+    for (const auto& l : r.labels) {
+      belt = belt || l == "b";
+      door = door || l == "d";
+    }
+  o << "<h3>Map</h3>";
+  if (belt)
+    o << "<span class=\"sw\" style=\"background:repeating-linear-gradient(90deg,#2f6db5 0 5px,"
+         "#8db8ec 5px 6px)\"></span><span>belt (b)</span>";
+  if (door) o << "<span class=\"sw\" style=\"background:#c8864a\"></span><span>door (d)</span>";
+  o << "<span class=\"sw\" style=\"background:#fff;border:1.5px solid #2b2b2b\"></span>"
+       "<span>labelled region</span>";
+  if (map_geometry(s.workspace).cells)
+    o << "<span class=\"sw\" style=\"background:#3c4048\"></span><span>wall / blocked</span>";
+  o << "<span class=\"sw\" style=\"border:2px dashed #888;border-radius:50%;width:14px;"
        "height:14px\"></span><span>start position</span>"
     << "</div>";
   return o.str();
