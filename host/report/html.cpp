@@ -429,18 +429,17 @@ std::string summary_html(const scenario::Scenario& s, const Timeline& tl, const 
   return o.str();
 }
 
-// JSON inside <script>: "</" would end the element early.
+// JSON inside <script>: "</" or "<!--" in a name would end or confuse the element; "<" only
+// occurs inside JSON strings, where \u003c means the same.
 std::string script_safe(const Json& j) {
-  std::string text = j.dump(-1, ' ', false, Json::error_handler_t::replace);
+  const std::string text = j.dump(-1, ' ', false, Json::error_handler_t::replace);
   std::string out;
   out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') {
-      out += "<\\/";
-      ++i;
-    } else {
-      out += text[i];
-    }
+  for (char c : text) {
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
   }
   return out;
 }
@@ -464,7 +463,8 @@ std::string report_html(const RunData& run, const Timeline& tl, const Summary& s
   if (!sum.clock.empty()) o << "<span>clock <b>" << xml_escape(sum.clock) << "</b></span>";
   o << "</div><div class=\"verdict " << (ok ? "ok" : "bad") << "\" id=\"cp-verdict\">"
     << (ok ? "verified: 0 violations"
-           : "violated: " + std::to_string(sum.verification.violations.size()) + " violations")
+           : "violated: " + std::to_string(sum.verification.violations.size()) +
+                 (sum.verification.violations.size() == 1 ? " violation" : " violations"))
     << "</div></header>\n";
   if (!s.description.empty()) o << "<p class=\"desc\">" << xml_escape(s.description) << "</p>\n";
   o << "<main>\n<section class=\"card replay\"><h2>Workspace, motion paths and replay</h2>"

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unordered_set>
+#include <unordered_map>
 
 #include "host/scenario/loader.h"
 #include "host/util/error.h"
@@ -39,9 +39,9 @@ std::optional<Json> read_optional_json(const fs::path& path) {
 
 void check_events(const scenario::Scenario& s, const std::vector<Json>& events,
                   const std::string& where) {
-  std::unordered_set<std::string> agents;
+  std::unordered_map<std::string, double> agents;  // id → time of its last event
   for (const auto& g : s.groups)
-    for (const auto& a : g.agents) agents.insert(a.id);
+    for (const auto& a : g.agents) agents[a.id] = 0.0;
   for (std::size_t i = 0; i < events.size(); ++i) {
     const Json& e = events[i];
     const std::string at = where + ":" + std::to_string(i + 1) + ": ";
@@ -55,9 +55,39 @@ void check_events(const scenario::Scenario& s, const std::vector<Json>& events,
     const auto ag = e.find("agent");
     if (ag != e.end()) {
       if (!ag->is_string()) throw UserError(at + "/agent: expected an agent id (a string)");
-      if (!agents.count(ag->get<std::string>()))
+      auto known = agents.find(ag->get<std::string>());
+      if (known == agents.end())
         throw UserError(at + "/agent: '" + ag->get<std::string>() +
                         "' is not an agent of the scenario");
+      const double time = t->get<double>();
+      if (time < known->second)
+        throw UserError(at + "/t: " + std::to_string(time) +
+                        " is before this agent's previous event (the trace is sorted by time)");
+      known->second = time;
+    }
+    // Fields the report and the verifier read with a type in mind.
+    struct Typed {
+      const char* key;
+      bool (*ok)(const Json&);
+      const char* expected;
+    };
+    static const Typed kTyped[] = {
+        {"request", [](const Json& v) { return v.is_number(); }, "a request id (a number)"},
+        {"resend", [](const Json& v) { return v.is_number(); }, "a count (a number)"},
+        {"q", [](const Json& v) { return v.is_number_integer(); }, "a Büchi state (an integer)"},
+        {"state", [](const Json& v) { return v.is_number_integer(); }, "a state (an integer)"},
+        {"accepting", [](const Json& v) { return v.is_boolean(); }, "true or false"},
+        {"mode", [](const Json& v) { return v.is_string(); }, "a mode name (a string)"},
+        {"prop", [](const Json& v) { return v.is_string(); }, "a proposition (a string)"},
+        {"requester", [](const Json& v) { return v.is_string(); }, "an agent id (a string)"},
+        {"helper", [](const Json& v) { return v.is_string(); }, "an agent id (a string)"},
+        {"failed", [](const Json& v) { return v.is_string(); }, "an agent id (a string)"},
+        {"sent", [](const Json& v) { return v.is_object(); }, "counts by message type (an object)"},
+    };
+    for (const auto& typed : kTyped) {
+      const auto f = e.find(typed.key);
+      if (f != e.end() && !typed.ok(*f))
+        throw UserError(at + "/" + typed.key + ": expected " + typed.expected);
     }
     for (const char* key : {"region", "to"}) {
       const auto r = e.find(key);

@@ -25,9 +25,20 @@ namespace {
 
 constexpr std::uint32_t kDepotTicks = 800;  // 200 s of the depot: several door crossings
 
+// A scratch folder for this process, removed when the tests end.
+const fs::path& scratch_root() {
+  static const struct Root {
+    fs::path path = fs::temp_directory_path() / ("couplet-report-test-" + std::to_string(getpid()));
+    ~Root() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  } root;
+  return root.path;
+}
+
 std::string scratch(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("couplet-report-test-" + std::to_string(getpid())) / name;
+  const fs::path p = scratch_root() / name;
   fs::create_directories(p.parent_path());
   return p.string();
 }
@@ -289,7 +300,7 @@ TEST_CASE("a violation in verify.json shows as the verdict") {
   std::ofstream(dir + "/verify.json") << v.dump();
   report::write_report(dir, dir + "/report.html");
   const std::string html = testing::read_file(dir + "/report.html");
-  CHECK(html.find("violated: 1 violations") != std::string::npos);
+  CHECK(html.find("violated: 1 violation<") != std::string::npos);
   CHECK(html.find("id=\"cp-violations\"") != std::string::npos);
   CHECK(html.find("<td class=\"text\">o &amp; o2</td>") != std::string::npos);
 }
@@ -454,6 +465,14 @@ TEST_CASE("couplet report: bad run directories exit 2 with one clear message") {
       {{R"({"t":0,"agent":"zz","event":"boot"})"}, "trace.jsonl:1: /agent: 'zz' is not an agent"},
       {{R"({"t":0,"agent":"c1","event":"arrive","region":"nowhere"})"},
        "trace.jsonl:1: /region: expected a region id"},
+      {{R"({"t":0,"agent":"c1","event":"replied","helper":"h1","request":"x"})"},
+       "trace.jsonl:1: /request: expected a request id"},
+      {{R"({"t":0,"agent":"c1","event":"arrive","accepting":"yes"})"},
+       "trace.jsonl:1: /accepting: expected true or false"},
+      {{R"({"t":2,"agent":"c1","event":"boot"})", R"({"t":1,"agent":"c1","event":"wait"})"},
+       "trace.jsonl:2: /t: 1.000000 is before this agent's previous event"},
+      {{R"({"t":0,"agent":"c1","event":"stats","sent":[1]})"},
+       "trace.jsonl:1: /sent: expected counts by message type"},
   };
   int n = 0;
   for (const auto& c : cases) {
