@@ -8,6 +8,7 @@
 #include "host/build/pipeline.h"
 #include "host/cli/command.h"
 #include "host/deploy/deploy.h"
+#include "host/report/report.h"
 #include "host/run/run.h"
 #include "host/scenario/loader.h"
 #include "host/util/error.h"
@@ -16,6 +17,26 @@
 
 namespace couplet::cli {
 namespace {
+
+// The scenario as run, loadable from inside the run directory: a grid map's relative path is
+// made absolute.
+void write_scenario_copy(const std::string& from, const std::string& to) {
+  std::ifstream in(from);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) throw UserError(from + ": cannot read the scenario again");
+  if (j.contains("workspace") && j["workspace"].is_object() && j["workspace"].contains("map") &&
+      j["workspace"]["map"].is_string()) {
+    const std::filesystem::path map = j["workspace"]["map"].get<std::string>();
+    if (map.is_relative())
+      j["workspace"]["map"] =
+          std::filesystem::absolute(std::filesystem::path(from).parent_path() / map)
+              .lexically_normal()
+              .string();
+  }
+  std::ofstream out(to, std::ios::trunc);
+  out << j.dump(2) << "\n";
+  if (!out) throw UserError(to + ": cannot write the scenario copy");
+}
 
 int run_run(const Args& args) {
   po::options_description options("options");
@@ -27,12 +48,13 @@ int run_run(const Args& args) {
       "seed", po::value<unsigned long long>()->default_value(0), "seed handed to the agents")(
       "scale", po::value<double>()->default_value(1.0),
       "realtime: simulated seconds per wall second")("quiet,q", "no progress line")(
-      "json", "print the run and verification summaries as JSON");
+      "json", "print the run and verification summaries as JSON")(
+      "no-report", "do not write RUNDIR/report.html");
   po::positional_options_description positional;
   positional.add("scenario", 1);
   const auto vm = parse_args(
       "couplet run SCENARIO -o RUNDIR [--ticks N | --duration S] [--clock lockstep|realtime] "
-      "[--seed N] [--scale X]",
+      "[--seed N] [--scale X] [--no-report]",
       "Deploys the scenario into RUNDIR/agents, starts every agent as its own process on "
       "loopback, keeps time (lockstep) or lets the agents run on their own clocks (realtime), "
       "records RUNDIR/trace.jsonl and RUNDIR/summary.json, stops the agents, and verifies the "
@@ -74,9 +96,7 @@ int run_run(const Args& args) {
   std::error_code ec;
   std::filesystem::create_directories(rundir, ec);
   if (ec) throw UserError(rundir + ": cannot create the run directory: " + ec.message());
-  std::filesystem::copy_file(path, std::filesystem::path(rundir) / "scenario.json",
-                             std::filesystem::copy_options::overwrite_existing, ec);
-  if (ec) throw UserError(rundir + ": cannot copy the scenario: " + ec.message());
+  write_scenario_copy(path, (std::filesystem::path(rundir) / "scenario.json").string());
   // Ports are patched in by the run itself (fresh loopback ports), so these are placeholders.
   const auto dep = deploy::deploy_scenario(
       s, models, (std::filesystem::path(rundir) / "agents").string(), deploy::DeployOptions{});
@@ -91,6 +111,12 @@ int run_run(const Args& args) {
   const verify::Report report = verify::verify_trace(s, nbas, r.events);
   std::ofstream(std::filesystem::path(rundir) / "verify.json")
       << verify::to_json(report).dump(2) << "\n";
+
+  std::string report_path;
+  if (!vm->count("no-report")) {
+    report_path = (std::filesystem::path(rundir) / "report.html").string();
+    report::write_report(rundir, report_path);
+  }
 
   if (vm->count("json")) {
     nlohmann::json out;
@@ -107,6 +133,7 @@ int run_run(const Args& args) {
     for (const auto& e : r.errors) std::cout << "  error: " << e << "\n";
     std::cout << verify::to_text(report);
     std::cout << "trace: " << r.trace_path << "\nsummary: " << r.summary_path << "\n";
+    if (!report_path.empty()) std::cout << "report: " << report_path << "\n";
   }
   for (const auto& e : r.errors) std::cerr << "couplet run: " << e << "\n";
   return r.ok && report.ok ? kExitOk : kExitInfeasible;

@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "firmware/core/agent.h"
 #include "shared/wire/run_stats.h"
 
 namespace couplet::run {
@@ -192,7 +193,9 @@ std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wi
     case E::kWaitBegin:
       j = common(stamp, t, "wait");
       where(j);
-      j["reason"] = t.value == 1 ? "locked" : "replies";
+      j["reason"] = t.value == firmware::kWaitLocked     ? "locked"
+                    : t.value == firmware::kWaitElection ? "election"
+                                                         : "replies";
       break;
     case E::kWaitEnd:
       j = common(stamp, t, "wait_end");
