@@ -341,12 +341,12 @@ Status prepare_union(const image::ImageView& own, const image::ImageView& inheri
 
 void UnionEdgeSource::resolve(std::uint32_t e) const {
   if (e == e_) return;
-  const auto contains = [&](StateId v) { return offset(v) <= e && e < offset(v + 1); };
-  if (v_ >= n_ || !contains(v_)) {
-    if (v_ < n_ && e >= offset(v_ + 1)) {
-      while (v_ < n_ && e >= offset(v_ + 1)) ++v_;  // the next edges, as assign_csr reads them
+  const std::uint32_t n = p_.state_count;
+  if (v_ >= n || e < offset(v_) || e >= offset(v_ + 1)) {
+    if (v_ < n && e >= offset(v_ + 1)) {
+      while (v_ < n && e >= offset(v_ + 1)) ++v_;  // the next edges, as assign_csr reads them
     } else {
-      std::uint32_t lo = 0, hi = n_;  // first v with offset(v + 1) > e
+      std::uint32_t lo = 0, hi = n;  // the first v with offset(v + 1) > e
       while (lo < hi) {
         const std::uint32_t mid = lo + (hi - lo) / 2;
         if (offset(mid + 1) <= e)
@@ -359,9 +359,9 @@ void UnionEdgeSource::resolve(std::uint32_t e) const {
   }
   e_ = e;
   const std::uint32_t k = e - offset(v_);
-  const std::uint32_t own = p_.offset(v_ + 1) - p_.offset(v_);
+  const std::uint32_t own = p_.offsets[v_ + 1] - p_.offsets[v_];
   link_ = k >= own;
-  index_ = link_ ? link_begin_[state_region_[v_]] + (k - own) : p_.offset(v_) + k;
+  index_ = link_ ? link_begin_[state_region_[v_]] + (k - own) : p_.offsets[v_] + k;
 }
 
 }  // namespace detail

@@ -230,45 +230,44 @@ struct ProductEdgeSource {
   }
 };
 
-// Edge e of the union CSR: each state's product edges, then the links of its region. Resolving e
-// walks a cursor, so the sequential reads of assign_csr cost O(1) each (any order stays correct).
+// Edge e of the union CSR: each state's product edges (read from the bridge-less graph, already
+// decoded), then the links of its region. Resolving e walks a cursor, so the sequential reads of
+// assign_csr cost O(1) each (any order stays correct).
 class UnionEdgeSource {
  public:
-  UnionEdgeSource(const ProductEdgeSource& products, std::span<const std::uint32_t> bridge_begin,
+  UnionEdgeSource(const planner::GraphView& products, std::span<const std::uint32_t> bridge_begin,
                   std::span<const std::uint32_t> state_region, std::span<const BridgeLink> links,
-                  std::span<const std::uint32_t> link_begin, std::uint32_t states)
+                  std::span<const std::uint32_t> link_begin)
       : p_(products),
         bridge_begin_(bridge_begin),
         state_region_(state_region),
         links_(links),
-        link_begin_(link_begin),
-        n_(states) {}
+        link_begin_(link_begin) {}
 
   [[nodiscard]] std::uint32_t offset(planner::StateId v) const {
-    return p_.offset(v) + bridge_begin_[v];
+    return p_.offsets[v] + bridge_begin_[v];
   }
   [[nodiscard]] planner::StateId target(std::uint32_t e) const {
     resolve(e);
-    return link_ ? links_[index_].to : p_.target(index_);
+    return link_ ? links_[index_].to : p_.targets[index_];
   }
   [[nodiscard]] float weight(std::uint32_t e) const {
     resolve(e);
-    return link_ ? links_[index_].weight : p_.weight(index_);
+    return link_ ? links_[index_].weight : p_.weights[index_];
   }
   [[nodiscard]] std::uint8_t requirement(std::uint32_t e) const {
     resolve(e);
-    return link_ ? links_[index_].requirement : p_.requirement(index_);
+    return link_ ? links_[index_].requirement : p_.requirement[index_];
   }
 
  private:
   void resolve(std::uint32_t e) const;
 
-  const ProductEdgeSource& p_;
+  planner::GraphView p_;
   std::span<const std::uint32_t> bridge_begin_;
   std::span<const std::uint32_t> state_region_;
   std::span<const BridgeLink> links_;
   std::span<const std::uint32_t> link_begin_;
-  std::uint32_t n_;
   mutable planner::StateId v_ = 0;  // state whose edge range holds the last resolved edge
   mutable std::uint32_t e_ = 0xFFFFFFFFu;
   mutable bool link_ = false;
@@ -310,9 +309,9 @@ class UnionStore {
         [&](std::uint32_t e) { return products.weight(e); },
         [&](std::uint32_t e) { return products.requirement(e); });
     if (st != Status::kOk) return fail(st);
-    const detail::UnionEdgeSource all(products, {bridge_begin_, n + 1}, {state_region_, n},
+    const detail::UnionEdgeSource all(products_.view(), {bridge_begin_, n + 1}, {state_region_, n},
                                       {links_, layout_.stats.links},
-                                      {link_begin_, layout_.stats.regions + 1}, n);
+                                      {link_begin_, layout_.stats.regions + 1});
     st = graph_.assign_csr(
         n, layout_.stats.edges, [&](planner::StateId v) { return all.offset(v); },
         [&](std::uint32_t e) { return all.target(e); },

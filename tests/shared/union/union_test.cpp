@@ -109,6 +109,7 @@ TEST_CASE("depot: the union of a belt group with the collectors has both product
     CHECK(u.own_group == own);
     CHECK(u.inherited_group == collectors);
 
+    std::uint32_t couples = 0;
     // The per-state maps: each union state is its product's state, with its region and
     // acceptance, and the bridge-less graph is exactly the two products.
     for (StateId s = 0; s < u.state_count(); ++s) {
@@ -120,15 +121,33 @@ TEST_CASE("depot: the union of a belt group with the collectors has both product
       CHECK(u.region_global[u.state_region[s]] == gb.fts.regions[gb.product.states[l].region]);
       CHECK(u.state_q[s] == gb.product.states[l].buchi);
       CHECK((u.accepting[s] == 1) == gb.product.accepting[l]);
-      std::multiset<std::pair<StateId, float>> got, want;
+      // Edges (target, weight, τ in global bits): couple-edges stay couple-edges, in both
+      // graphs.
+      std::multiset<std::tuple<StateId, float, PropSet>> got, got_all, want;
+      const auto tau = [&](std::uint8_t r) {
+        return r == planner::kNoRequirement ? PropSet{0} : u.requirements[r];
+      };
       for (std::uint32_t i = u.products.begin(s); i < u.products.end(s); ++i)
-        got.insert({u.local_state(u.products.targets[i]), u.products.weights[i]});
+        got.insert({u.local_state(u.products.targets[i]), u.products.weights[i],
+                    tau(u.products.requirement[i])});
+      for (std::uint32_t i = u.graph.begin(s); i < u.graph.end(s); ++i)
+        if (!u.is_bridge(s, u.graph.targets[i]))
+          got_all.insert(
+              {u.local_state(u.graph.targets[i]), u.graph.weights[i], tau(u.graph.requirement[i])});
       for (const auto& e : gb.product.edges)
-        if (e.from == l) want.insert({e.to, static_cast<float>(e.weight)});
+        if (e.from == l)
+          want.insert({e.to, static_cast<float>(e.weight),
+                       e.is_couple()
+                           ? to_global(b, gb.nba.props, gb.product.requirements[e.requirement])
+                           : PropSet{0}});
       CHECK(got == want);
+      CHECK(got_all == want);
+      if (!mine)
+        for (const auto& e : gb.product.edges) couples += e.from == l && e.is_couple() ? 1 : 0;
       for (const StateId t : u.states_at(u.state_region[s]))
         CHECK(u.state_region[t] == u.state_region[s]);
     }
+    CHECK(couples > 0);  // the collectors' door
     std::uint32_t grouped = 0;
     for (std::uint32_t r = 0; r < u.region_count(); ++r)
       grouped += static_cast<std::uint32_t>(u.states_at(r).size());
