@@ -279,7 +279,7 @@ TEST_CASE("depot: a union store too small says so, and how much it needed") {
     CHECK(small.view().state_count == 0);
   }
   SUBCASE("edges: the products fit, the bridges do not") {
-    constexpr std::size_t kEdges = 760;
+    constexpr std::size_t kEdges = 785;  // between the depot products (779) and the union
     REQUIRE(full.own_edges + full.inherited_edges <= kEdges);
     REQUIRE(full.edges > kEdges);
     static model::UnionStore<model::kMaxUnionStates, kEdges> small;
