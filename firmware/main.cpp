@@ -26,9 +26,10 @@ namespace {
 using namespace couplet;
 using namespace couplet::firmware;
 
+// Declared first so it is destroyed last: the node's sockets and timer need it to the end.
+std::optional<boost::asio::io_context> g_io;
 net::Node g_node;
 net::Runtime g_runtime;
-std::optional<boost::asio::io_context> g_io;
 
 void register_static_blocks() {
   register_footprint("deployment block", deploy::kBlockBytes);
@@ -180,7 +181,7 @@ int run_agent() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  set_allocation_probe(&counted_allocations);
+  if (allocation_counter_installed()) set_allocation_probe(&counted_allocations);
   bool info = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--version") == 0) {

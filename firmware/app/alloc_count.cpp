@@ -7,6 +7,20 @@
 
 #include "firmware/app/alloc_count.h"
 
+// A sanitizer brings its own allocator; replacing malloc under it would bypass its checks.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define COUPLET_COUNT_ALLOCATIONS 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define COUPLET_COUNT_ALLOCATIONS 0
+#endif
+#endif
+#ifndef COUPLET_COUNT_ALLOCATIONS
+#define COUPLET_COUNT_ALLOCATIONS 1
+#endif
+
+#if COUPLET_COUNT_ALLOCATIONS
+
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -25,6 +39,9 @@ inline void note() {
 }  // namespace
 
 namespace couplet::firmware {
+bool allocation_counter_installed() {
+  return true;
+}
 std::uint64_t counted_allocations() {
   return g_allocations.load(std::memory_order_relaxed);
 }
@@ -81,3 +98,16 @@ void* pvalloc(std::size_t n) noexcept {
 }
 
 }  // extern "C"
+
+#else  // a sanitizer build: no counter
+
+namespace couplet::firmware {
+bool allocation_counter_installed() {
+  return false;
+}
+std::uint64_t counted_allocations() {
+  return 0;
+}
+}  // namespace couplet::firmware
+
+#endif

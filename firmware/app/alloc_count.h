@@ -5,6 +5,8 @@
 
 namespace couplet::firmware {
 
+// False in sanitizer builds, which keep their own allocator (no counter, no report).
+[[nodiscard]] bool allocation_counter_installed();
 // Heap allocations (malloc, calloc, realloc, aligned forms; operator new included) so far.
 [[nodiscard]] std::uint64_t counted_allocations();
 

@@ -158,6 +158,10 @@ TEST_CASE("memory budget: no agent allocates on the heap after boot in a whole l
       run::run_deployment(dep.scenario, dep.models, dep.binaries, lockstep(dir + "/run", 120));
   print_errors(r);
   REQUIRE(r.ok);
+#if defined(__SANITIZE_ADDRESS__)
+  MESSAGE("sanitizer build: the agents keep the sanitizer's allocator and count nothing");
+  return;
+#endif
   for (const auto& a : r.agents) {
     INFO(a.id);
     REQUIRE(a.allocations_after_boot.has_value());
@@ -235,6 +239,8 @@ TEST_CASE("hostile peers are refused or dropped and the mission runs as without 
   CHECK(r.agents[1].dropped.at("handshake") >= 4);
   CHECK(count(r.events, "c1", "dropped") >= 1);
   CHECK(without_drops(r.events) == without_drops(clean.events));
+  for (const auto& a : r.agents)  // strangers cost no heap either (none in sanitizer builds)
+    CHECK(a.allocations_after_boot.value_or(0) == 0);
   const auto report = verify::verify_trace(dep.scenario, dep.nbas, r.events);
   CHECK(report.ok);
 }
@@ -261,6 +267,10 @@ TEST_CASE("a realtime run on the agents' own clocks completes and verifies") {
     CHECK(process_gone(a.pid));
   }
   CHECK(r.agents[0].deliveries >= 1);
+  for (const auto& a : r.agents) {
+    CHECK(a.allocations_after_boot.value_or(0) == 0);
+    CHECK(a.handler_fallbacks == 0);
+  }
   const auto report = verify::verify_trace(dep.scenario, dep.nbas, r.events);
   if (!report.ok) MESSAGE(verify::to_text(report));
   CHECK(report.ok);
