@@ -44,7 +44,6 @@
 // model that fits also fits the agent's PlannerStorage<kMaxProductStates> for its searches.
 #pragma once
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -93,7 +92,8 @@ struct UnionStats {
   std::uint32_t edges = 0;            // own + inherited + bridges
   std::uint32_t border_pairs_in = 0;  // bordered position pairs own → inherited
   std::uint32_t border_pairs_out = 0;
-  std::uint32_t links = 0;      // distinct (source region, target state) bridge targets
+  std::uint32_t links = 0;      // distinct (source region, target state) pairs; over capacity:
+                                // before duplicates are dropped
   std::uint32_t unmatched = 0;  // guard holds, but the product has no such target state
   std::uint32_t requirements = 0;
 
@@ -292,7 +292,9 @@ class UnionStore {
   //   kCapacityExceeded  states, edges, regions, links or requirements above the capacities (or
   //                      more than kMaxRequirements distinct τ sets); stats() then says what was
   //                      needed
-  //   kInvalidArgument   the images disagree on the workspace size (not one deployment)
+  //   kInvalidArgument   the images disagree on the workspace size (not one deployment), or
+  //                      options.couple_weight is negative or not finite, or makes a bridge
+  //                      heavier than the planner's weights go
   //   kCorrupt           a proposition's global id ≥ 64
   // On error the store is empty (state_count() == 0).
   [[nodiscard]] Status build(const image::ImageView& own, const image::ImageView& inherited,
