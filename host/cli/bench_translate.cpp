@@ -117,7 +117,7 @@ void print_row(const std::string& name, const std::vector<const Entry*>& rows) {
 int run_bench_translate(const Args& args) {
   po::options_description opts("options");
   opts.add_options()("patterns",
-                     po::value<std::string>()->default_value("../shared/bench/ltl-patterns.tsv"),
+                     po::value<std::string>()->default_value("configs/bench/ltl-patterns.tsv"),
                      "the pattern table (set, formula, ltl2ba states, Spot states)")(
       "budget-ms", po::value<double>()->default_value(20.0),
       "time spent repeating each formula for its median")(

@@ -62,7 +62,7 @@ TEST_CASE("G F p1 & ... & G F pn has at most n + 1 states") {
 }
 
 TEST_CASE("no benchmark pattern is larger than ltl2ba's automaton, and each is correct") {
-  const std::string path = COUPLET_SOURCE_DIR "/../shared/bench/ltl-patterns.tsv";
+  const std::string path = COUPLET_SOURCE_DIR "/configs/bench/ltl-patterns.tsv";
   std::ifstream in(path);
   REQUIRE_MESSAGE(in.good(), "missing " << path);
   std::string line;
