@@ -154,7 +154,9 @@ std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wi
     case E::kRequestSent:
     case E::kRequestResent:
       j = common(stamp, t, "request");
-      where(j);
+      // trace-format's `region` of a request is the coupled region, which the event does not
+      // carry; the requester's own state is still useful.
+      j["state"] = t.product_state;
       j["request"] = request();
       j["props"] = props(t.props);
       j["te"] = t.value / 1000.0;
