@@ -26,20 +26,21 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// Request (first send) → arrival of the requester in the region the request names.
+// Request (first send) → the requester's Confirm of it: it has crossed the couple-edge and left
+// the coupled region.
 std::vector<double> request_latencies(const std::vector<nlohmann::json>& events) {
-  std::map<std::string, std::pair<double, std::string>> open;  // agent → (sent at, region)
+  std::map<std::pair<std::string, long long>, double> sent;  // (agent, request id) → time
   std::vector<double> out;
   for (const auto& e : events) {
     const std::string ev = e.value("event", "");
-    const std::string agent = e.value("agent", "");
-    if (ev == "request" && e.value("resend", 0) == 0 && !open.count(agent)) {
-      open[agent] = {e.value("t", 0.0), e.value("region", "")};
-    } else if (ev == "arrive") {
-      auto it = open.find(agent);
-      if (it != open.end() && e.value("region", "") == it->second.second) {
-        out.push_back(e.value("t", 0.0) - it->second.first);
-        open.erase(it);
+    const auto key = std::make_pair(e.value("agent", std::string()), e.value("request", -1LL));
+    if (ev == "request" && e.value("resend", 0) == 0 && !sent.count(key)) {
+      sent[key] = e.value("t", 0.0);
+    } else if (ev == "confirm") {
+      auto it = sent.find(key);
+      if (it != sent.end()) {
+        out.push_back(e.value("t", 0.0) - it->second);
+        sent.erase(it);
       }
     }
   }
@@ -91,11 +92,12 @@ int run_bench_run(const Args& args) {
       "scale the team to about N agents, groups in proportion (0: as in the scenario)");
   po::positional_options_description positional;
   positional.add("scenario", 1);
-  const auto vm = parse_args("couplet bench run [SCENARIO] [--ticks N] [--repeat K]",
-                             "Runs the mission as real agent processes in lockstep K times and "
-                             "prints medians: wall time per tick and per agent-tick, messages "
-                             "per delivery, Request-to-crossing latency.",
-                             options, positional, args);
+  const auto vm =
+      parse_args("couplet bench run [SCENARIO] [--ticks N] [--repeat K]",
+                 "Runs the mission as real agent processes in lockstep K times and "
+                 "prints medians: wall time per tick and per agent-tick, messages "
+                 "per delivery, latency from a Request to the crossing (the requester's Confirm).",
+                 options, positional, args);
   if (!vm) return kExitOk;
   const int ticks = (*vm)["ticks"].as<int>(), repeat = (*vm)["repeat"].as<int>();
   if (ticks < 1 || repeat < 1) throw UserError("--ticks and --repeat must be ≥ 1");
@@ -162,7 +164,7 @@ int run_bench_run(const Args& args) {
             << "deliveries (requesters' accepting visits, last run): " << deliveries_last << "\n"
             << "peer messages per delivery (median): " << format_number(median(per_delivery), 1)
             << " (" << messages_last << " messages in the last run)\n"
-            << "Request → arrival in the coupled region (median): "
+            << "Request → crossing done (its Confirm), median: "
             << format_number(median(latency), 2) << " s simulated\n";
   return kExitOk;
 }
