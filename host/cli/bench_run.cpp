@@ -15,6 +15,7 @@
 #include "host/scenario/loader.h"
 #include "host/util/error.h"
 #include "host/util/text.h"
+#include "host/verify/verifier.h"
 #include "shared/planner/capacity.h"
 
 namespace couplet::cli {
@@ -113,7 +114,9 @@ int run_bench_run(const Args& args) {
   for (const auto& g : models.groups) data.push_back(g.data);
 
   std::vector<double> tick_ms, per_agent_us, per_delivery, latency, boot_s, rss_kb_median;
-  std::size_t deliveries_last = 0, messages_last = 0;
+  std::size_t deliveries_last = 0, messages_last = 0, violations_last = 0;
+  std::vector<automata::Buchi> nbas;
+  for (const auto& g : models.groups) nbas.push_back(g.nba);
   for (int k = 0; k < repeat; ++k) {
     const auto dep = deploy::deploy_scenario(s, models, (dir / "agents").string(), {});
     run::RunOptions o;
@@ -144,6 +147,7 @@ int run_bench_run(const Args& args) {
     per_delivery.push_back(
         deliveries ? static_cast<double>(messages) / static_cast<double>(deliveries) : 0.0);
     const auto lat = request_latencies(r.events);
+    violations_last = verify::verify_trace(s, nbas, r.events).violations.size();
     latency.push_back(median(lat));
     boot_s.push_back(r.boot_seconds);
     deliveries_last = deliveries;
@@ -162,6 +166,7 @@ int run_bench_run(const Args& args) {
             << "resident memory per agent (median): "
             << format_number(median(rss_kb_median) / 1024.0, 1) << " MiB\n"
             << "deliveries (requesters' accepting visits, last run): " << deliveries_last << "\n"
+            << "verification of the last run: " << violations_last << " violations\n"
             << "peer messages per delivery (median): " << format_number(median(per_delivery), 1)
             << " (" << messages_last << " messages in the last run)\n"
             << "Request → crossing done (its Confirm), median: "
