@@ -1,6 +1,9 @@
 // The reader is firmware code: validating an image, reading every field and loading the product
-// into the planner graph must not touch the heap. Counted with a replaced global operator new.
+// into the planner graph must not touch the heap. Counted with the replaced global operator new of
+// tests/support/counting_new.h.
 #include <doctest/doctest.h>
+
+#include "tests/support/counting_new.h"
 
 #include <cstdlib>
 #include <memory>
@@ -12,55 +15,13 @@
 #include "shared/image/reader.h"
 #include "shared/planner/graph.h"
 
-namespace {
-std::size_t g_allocations = 0;
-
-void* counted_alloc(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-// Every non-aligned form is replaced, so each allocation pairs with its own deallocation.
-void* operator new(std::size_t n) {
-  return counted_alloc(n);
-}
-void* operator new[](std::size_t n) {
-  return counted_alloc(n);
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++g_allocations;
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  ++g_allocations;
-  return std::malloc(n == 0 ? 1 : n);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
+using couplet::testing::g_allocations;
 
 using namespace couplet;
 using namespace couplet::image;
 
 TEST_CASE("validating, reading and loading an image allocates nothing") {
-  const std::vector<std::uint8_t> bytes = write_image(testing::generated_model(600, 4));
+  const std::vector<std::uint8_t> bytes = write_image(image::testing::generated_model(600, 4));
   auto graph = std::make_unique<planner::StaticGraph<1024, 4096>>();
   std::vector<planner::EdgeInput> scratch(4096);
 

@@ -2,6 +2,8 @@
 // rules). This folder is its own executable because it replaces the global allocation functions.
 #include <doctest/doctest.h>
 
+#include "tests/support/counting_new.h"
+
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -14,75 +16,16 @@
 #include "shared/wire/session.h"
 #include "tests/shared/wire/samples.h"
 
+using couplet::testing::g_allocations;
+using couplet::testing::g_counting;
+
 namespace {
-
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-
 void note() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  couplet::testing::note_allocation();
 }
-
-void* allocate(std::size_t n) {
-  note();
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-
-void* allocate_aligned(std::size_t n, std::align_val_t al) {
-  note();
-  const auto a = static_cast<std::size_t>(al);
-  const std::size_t rounded = (n + a - 1) / a * a;
-  if (void* p = std::aligned_alloc(a, rounded == 0 ? a : rounded)) return p;
-  throw std::bad_alloc();
-}
-
+// Counting starts inside a Window only.
+const bool g_counting_off = (g_counting = false, true);
 }  // namespace
-
-void* operator new(std::size_t n) {
-  return allocate(n);
-}
-void* operator new[](std::size_t n) {
-  return allocate(n);
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  note();
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  note();
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* operator new(std::size_t n, std::align_val_t al) {
-  return allocate_aligned(n, al);
-}
-void* operator new[](std::size_t n, std::align_val_t al) {
-  return allocate_aligned(n, al);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
 
 // C allocations too (libsodium is C), through glibc's own entry points. AddressSanitizer
 // intercepts malloc itself, so there only operator new is counted.
