@@ -43,6 +43,8 @@ const char* to_string(AgentMode mode) {
       return "locked";
     case AgentMode::kBroken:
       return "broken";
+    case AgentMode::kInheriting:
+      return "inheriting";
   }
   return "unknown";
 }

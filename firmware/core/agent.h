@@ -55,7 +55,7 @@ struct Outgoing {
   PeerMessage message;
 };
 
-enum class AgentMode : std::uint8_t { kNormal, kRequesting, kLocked, kBroken };
+enum class AgentMode : std::uint8_t { kNormal, kRequesting, kLocked, kBroken, kInheriting };
 
 // The value of a kWaitBegin trace: why the agent stands still.
 inline constexpr std::int32_t kWaitReplies = 0;   // a requester before its couple-edge

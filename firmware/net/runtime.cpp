@@ -34,6 +34,8 @@ wire::Mode wire_mode(AgentMode m) {
       return wire::Mode::kLocked;
     case AgentMode::kBroken:
       return wire::Mode::kBroken;
+    case AgentMode::kInheriting:
+      return wire::Mode::kInheriting;
   }
   return wire::Mode::kNormal;
 }

@@ -8,7 +8,7 @@
 namespace couplet::run {
 namespace {
 
-const char* const kModeNames[] = {"normal", "requesting", "locked", "broken"};
+const char* const kModeNames[] = {"normal", "requesting", "locked", "broken", "inheriting"};
 
 // "p" + std::to_string(n) trips a GCC 12 -Wrestrict false positive; appending does not.
 std::string numbered(const char* prefix, std::size_t n) {
@@ -18,7 +18,7 @@ std::string numbered(const char* prefix, std::size_t n) {
 }
 
 const char* mode_name(std::int32_t v) {
-  return v >= 0 && v < 4 ? kModeNames[v] : "unknown";
+  return v >= 0 && v < 5 ? kModeNames[v] : "unknown";
 }
 
 }  // namespace

@@ -43,6 +43,8 @@ requires Is<M, Heartbeat> Status fields(IO& io, M& m) {
   io.num(m.product_state);
   io.num(m.region);
   io.num(m.mode);
+  io.num(m.group);
+  io.num(m.task);
   return Status::kOk;
 }
 template <class IO, class M>
@@ -117,6 +119,7 @@ requires Is<M, Warning> Status fields(IO& io, M& m) {
   io.num(m.product_state);
   io.num(m.region);
   io.num(m.capacity_mask);
+  io.num(m.task);
   return Status::kOk;
 }
 template <class IO, class M>
@@ -243,7 +246,7 @@ Status check(const HelloProof& m) {
   return ok_if(agent_or_host_ok(m.agent));
 }
 Status check(const Heartbeat& m) {
-  return ok_if(product_ok(m.product_state) && m.mode <= Mode::kInheriting);
+  return ok_if(product_ok(m.product_state) && m.mode <= Mode::kInheriting && agent_ok(m.task));
 }
 Status check(const Request& m) {
   return ok_if(agent_ok(m.requester) && m.chi != 0 && m.buchi_state < kMaxBuchiStates &&
@@ -266,7 +269,7 @@ Status check(const Warning& m) {
   const bool kind_ok = (m.kind == FailureKind::kBreak && m.reporter == m.failed_agent) ||
                        (m.kind == FailureKind::kCrash && m.reporter != m.failed_agent);
   return ok_if(agent_ok(m.failed_agent) && agent_ok(m.reporter) && kind_ok &&
-               product_ok(m.product_state));
+               product_ok(m.product_state) && agent_ok(m.task));
 }
 Status check(const Inherit& m) {
   return ok_if(agent_ok(m.inheritor));
@@ -468,6 +471,10 @@ const char* to_string(TraceEvent event) {
       return "mode";
     case TraceEvent::kStats:
       return "stats";
+    case TraceEvent::kInheritBid:
+      return "inherit_bid";
+    case TraceEvent::kModel:
+      return "model";
     case TraceEvent::kCount:
       break;
   }

@@ -102,12 +102,14 @@ struct HelloProof {
   bool operator==(const HelloProof&) const = default;
 };
 
-// 7 bytes. Liveness and the last known state, which a crash Warning repeats (Semantics 10).
+// 10 bytes. Liveness and the last known state, which a crash Warning repeats (Semantics 10).
 struct Heartbeat {
   static constexpr MessageType kType = MessageType::kHeartbeat;
-  std::uint32_t product_state = 0;  // < kMaxProductStates
+  std::uint32_t product_state = 0;  // < kMaxProductStates, in the model of `group`
   std::uint16_t region = 0;         // global region index
   Mode mode = Mode::kNormal;
+  std::uint8_t group = 0;  // whose model the sender executes (its own, or an inherited task's)
+  std::uint16_t task = 0;  // the agent whose task that is (the sender itself unless inheriting)
   bool operator==(const Heartbeat&) const = default;
 };
 
@@ -157,7 +159,7 @@ struct Confirm {
   bool operator==(const Confirm& o) const;
 };
 
-// 20 bytes. Sec. VI: a break is reported by the agent itself, a crash by another agent.
+// 22 bytes. Sec. VI: a break is reported by the agent itself, a crash by another agent.
 struct Warning {
   static constexpr MessageType kType = MessageType::kWarning;
   std::uint32_t failure_id = 0;
@@ -168,6 +170,7 @@ struct Warning {
   std::uint32_t product_state = 0;  // last known, < kMaxProductStates
   std::uint16_t region = 0;
   std::uint32_t capacity_mask = 0;  // groups allowed to inherit (bit per group)
+  std::uint16_t task = 0;  // the agent whose task the failed agent ran (itself unless inheriting)
   bool operator==(const Warning&) const = default;
 };
 
@@ -272,9 +275,11 @@ enum class TraceEvent : std::uint8_t {
   kPeerLost,
   kFrameDropped,
   kStop,
-  kMode,   // the agent's mode changed; value = new mode (firmware AgentMode)
-  kStats,  // end-of-run counter: other = counter id, value = count
-  kCount,  // not an event: the number of kinds
+  kMode,        // the agent's mode changed; value = new mode (firmware AgentMode)
+  kStats,       // end-of-run counter: other = counter id, value = count
+  kInheritBid,  // sent an Inherit bid: other = failed agent, request_id = failure, value = cost
+  kModel,       // now executes group `props`'s model as the task of `other` (before the kArrive)
+  kCount,       // not an event: the number of kinds
 };
 [[nodiscard]] const char* to_string(TraceEvent event);
 

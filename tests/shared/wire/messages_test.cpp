@@ -64,12 +64,12 @@ TEST_CASE("payload sizes are the documented ones") {
       {Hello{}, 20},
       {HelloAck{}, 34},
       {HelloProof{}, 18},
-      {Heartbeat{}, 7},
+      {Heartbeat{}, 10},
       {Request{0, 0, 1}, 26},
       {Bid{}, 14},
       {Reply{}, 9},
       {Confirm{0, 0, 1, {}}, 15},
-      {Warning{}, 20},
+      {Warning{}, 22},
       {Inherit{}, 10},
       {Return{}, 10},
       {Start{}, 25},
@@ -155,8 +155,8 @@ TEST_CASE("fields outside their domain are corrupt on decode and refused on enco
 }
 
 TEST_CASE("decoding a hand-made payload with a field out of domain gives corrupt") {
-  // Heartbeat with mode 9: 7 bytes, valid length, invalid value.
-  const std::vector<std::uint8_t> hb = {1, 0, 0, 0, 2, 0, 9};
+  // Heartbeat with mode 9: 10 bytes, valid length, invalid value.
+  const std::vector<std::uint8_t> hb = {1, 0, 0, 0, 2, 0, 9, 0, 0, 0};
   CHECK(decode(static_cast<std::uint8_t>(MessageType::kHeartbeat), hb).status() ==
         Status::kCorrupt);
   // Request with chi = 0.
