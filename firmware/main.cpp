@@ -5,8 +5,10 @@
 #include <signal.h>
 #include <sys/resource.h>
 
+#include <bitset>
 #include <boost/asio/io_context.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <optional>
 
@@ -36,6 +38,8 @@ void register_static_blocks() {
   register_footprint("model store", sizeof(model::ModelStore<>));
   register_footprint("planner storage", sizeof(planner::PlannerStorage<kMaxProductStates>));
   register_footprint("agent core", sizeof(AgentCore));
+  register_footprint("union model", sizeof(model::UnionStore<>));
+  register_footprint("inherited model", sizeof(InheritedModelStore));
   register_footprint("team tables",
                      kMaxAgents * sizeof(std::uint8_t) + kMaxPropositions * sizeof(std::uint64_t));
   register_footprint("peer links", net::Node::pool_bytes());
@@ -48,12 +52,18 @@ void register_static_blocks() {
 void print_usage() {
   std::printf(
       "usage: couplet-agent [--info | --version | --help]\n"
+      "       couplet-agent --restart --at REGION [--dead LIST]\n"
       "\n"
       "Runs this robot's part of a couplet deployment: the model, identity, peer table and key\n"
       "are embedded in the binary by `couplet deploy`. Without options it boots, connects to its\n"
       "peers and to the host named in the record, and runs until the host sends Stop.\n"
       "\n"
       "  --info     identity, model sizes, capacities and the static memory footprint\n"
+      "  --restart  this boot follows a crash: resume the own task where the robot stands and\n"
+      "             announce Return to the team (the host passes the other two options)\n"
+      "  --at REGION  the global region index the robot stands at (with --restart)\n"
+      "  --dead LIST  comma-separated agent indices that are down; the mesh is complete\n"
+      "             without them\n"
       "  --version  the version of this runtime\n"
       "  --help     this text\n"
       "\n"
@@ -123,14 +133,51 @@ void raise_descriptor_limit(std::size_t agents) {
   (void)setrlimit(RLIMIT_NOFILE, &lim);
 }
 
-int run_agent() {
+struct Options {
+  bool restart = false;
+  std::optional<std::uint16_t> at;
+  std::bitset<kMaxAgents> dead;
+};
+
+// A decimal number below `limit`, the whole string.
+std::optional<unsigned long> number(const char* s, unsigned long limit) {
+  if (s == nullptr || *s == '\0') return std::nullopt;
+  char* end = nullptr;
+  const unsigned long v = std::strtoul(s, &end, 10);
+  if (end == s || *end != '\0' || v >= limit || *s == '-') return std::nullopt;
+  return v;
+}
+
+bool parse_dead(const char* s, std::bitset<kMaxAgents>& out) {
+  char item[16];
+  while (*s != '\0') {
+    std::size_t n = 0;
+    while (s[n] != '\0' && s[n] != ',') ++n;
+    if (n == 0 || n >= sizeof item) return false;
+    std::memcpy(item, s, n);
+    item[n] = '\0';
+    const auto v = number(item, kMaxAgents);
+    if (!v) return false;
+    out.set(*v);
+    s += n;
+    if (*s == ',') ++s;
+  }
+  return true;
+}
+
+int run_agent(const Options& opt) {
   if (wire::init() != Status::kOk) {
     std::fprintf(stderr, "couplet-agent: cannot initialise libsodium\n");
     return net::kExitBadImage;
   }
   BootInfo info;
   BootMessage msg;
-  if (boot_agent(embedded_record(), true, info, msg) != Status::kOk) return refuse(msg);
+  RestartInfo restart;
+  restart.down = opt.dead;
+  if (opt.at) restart.region = *opt.at;
+  if (boot_agent(embedded_record(), true, info, msg, opt.restart ? &restart : nullptr) !=
+      Status::kOk)
+    return refuse(msg);
   const auto d = *load_embedded();
   raise_descriptor_limit(d.agent_count());
   ::signal(SIGPIPE, SIG_IGN);
@@ -138,6 +185,8 @@ int run_agent() {
   static net::NodeConfig config;
   config.self = d.self();
   config.agent_count = d.agent_count();
+  config.absent = opt.dead;
+  if (opt.restart) config.hello_flags = wire::kHelloRestarted;
   std::memcpy(config.key.bytes.data(), d.key().data(), config.key.bytes.size());
   for (std::uint16_t a = 0; a < d.agent_count(); ++a) {
     const auto& p = d.peer(a);
@@ -169,7 +218,8 @@ int run_agent() {
 
   g_io.emplace(1);
   const auto tick_ms = static_cast<std::uint32_t>(h.tick * 1000.0f + 0.5f);
-  if (g_runtime.start(*g_io, g_node, config, storage().core, info.model, tick_ms) != Status::kOk) {
+  if (g_runtime.start(*g_io, g_node, config, storage().core, storage().core.model(), tick_ms,
+                      opt.restart) != Status::kOk) {
     std::fprintf(stderr, "couplet-agent: %s\n",
                  g_node.last_error()[0] ? g_node.last_error() : "cannot start the network");
     return net::kExitNetwork;
@@ -183,7 +233,36 @@ int run_agent() {
 int main(int argc, char** argv) {
   if (allocation_counter_installed()) set_allocation_probe(&counted_allocations);
   bool info = false;
+  Options opt;
   for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--restart") == 0) {
+      opt.restart = true;
+      continue;
+    }
+    if (std::strcmp(argv[i], "--at") == 0 || std::strcmp(argv[i], "--dead") == 0) {
+      const bool at = argv[i][2] == 'a';
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "couplet-agent: %s needs a value (see couplet-agent --help)\n",
+                     argv[i]);
+        return 2;
+      }
+      const char* v = argv[++i];
+      if (at) {
+        const auto r = number(v, 65536);
+        if (!r) {
+          std::fprintf(stderr, "couplet-agent: --at expects a region index, got '%s'\n", v);
+          return 2;
+        }
+        opt.at = static_cast<std::uint16_t>(*r);
+      } else if (!parse_dead(v, opt.dead)) {
+        std::fprintf(stderr,
+                     "couplet-agent: --dead expects comma-separated agent indices below %zu, got "
+                     "'%s'\n",
+                     kMaxAgents, v);
+        return 2;
+      }
+      continue;
+    }
     if (std::strcmp(argv[i], "--version") == 0) {
       std::printf("couplet-agent %s\n", kVersion);
       return 0;
@@ -201,5 +280,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (info) return print_info();
-  return run_agent();
+  if (opt.restart && !opt.at) {
+    std::fprintf(stderr, "couplet-agent: --restart needs --at REGION (see couplet-agent --help)\n");
+    return 2;
+  }
+  return run_agent(opt);
 }

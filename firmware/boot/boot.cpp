@@ -12,6 +12,9 @@ constinit planner::PlannerStorage<kMaxProductStates> g_planner;
 AgentCore g_core;
 constinit std::uint8_t g_agent_group[kMaxAgents] = {};
 constinit std::uint64_t g_prop_providers[kMaxPropositions] = {};
+constinit model::UnionStore<> g_union;
+constinit InheritedModelStore g_inherited;
+constinit GroupInfo g_groups[kMaxGroups] = {};
 
 void say(BootMessage& msg, const char* fmt, ...) {
   va_list args;
@@ -35,12 +38,18 @@ struct Name {
 }  // namespace
 
 AgentStorage storage() {
-  return {g_model, g_planner, g_core, std::span<std::uint8_t, kMaxAgents>(g_agent_group),
-          std::span<std::uint64_t, kMaxPropositions>(g_prop_providers)};
+  return {g_model,
+          g_planner,
+          g_core,
+          std::span<std::uint8_t, kMaxAgents>(g_agent_group),
+          std::span<std::uint64_t, kMaxPropositions>(g_prop_providers),
+          g_union,
+          g_inherited,
+          std::span<GroupInfo, kMaxGroups>(g_groups)};
 }
 
-Status boot_agent(std::span<const std::uint8_t> record, bool plan, BootInfo& out,
-                  BootMessage& msg) {
+Status boot_agent(std::span<const std::uint8_t> record, bool plan, BootInfo& out, BootMessage& msg,
+                  const RestartInfo* restart) {
   bool any = false;
   for (std::size_t i = 0; i < 16 && i < record.size() && !any; ++i) any = record[i] != 0;
   if (!any) {
@@ -127,6 +136,35 @@ Status boot_agent(std::span<const std::uint8_t> record, bool plan, BootInfo& out
   team.ultimate_time = h.ultimate_time;
   team.alpha = h.suffix_weight;
   team.beta = h.help_weight;
+  // Groups: the virtual order O, capacities and the carried images. An inheritable task's model
+  // must fit the inheritance store, or the failure would only show when it happens.
+  if (d.group_count() > kMaxGroups) {
+    say(msg, "embedded deployment record is invalid: %zu groups (at most %zu)", d.group_count(),
+        kMaxGroups);
+    return Status::kCapacityExceeded;
+  }
+  for (std::size_t g = 0; g < d.group_count(); ++g) {
+    const deploy::GroupEntry& ge = d.group(g);
+    GroupInfo& gi = s.groups[g];
+    gi.importance = ge.importance;
+    gi.inherits = ge.inherits;
+    gi.image = {};
+    if (ge.image_index == deploy::kNoImage || ge.image_index >= d.image_count()) continue;
+    gi.image = d.image(ge.image_index);
+    if (g == me.group) continue;
+    const Result<image::ImageView> other = image::ImageView::from_bytes(gi.image);
+    if (other.ok() && (other->product_state_count() > model::kMaxUnionStates ||
+                       other->product_edge_count() > model::kMaxUnionEdges ||
+                       other->region_count() > kMaxRegions)) {
+      say(msg,
+          "model image for group '%s' (a task this agent may inherit) does not fit the "
+          "inheritance store: %u states, %u edges (at most %zu, %zu)",
+          Name(ge.name).text, other->product_state_count(), other->product_edge_count(),
+          model::kMaxUnionStates, model::kMaxUnionEdges);
+      return Status::kCapacityExceeded;
+    }
+  }
+  team.groups = s.groups.first(d.group_count());
   if (!plan) return Status::kOk;
 
   if (const Status st = s.model.load(img, me.group); st != Status::kOk) {
@@ -135,7 +173,18 @@ Status boot_agent(std::span<const std::uint8_t> record, bool plan, BootInfo& out
     return st;
   }
   out.model = s.model.view();
-  if (const Status st = s.core.boot(team, out.model, out.start, s.planner.workspace());
+  const FailoverStorage failover{&s.union_store, &s.inherited};
+  if (restart != nullptr) {
+    if (const Status st =
+            s.core.boot_restart(team, out.model, *restart, s.planner.workspace(), failover);
+        st != Status::kOk) {
+      say(msg, "cannot resume the task of group '%s' for agent '%s' at region %u: %s",
+          my_group.text, my_id.text, restart->region, to_string(st));
+      return st;
+    }
+    return Status::kOk;
+  }
+  if (const Status st = s.core.boot(team, out.model, out.start, s.planner.workspace(), failover);
       st != Status::kOk) {
     say(msg, "cannot plan the task of group '%s' from the start of agent '%s': %s", my_group.text,
         my_id.text, to_string(st));

@@ -1,6 +1,7 @@
 // Boot of one agent from its deployment record: validates the record and every model image in
 // it, loads the agent's own group's image into static storage, finds its start state in the
-// image's starts table, fills the team tables and plans the initial lasso (AgentCore::boot).
+// image's starts table, fills the team and group tables (importance, capacity, the images of the
+// tasks it may inherit) and plans the initial lasso (AgentCore::boot).
 // Refusals come back as a Status plus one printable line naming what failed.
 #pragma once
 
@@ -27,6 +28,9 @@ struct AgentStorage {
   AgentCore& core;
   std::span<std::uint8_t, kMaxAgents> agent_group;
   std::span<std::uint64_t, kMaxPropositions> prop_providers;
+  model::UnionStore<>& union_store;  // Algorithm 4, built when a task is to be inherited
+  InheritedModelStore& inherited;    // the inherited task's model
+  std::span<GroupInfo, kMaxGroups> groups;
 };
 
 [[nodiscard]] AgentStorage storage();
@@ -57,7 +61,8 @@ struct BootMessage {
 // line such as "embedded model image for group 'collectors' is invalid: checksum mismatch".
 //   kNotFound        the binary was never deployed
 //   other statuses   from the record, image, model store or planner
+// With `restart`, the agent comes back after a crash (AgentCore::boot_restart).
 [[nodiscard]] Status boot_agent(std::span<const std::uint8_t> record, bool plan, BootInfo& out,
-                                BootMessage& msg);
+                                BootMessage& msg, const RestartInfo* restart = nullptr);
 
 }  // namespace couplet::firmware

@@ -50,13 +50,18 @@ const char* to_string(AgentMode mode) {
 }
 
 Status AgentCore::boot(const TeamView& team, const ModelView& model, planner::StateId start,
-                       const planner::PlannerWorkspace& workspace) {
+                       const planner::PlannerWorkspace& workspace,
+                       const FailoverStorage& failover) {
   if (team.agent_count == 0 || team.self >= team.agent_count || team.agent_count > kMaxAgents ||
       team.agent_group.size() < team.agent_count || !(team.tick > 0.0) || !(model.speed > 0.0f))
     return Status::kInvalidArgument;
   if (start >= model.graph.state_count) return Status::kOutOfRange;
   team_ = team;
   model_ = model;
+  own_model_ = model;
+  failover_ = failover;
+  speed_ = model.speed;
+  task_ = team.self;
   ws_ = workspace;
 
   planner::LassoQuery q{start, model.accepting_states, team.alpha};
@@ -74,6 +79,16 @@ Status AgentCore::boot(const TeamView& team, const ModelView& model, planner::St
   served_.clear();
   at_provider_ = false;
   stats_ = {};
+  for (std::uint16_t a = 0; a < kMaxAgents; ++a) peers_[a] = PeerInfo{false, 0, a};
+  failovers_.clear();
+  broken_ = break_requested_ = repair_requested_ = announce_restart_ = restarted_ = false;
+  inherit_pending_ = return_pending_ = replan_pending_ = bridging_ = false;
+  transfer_ = Transfer::kNone;
+  my_failure_id_ = 0;
+  heartbeat_sent_ = false;
+  last_heartbeat_tick_ = 0;
+  const double period = std::round(kHeartbeatSeconds / team.tick);
+  heartbeat_period_ = period < 1.0 ? 1u : static_cast<std::uint32_t>(period);
   return Status::kOk;
 }
 
@@ -140,7 +155,7 @@ bool AgentCore::provides(std::uint8_t prop) const {
 }
 
 bool AgentCore::is_candidate(std::uint16_t agent, std::uint8_t prop) const {
-  return agent < team_.agent_count && prop < team_.prop_providers.size() &&
+  return agent < team_.agent_count && live_own(agent) && prop < team_.prop_providers.size() &&
          ((team_.prop_providers[prop] >> team_.agent_group[agent]) & 1u) != 0;
 }
 
@@ -149,10 +164,15 @@ Status AgentCore::step(std::uint32_t tick, std::span<const Incoming> inbox) {
   now_ = tick * team_.tick;
   outbox_.clear();
   traces_.clear();
+  apply_control();
   for (const Incoming& in : inbox) handle(in);
+  check_liveness();
   decide_elections();
+  decide_failovers();
+  start_pending();
   move();
   look_ahead();
+  send_heartbeats();
   // Forget elections long decided (a re-sent request then opens a fresh one).
   for (std::size_t i = 0; i < elections_.size();) {
     if (elections_[i].decided && now_ - elections_[i].decided_at > 4.0 * team_.ultimate_time)
@@ -165,7 +185,20 @@ Status AgentCore::step(std::uint32_t tick, std::span<const Incoming> inbox) {
 
 void AgentCore::handle(const Incoming& in) {
   ++stats_.received;
-  if (const auto* r = std::get_if<wire::Request>(&in.message)) {
+  if (in.sender < kMaxAgents) {
+    PeerInfo& p = peers_[in.sender];
+    if (!p.heard || in.tick > p.last_heard) p.last_heard = in.tick;
+    p.heard = true;
+  }
+  if (const auto* hb = std::get_if<wire::Heartbeat>(&in.message)) {
+    on_heartbeat(in.sender, in.tick, *hb);
+  } else if (const auto* w = std::get_if<wire::Warning>(&in.message)) {
+    on_warning(*w);
+  } else if (const auto* ib = std::get_if<wire::Inherit>(&in.message)) {
+    on_inherit(*ib);
+  } else if (const auto* rt = std::get_if<wire::Return>(&in.message)) {
+    on_return(*rt);
+  } else if (const auto* r = std::get_if<wire::Request>(&in.message)) {
     on_request(in.sender, in.tick, *r);
   } else if (const auto* b = std::get_if<wire::Bid>(&in.message)) {
     on_bid(*b);
@@ -184,7 +217,7 @@ AgentCore::Election* AgentCore::find_election(std::uint16_t requester, std::uint
 }
 
 void AgentCore::on_request(std::uint16_t sender, std::uint32_t sent_tick, const wire::Request& r) {
-  if (r.requester == team_.self || r.requester != sender) {
+  if (r.requester == team_.self || r.requester != sender || task_ != team_.self || broken_) {
     ++stats_.ignored;
     return;
   }
@@ -249,7 +282,9 @@ void AgentCore::on_request(std::uint16_t sender, std::uint32_t sent_tick, const 
 
 std::int32_t AgentCore::my_bid(Election& e, bool& serving) {
   serving = false;
-  if (mode_ == AgentMode::kBroken || outstanding_.active) return kDecline;
+  if (broken_ || outstanding_.active || task_ != team_.self || transfer_ != Transfer::kNone ||
+      inherit_pending_ || replan_pending_)
+    return kDecline;
   if (!served_.empty()) {
     if (serving_prop_ == e.prop) {
       serving = true;
@@ -271,7 +306,7 @@ std::int32_t AgentCore::my_bid(Election& e, bool& serving) {
   double cost_minus = 0.0, offset = 0.0;
   std::uint32_t target_index = 0;
   if (compute_detour(e.prop, d, cost_minus, target_index, offset) != Status::kOk) return kDecline;
-  const double arrival = offset + d.cost_to_via / model_.speed;
+  const double arrival = offset + d.cost_to_via / speed_;
   return wire::to_fixed_cost(
       planner::balanced_cost(arrival, e.t_e, team_.beta, d.cost, cost_minus));
 }
@@ -442,13 +477,13 @@ void AgentCore::on_confirm(const wire::Confirm& c) {
   trace(wire::TraceEvent::kConfirmReceived, c.requester, true, c.request_id, true, c.propositions);
   if (served_.empty()) {
     at_provider_ = false;
-    set_mode(AgentMode::kNormal);
+    set_mode(base_mode());
     trace(wire::TraceEvent::kUnlock);
   }
 }
 
 bool AgentCore::may_depart() const {
-  if (mode_ == AgentMode::kBroken) return false;
+  if (broken_) return false;
   // A helper that offered to keep serving from where it stands waits for the election.
   for (const Election& e : elections_)
     if (!e.decided && e.bid_sent && e.my_serving) return false;
@@ -467,8 +502,10 @@ bool AgentCore::may_depart() const {
 }
 
 void AgentCore::move() {
+  if (broken_) return;  // stands (or stays on its edge) until repaired
   double budget = team_.tick;
   for (int steps = 0; steps < kMaxStepsPerTick; ++steps) {
+    if (!moving_ && (inherit_pending_ || return_pending_)) start_pending();
     if (!moving_) {
       if (!may_depart()) {
         if (!waiting_traced_ && !at_provider_) {
@@ -478,22 +515,36 @@ void AgentCore::move() {
         }
         return;
       }
-      // A plan whose suffix costs nothing is a waiting cycle: once in it, the agent stays.
-      if (!on_detour_ && !detour_pending_ && index_ >= plan_.gamma() && plan_.suffix_cost() <= 0.0)
+      // The end of a transfer walk: cross the bridge into the other product (Algorithm 4).
+      if (transfer_ != Transfer::kNone && !on_detour_ && index_ == plan_.gamma()) {
+        moving_ = true;
+        bridging_ = true;
+        travelled_ = 0.0;
+        edge_time_ = static_cast<double>(bridge_weight_) / speed_;
+        if (waiting_traced_) {
+          waiting_traced_ = false;
+          trace(wire::TraceEvent::kWaitEnd);
+        }
+        trace(wire::TraceEvent::kDepart, bridge_region_, true);
+      } else if (!on_detour_ && !detour_pending_ && index_ >= plan_.gamma() &&
+                 plan_.suffix_cost() <= 0.0) {
+        // A plan whose suffix costs nothing is a waiting cycle: once in it, the agent stays.
         return;
-      std::uint32_t idx = 0;
-      planner::StateId next = 0;
-      float w = 0.0f;
-      if (!next_position(idx, next, w)) return;
-      moving_ = true;
-      travelled_ = 0.0;
-      edge_time_ = static_cast<double>(w) / model_.speed;
-      if (waiting_traced_) {
-        waiting_traced_ = false;
-        trace(wire::TraceEvent::kWaitEnd);
+      } else {
+        std::uint32_t idx = 0;
+        planner::StateId next = 0;
+        float w = 0.0f;
+        if (!next_position(idx, next, w)) return;
+        moving_ = true;
+        travelled_ = 0.0;
+        edge_time_ = static_cast<double>(w) / speed_;
+        if (waiting_traced_) {
+          waiting_traced_ = false;
+          trace(wire::TraceEvent::kWaitEnd);
+        }
+        trace(wire::TraceEvent::kDepart, static_cast<std::uint16_t>(region_global(next)), true,
+              next, true);
       }
-      trace(wire::TraceEvent::kDepart, static_cast<std::uint16_t>(region_global(next)), true, next,
-            true);
     }
     const double need = edge_time_ - travelled_;
     if (need > budget + kEps) {
@@ -508,6 +559,10 @@ void AgentCore::move() {
 }
 
 void AgentCore::arrive() {
+  if (bridging_) {
+    cross_bridge_arrived();
+    return;
+  }
   if (on_detour_) {
     ++index_;
     if (index_ + 1 >= detour_.size()) {  // back on the plan
@@ -553,13 +608,18 @@ void AgentCore::arrive() {
       }
       trace(wire::TraceEvent::kConfirmSent, 0, false, outstanding_.id, true, outstanding_.chi);
       outstanding_.active = false;
-      set_mode(AgentMode::kNormal);
+      set_mode(base_mode());
     }
+  }
+  if (replan_pending_) {
+    replan_pending_ = false;
+    fail(resume_own_task());
   }
 }
 
 void AgentCore::look_ahead() {
-  if (mode_ == AgentMode::kBroken || on_detour_ || detour_pending_ || !served_.empty()) return;
+  if (broken_ || on_detour_ || detour_pending_ || !served_.empty() || bridging_ || replan_pending_)
+    return;
   if (outstanding_.active) {
     if ((outstanding_.replied & outstanding_.chi) != outstanding_.chi &&
         now_ - outstanding_.sent_at >= team_.ultimate_time - kEps)
@@ -567,7 +627,7 @@ void AgentCore::look_ahead() {
     return;
   }
   // Algorithm 2: the first state with req ≠ ∅ within T_H.
-  auto h = planner::plan_horizon(plan_, {index_, model_.speed, team_.horizon});
+  auto h = planner::plan_horizon(plan_, {index_, speed_, team_.horizon});
   if (!h.ok() || !h->request) return;
   const planner::RequestPoint& rp = *h->request;
   outstanding_ = {};

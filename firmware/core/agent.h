@@ -6,6 +6,7 @@
 // the bytes. No allocation, no exceptions.
 #pragma once
 
+#include <array>
 #include <bitset>
 #include <cstdint>
 #include <span>
@@ -13,7 +14,9 @@
 
 #include "shared/core/fixed_vector.h"
 #include "shared/core/status.h"
+#include "shared/model/model_store.h"
 #include "shared/model/model_view.h"
+#include "shared/model/union_model.h"
 #include "shared/planner/detour.h"
 #include "shared/planner/path.h"
 #include "shared/planner/storage.h"
@@ -27,6 +30,32 @@ inline constexpr std::size_t kMaxOutbox = 1024;   // messages one tick may send
 inline constexpr std::size_t kMaxTraces = 256;    // trace events one tick may record
 inline constexpr std::size_t kMaxElections = 32;  // open elections an agent takes part in
 inline constexpr std::size_t kMaxServed = 32;     // requests a locked helper serves at once
+inline constexpr std::size_t kMaxFailovers = 16;  // inheritance elections remembered at once
+inline constexpr std::size_t kMaxGroups = 16;     // groups of one deployment
+
+// Liveness (Semantics 10): every agent sends a Heartbeat to the members of its group once per
+// kHeartbeatSeconds; a member silent for kHeartbeatMisses periods has crashed.
+inline constexpr double kHeartbeatSeconds = 1.0;
+inline constexpr std::uint32_t kHeartbeatMisses = 3;
+
+// The model of an inherited task, loaded when the inheritance starts: sized like the union model
+// (a task the union model holds fits here).
+using InheritedModelStore =
+    model::ModelStore<model::kMaxUnionStates, model::kMaxUnionEdges, kMaxRegions>;
+
+// What a group is to the others (deployment record): its rank in the virtual order O, whose tasks
+// its agents may inherit, and its model image when this agent carries it.
+struct GroupInfo {
+  std::int32_t importance = 0;
+  std::uint32_t inherits = 0;           // bit g: may take over group g's task
+  std::span<const std::uint8_t> image;  // validated image bytes; empty when not carried
+};
+
+// Static storage for inheritance (Algorithm 4), owned by the caller.
+struct FailoverStorage {
+  model::UnionStore<>* union_store = nullptr;
+  InheritedModelStore* inherited = nullptr;
+};
 
 // Deployment-wide facts every agent knows (from its deployment record).
 struct TeamView {
@@ -39,10 +68,18 @@ struct TeamView {
   double ultimate_time = 60.0;                    // T_u
   double alpha = 1.0;                             // suffix weight
   double beta = 1.0;                              // help weight
+  std::span<const GroupInfo> groups;              // by group index; empty: no inheritance
+};
+
+// How a restarted agent comes back (couplet-agent --restart --at R --dead LIST).
+struct RestartInfo {
+  std::uint16_t region = 0;      // global region index where the robot stands
+  std::bitset<kMaxAgents> down;  // agents known to be down at the restart
 };
 
 // The peer messages the collaboration logic exchanges.
-using PeerMessage = std::variant<wire::Request, wire::Bid, wire::Reply, wire::Confirm>;
+using PeerMessage = std::variant<wire::Request, wire::Bid, wire::Reply, wire::Confirm,
+                                 wire::Heartbeat, wire::Warning, wire::Inherit, wire::Return>;
 
 struct Incoming {
   std::uint16_t sender = 0;
@@ -80,7 +117,24 @@ class AgentCore {
   // Plans the initial lasso from `start` and resets every role. The model's spans and the
   // workspace must outlive the core. kNotFound when the task has no lasso from `start`.
   [[nodiscard]] Status boot(const TeamView& team, const ModelView& model, planner::StateId start,
-                            const planner::PlannerWorkspace& workspace);
+                            const planner::PlannerWorkspace& workspace,
+                            const FailoverStorage& failover = {});
+  // Boot after a crash (Sec. VI, repair by restart): the robot stands at restart.region; the
+  // agent plans its own task afresh from there (or walks back into its own workspace through the
+  // union model when that region is another group's), and announces Return at its first step.
+  // kNotFound when no carried model holds the region or no plan leads on from it.
+  [[nodiscard]] Status boot_restart(const TeamView& team, const ModelView& model,
+                                    const RestartInfo& restart,
+                                    const planner::PlannerWorkspace& workspace,
+                                    const FailoverStorage& failover);
+
+  // Host control (applied at the next step): Break stops the agent where it is and makes it
+  // warn the team; Repair resumes its own task from there.
+  void request_break() { break_requested_ = true; }
+  void request_repair() { repair_requested_ = true; }
+  // Realtime: the network shell lost the link to `peer` (a crash is then declared at the next
+  // step instead of after the heartbeat bound).
+  void peer_link_lost(std::uint16_t peer);
 
   // One lockstep tick (or one realtime period): handles `inbox` (sorted by sender, then
   // sequence), moves for team.tick seconds, and fills outbox() and traces() anew.
@@ -100,6 +154,16 @@ class AgentCore {
   [[nodiscard]] bool on_detour() const { return on_detour_; }
   [[nodiscard]] std::uint32_t position_index() const { return index_; }
   [[nodiscard]] std::uint32_t status_errors() const { return errors_; }
+  [[nodiscard]] std::uint16_t task() const { return task_; }  // whose task it runs
+  [[nodiscard]] std::uint8_t model_group() const { return model_.group; }
+  [[nodiscard]] const ModelView& model() const { return model_; }
+  [[nodiscard]] bool broken() const { return broken_; }
+  [[nodiscard]] bool knows_failed(std::uint16_t agent) const {
+    return agent < kMaxAgents && peers_[agent].failed;
+  }
+  // Who this agent believes runs `owner`'s task (kNoAgent when nobody live does).
+  [[nodiscard]] std::uint16_t runner_of(std::uint16_t owner) const;
+  static constexpr std::uint16_t kNoAgent = 0xFFFF;
 
  private:
   struct Election {
@@ -141,6 +205,34 @@ class AgentCore {
     bool inside = false;  // arrived at c: in the coupled region
   };
 
+  struct PeerInfo {  // what this agent knows of every agent (itself included)
+    bool failed = false;
+    std::uint32_t failure_id = 0;
+    std::uint16_t task = 0;        // whose task it runs
+    std::uint32_t last_heard = 0;  // tick of its last message
+    std::uint32_t last_state = 0;  // from its last Heartbeat
+    std::uint16_t last_region = 0;
+    std::uint8_t last_group = 0;
+    bool heard = false;
+  };
+  struct Failover {  // one inheritance election (Sec. VI)
+    std::uint32_t failure_id = 0;
+    std::uint16_t failed = 0;
+    std::uint16_t task = 0;  // owner of the orphaned task
+    std::uint8_t group = 0;  // the task's group
+    std::bitset<kMaxAgents> candidates;
+    std::bitset<kMaxAgents> bids_from;
+    std::array<std::int32_t, kMaxAgents> costs{};
+    std::int32_t best_cost = 0;
+    std::uint16_t best = 0;
+    bool any_bid = false;
+    bool decided = false;
+    bool closed = false;  // the owner returned, or another failure took over
+    double opened_at = 0.0;
+    double decided_at = 0.0;
+  };
+  enum class Transfer : std::uint8_t { kNone, kInherit, kReturn };
+
   // Where the agent walks: its plan, or a helper's detour R+ back into it.
   [[nodiscard]] planner::StateId current_state() const;
   [[nodiscard]] bool next_position(std::uint32_t& index, planner::StateId& next, float& w) const;
@@ -168,6 +260,41 @@ class AgentCore {
   [[nodiscard]] bool provides(std::uint8_t prop) const;
   [[nodiscard]] bool is_candidate(std::uint16_t agent, std::uint8_t prop) const;
 
+  // Failures and inheritance (failover.cpp).
+  void on_heartbeat(std::uint16_t sender, std::uint32_t sent_tick, const wire::Heartbeat& h);
+  void on_warning(const wire::Warning& w);
+  void on_inherit(const wire::Inherit& b);
+  void on_return(const wire::Return& r);
+  void apply_control();
+  void check_liveness();
+  void send_heartbeats();
+  void open_failover(std::uint32_t failure_id, std::uint16_t failed, std::uint16_t task);
+  void bid_failover(Failover& f);
+  void decide_failovers();
+  void start_pending();
+  [[nodiscard]] Status start_inheritance(const Failover& f);
+  [[nodiscard]] Status start_return();
+  [[nodiscard]] Status resume_own_task();
+  [[nodiscard]] Status replan_here();
+  // Union model of the own task and group g's; plans into union_plan_ from the own (inherit) or
+  // the inherited (return) state `local`.
+  [[nodiscard]] Result<model::UnionPlan> plan_union(std::uint8_t g, bool inherit,
+                                                    planner::StateId local);
+  // The union plan's walk up to its bridge as a plan of the current model (γ = the bridge's
+  // source, a zero-cost wait there), and the bridge.
+  [[nodiscard]] Status install_transfer(const model::UnionModel& u, const model::UnionPlan& p,
+                                        bool inherit, std::uint8_t target_group,
+                                        std::uint16_t target_task);
+  void cross_bridge_arrived();
+  [[nodiscard]] std::int32_t failover_bid(const Failover& f);
+  [[nodiscard]] bool live_own(std::uint16_t agent) const;
+  [[nodiscard]] bool free_for_failover() const;
+  [[nodiscard]] AgentMode base_mode() const;
+  void broadcast(const PeerMessage& m);
+  [[nodiscard]] std::uint8_t group_of(std::uint16_t agent) const {
+    return team_.agent_group[agent];
+  }
+
   void send(std::uint16_t to, const PeerMessage& m);
   void trace(wire::TraceEvent ev, std::uint16_t other = 0, bool has_other = false,
              std::uint32_t request = 0, bool has_request = false, PropSet props = 0,
@@ -176,7 +303,35 @@ class AgentCore {
   void fail(Status s) { errors_ += s == Status::kOk ? 0 : 1; }
 
   TeamView team_{};
-  ModelView model_{};
+  ModelView model_{};      // the model being executed (own, or an inherited task's)
+  ModelView own_model_{};  // this agent's own task
+  FailoverStorage failover_{};
+  double speed_ = 1.0;      // the robot's own speed (m/s), whatever task it runs
+  std::uint16_t task_ = 0;  // whose task this agent runs
+
+  std::array<PeerInfo, kMaxAgents> peers_{};
+  FixedVector<Failover, kMaxFailovers> failovers_;
+  planner::PlanBuffer<> union_plan_;
+  bool broken_ = false;
+  bool break_requested_ = false;
+  bool repair_requested_ = false;
+  bool announce_restart_ = false;
+  bool restarted_ = false;
+  std::uint32_t my_failure_id_ = 0;
+  std::uint32_t last_heartbeat_tick_ = 0;
+  bool heartbeat_sent_ = false;
+  std::uint32_t heartbeat_period_ = 1;  // ticks
+  bool inherit_pending_ = false;        // won an election; starts once free and standing
+  std::uint32_t pending_failure_ = 0;
+  bool return_pending_ = false;          // the owner of the held task is back
+  bool replan_pending_ = false;          // repaired mid-edge: replan on arrival
+  Transfer transfer_ = Transfer::kNone;  // walking to a bridge
+  bool bridging_ = false;                // on the bridge edge
+  planner::StateId bridge_to_ = 0;       // target state, in the target model
+  float bridge_weight_ = 0.0f;
+  std::uint8_t bridge_group_ = 0;
+  std::uint16_t bridge_task_ = 0;
+  std::uint16_t bridge_region_ = 0;  // global region of the target
   planner::PlannerWorkspace ws_{};
   planner::PlanBuffer<> plan_;
   planner::PathBuffer<> detour_;     // the detour being walked

@@ -119,7 +119,10 @@ std::size_t Node::open_peers() const {
 
 bool Node::mesh_complete() const {
   if (!started_) return false;
-  if (open_peers() + 1 != config_.agent_count) return false;
+  std::size_t absent = 0;
+  for (std::uint16_t a = 0; a < config_.agent_count; ++a)
+    if (a != config_.self && config_.absent.test(a) && !peer_open(a)) ++absent;
+  if (open_peers() + 1 + absent != config_.agent_count) return false;
   return !config_.host || host_open();
 }
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <bitset>
 #include <boost/asio/basic_socket_acceptor.hpp>
 #include <boost/asio/basic_stream_socket.hpp>
 #include <boost/asio/basic_waitable_timer.hpp>
@@ -64,6 +65,8 @@ struct NodeConfig {
   std::array<Tcp::endpoint, kMaxAgents> peers;  // listening endpoint of every agent (own too)
   std::optional<Tcp::endpoint> host;            // control link; none for a host-less test mesh
   std::uint8_t hello_flags = 0;                 // wire::kHelloRestarted after a repair
+  std::bitset<kMaxAgents> absent;               // peers known to be down: the mesh is complete
+                                                // without them (a restart during a run)
 };
 
 // Why frames or connections were refused, beyond the per-link wire::DropCounters.

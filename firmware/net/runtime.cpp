@@ -24,26 +24,10 @@ std::int32_t clamp32(std::uint64_t v) {
              : static_cast<std::int32_t>(v);
 }
 
-wire::Mode wire_mode(AgentMode m) {
-  switch (m) {
-    case AgentMode::kNormal:
-      return wire::Mode::kNormal;
-    case AgentMode::kRequesting:
-      return wire::Mode::kWaiting;
-    case AgentMode::kLocked:
-      return wire::Mode::kLocked;
-    case AgentMode::kBroken:
-      return wire::Mode::kBroken;
-    case AgentMode::kInheriting:
-      return wire::Mode::kInheriting;
-  }
-  return wire::Mode::kNormal;
-}
-
 }  // namespace
 
 Status Runtime::start(asio::io_context& io, Node& node, const NodeConfig& config, AgentCore& core,
-                      const ModelView& model, std::uint32_t tick_ms) {
+                      const ModelView& model, std::uint32_t tick_ms, bool restarted) {
   if (tick_ms == 0) return Status::kInvalidArgument;
   io_ = &io;
   node_ = &node;
@@ -52,6 +36,7 @@ Status Runtime::start(asio::io_context& io, Node& node, const NodeConfig& config
   self_ = config.self;
   agent_count_ = config.agent_count;
   have_host_ = config.host.has_value();
+  restarted_ = restarted;
   tick_ms_ = tick_ms;
   period_ms_ = tick_ms;
   started_ms_ = steady_ms();
@@ -85,6 +70,9 @@ void Runtime::on_link_down(std::uint16_t peer) {
   }
   if (phase_ == Phase::kBooting) return;
   if (link_events_.push_back({peer, false}) != Status::kOk) ++stats_.ignored;
+  // Realtime: a lost link is a crash to suspect now. Lockstep keeps to the heartbeat bound, which
+  // every agent applies at the same tick.
+  if (clock_ == wire::ClockMode::kRealtime) core_->peer_link_lost(peer);
 }
 
 void Runtime::become_ready() {
@@ -95,8 +83,10 @@ void Runtime::become_ready() {
   std::fprintf(stderr, "couplet-agent: mesh complete (%zu peers) after %lld ms (unix ms %lld)\n",
                node_->open_peers(), static_cast<long long>(stats_.mesh_ms),
                static_cast<long long>(unix_ms()));
-  core_->trace_boot(0);
-  for (const wire::Trace& t : core_->traces()) send_trace(0, t);
+  if (!restarted_) {
+    core_->trace_boot(0);
+    for (const wire::Trace& t : core_->traces()) send_trace(0, t);
+  }
   if (have_host_) (void)node_->send_host(0, wire::TickDone{});
 }
 
@@ -107,7 +97,9 @@ void Runtime::on_peer_message(std::uint16_t peer, const wire::Received& m) {
   const auto as_incoming = [&](auto&& msg) {
     using T = std::decay_t<decltype(msg)>;
     if constexpr (std::is_same_v<T, wire::Request> || std::is_same_v<T, wire::Bid> ||
-                  std::is_same_v<T, wire::Reply> || std::is_same_v<T, wire::Confirm>) {
+                  std::is_same_v<T, wire::Reply> || std::is_same_v<T, wire::Confirm> ||
+                  std::is_same_v<T, wire::Heartbeat> || std::is_same_v<T, wire::Warning> ||
+                  std::is_same_v<T, wire::Inherit> || std::is_same_v<T, wire::Return>) {
       // Counted even when it does not fit, so the lockstep count still adds up.
       if (clock_ == wire::ClockMode::kLockstep) count_arrival(m.header.tick);
       if (inbox_.full()) {
@@ -123,9 +115,8 @@ void Runtime::on_peer_message(std::uint16_t peer, const wire::Received& m) {
       return false;
     }
   };
-  if (std::holds_alternative<wire::Heartbeat>(m.message)) return;
   if (!std::visit(as_incoming, m.message)) {
-    ++stats_.ignored;  // Warning / Inherit / Return: failures are not handled by this runtime yet
+    ++stats_.ignored;  // not a peer message (a control type from a peer)
     return;
   }
   if (clock_ == wire::ClockMode::kLockstep) try_step();
@@ -143,7 +134,6 @@ void Runtime::on_host_message(const wire::Received& m) {
       period_ms_ = static_cast<double>(tick_ms_) * 1000.0 / s->scale_milli;
       origin_ms_ = steady_ms() + (static_cast<std::int64_t>(s->start_time_ms) - unix_ms());
       next_step_ = 1;
-      next_heartbeat_ms_ = steady_ms();
       node_->wake_at(origin_ms_ + static_cast<std::int64_t>(std::llround(period_ms_)));
     }
     return;
@@ -160,7 +150,16 @@ void Runtime::on_host_message(const wire::Received& m) {
     finish();
     return;
   }
-  ++stats_.ignored;  // Break / Repair come with failure handling (not in this runtime yet)
+  // Failure injection: applied by the core at its next step (lockstep: the Tick that follows).
+  if (const auto* b = std::get_if<wire::Break>(&m.message); b != nullptr && b->agent == self_) {
+    core_->request_break();
+    return;
+  }
+  if (const auto* r = std::get_if<wire::Repair>(&m.message); r != nullptr && r->agent == self_) {
+    core_->request_repair();
+    return;
+  }
+  ++stats_.ignored;
 }
 
 std::uint32_t Runtime::arrived(std::uint32_t tick) const {
@@ -279,7 +278,8 @@ wire::Trace Runtime::event_trace(wire::TraceEvent ev, std::uint32_t stamp) const
   t.event = ev;
   const planner::StateId s = core_->state();
   t.product_state = s;
-  if (s < model_.state_region.size()) t.region = model_.region_global[model_.state_region[s]];
+  const ModelView& m = core_->model();  // the model it executes now (its own, or inherited)
+  if (s < m.state_region.size()) t.region = m.region_global[m.state_region[s]];
   return t;
 }
 
@@ -338,21 +338,7 @@ void Runtime::on_wakeup() {
     step(next_step_, next_step_ * tick_ms_);
     ++next_step_;
   }
-  if (now >= next_heartbeat_ms_) {
-    send_heartbeats();
-    next_heartbeat_ms_ = now + kHeartbeatMs;
-  }
-  node_->wake_at(std::min(due(next_step_), next_heartbeat_ms_));
-}
-
-void Runtime::send_heartbeats() {
-  wire::Heartbeat hb;
-  hb.product_state = core_->state();
-  if (hb.product_state < model_.state_region.size())
-    hb.region = model_.region_global[model_.state_region[hb.product_state]];
-  hb.mode = wire_mode(core_->mode());
-  for (std::uint16_t p = 0; p < agent_count_; ++p)
-    if (p != self_ && node_->peer_open(p)) (void)node_->send_peer(p, last_tick_ * tick_ms_, hb);
+  node_->wake_at(due(next_step_));
 }
 
 // --- the end ----------------------------------------------------------------------------------

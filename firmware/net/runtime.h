@@ -2,7 +2,8 @@
 // with the host (TickDone(0) and the boot traces once the mesh is complete), the lockstep loop
 // (act on Tick(t, n) once n peer messages stamped t-1 have arrived, in (sender, sequence)
 // order; send the outbox stamped t, the traces, TickDone), the realtime loop (step on the own
-// steady clock every tick/scale), heartbeats in realtime, and the final stats on Stop.
+// steady clock every tick/scale), host control (Break, Repair) and the final stats on Stop.
+// Heartbeats and failure handling are the core's (they are peer messages like any other).
 #pragma once
 
 #include <array>
@@ -18,7 +19,6 @@
 namespace couplet::firmware::net {
 
 inline constexpr std::size_t kMaxInbox = 4096;        // peer messages buffered between steps
-inline constexpr std::int64_t kHeartbeatMs = 1000;    // realtime: wall time between heartbeats
 inline constexpr std::uint32_t kMaxCatchUpSteps = 8;  // realtime: steps run back to back when late
 
 // Exit codes of couplet-agent.
@@ -48,7 +48,8 @@ class Runtime final : public NodeEvents {
   // `core` is booted on `model`; `tick_ms` is the deployment's tick. Starts the node (errors of
   // Node::start).
   [[nodiscard]] Status start(asio::io_context& io, Node& node, const NodeConfig& config,
-                             AgentCore& core, const ModelView& model, std::uint32_t tick_ms);
+                             AgentCore& core, const ModelView& model, std::uint32_t tick_ms,
+                             bool restarted = false);
 
   [[nodiscard]] int exit_code() const { return exit_code_; }
   [[nodiscard]] Phase phase() const { return phase_; }
@@ -82,7 +83,6 @@ class Runtime final : public NodeEvents {
   void report_network_events(std::uint32_t stamp);
   void send_trace(std::uint32_t stamp, wire::Trace t);
   [[nodiscard]] wire::Trace event_trace(wire::TraceEvent ev, std::uint32_t stamp) const;
-  void send_heartbeats();
   void finish();
   void send_stats(std::uint32_t stamp);
   [[nodiscard]] std::uint32_t arrived(std::uint32_t tick) const;
@@ -97,6 +97,7 @@ class Runtime final : public NodeEvents {
   std::uint16_t self_ = 0;
   std::uint16_t agent_count_ = 0;
   bool have_host_ = false;
+  bool restarted_ = false;  // the core announces itself with its first step
   std::uint32_t tick_ms_ = 500;
 
   Phase phase_ = Phase::kBooting;
@@ -115,7 +116,6 @@ class Runtime final : public NodeEvents {
   std::int64_t origin_ms_ = 0;  // steady clock reading at simulated time 0
   double period_ms_ = 500.0;
   std::uint32_t next_step_ = 1;
-  std::int64_t next_heartbeat_ms_ = 0;
 
   // Received peer messages and their frame sequence numbers (parallel arrays, so the front of
   // inbox_ can be handed to the core as it is, after an in-place sort).

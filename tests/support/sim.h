@@ -1,9 +1,13 @@
 // Test helper: runs a whole team of AgentCores in one process over a perfect lockstep message
-// bus, from the models the host pipeline builds — the collaboration logic without sockets.
+// bus, from the models the host pipeline builds — the collaboration logic without sockets. It
+// injects failures the way the host does: break/repair as control requests before a tick, a
+// crash as an agent that stops stepping (messages to it are lost; those it sent before are
+// still delivered), a repair by restart as boot_restart at the region it last arrived at.
 #pragma once
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,11 +40,25 @@ class Sim {
         ids_.push_back(s.groups[g].agents[a].id);
       }
     for (const auto& p : m.global_props) providers_.push_back(build::provider_groups(s, p));
+    for (std::size_t g = 0; g < s.groups.size(); ++g) {
+      firmware::GroupInfo gi;
+      gi.importance = s.groups[g].importance;
+      for (const auto& name : s.groups[g].inherits)
+        for (std::size_t h = 0; h < s.groups.size(); ++h)
+          if (s.groups[h].name == name) gi.inherits |= 1u << h;
+      gi.image = m.groups[g].image;
+      groups_.push_back(gi);
+    }
     const std::size_t n = ids_.size();
     inbox_.resize(n);
+    dead_.assign(n, false);
+    model_group_ = group_of_;
+    last_region_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       agents_.push_back(std::make_unique<firmware::AgentCore>());
       work_.push_back(std::make_unique<planner::PlannerStorage<kMaxProductStates>>());
+      unions_.push_back(std::make_unique<model::UnionStore<>>());
+      inherited_.push_back(std::make_unique<firmware::InheritedModelStore>());
       firmware::TeamView team;
       team.self = static_cast<std::uint16_t>(i);
       team.agent_count = static_cast<std::uint16_t>(n);
@@ -51,8 +69,10 @@ class Sim {
       team.ultimate_time = s.run.ultimate_time;
       team.alpha = s.run.suffix_weight;
       team.beta = s.run.help_weight;
+      team.groups = groups_;
+      teams_.push_back(team);
       REQUIRE(agents_[i]->boot(team, stores_[group_of_[i]]->view(), start_of_[i],
-                               work_[i]->workspace()) == Status::kOk);
+                               work_[i]->workspace(), failover(i)) == Status::kOk);
       agents_[i]->trace_boot(0);
       collect(i, 0);
     }
@@ -60,22 +80,26 @@ class Sim {
 
   std::function<void(std::uint32_t)> after_tick;
   void run(std::uint32_t ticks) {
-    for (std::uint32_t t = tick_ + 1; t <= tick_ + ticks; ++t) {
+    const std::uint32_t end = tick_ + ticks;
+    for (std::uint32_t t = tick_ + 1; t <= end; ++t) {
       std::vector<std::vector<firmware::Incoming>> next(agents_.size());
+      if (before_tick) before_tick(t);
       for (std::size_t i = 0; i < agents_.size(); ++i) {
+        if (dead_[i]) continue;
         std::stable_sort(inbox_[i].begin(), inbox_[i].end(),
                          [](const auto& a, const auto& b) { return a.sender < b.sender; });
         const Status st = agents_[i]->step(t, inbox_[i]);
         CHECK_MESSAGE(st == Status::kOk, "agent " << ids_[i] << " tick " << t);
         for (const auto& out : agents_[i]->outbox())
-          next.at(out.to).push_back({static_cast<std::uint16_t>(i), t, out.message});
+          if (!dead_.at(out.to))
+            next.at(out.to).push_back({static_cast<std::uint16_t>(i), t, out.message});
         messages_ += agents_[i]->outbox().size();
         collect(i, t);
       }
       inbox_ = std::move(next);
+      tick_ = t;
       if (after_tick) after_tick(t);
     }
-    tick_ += ticks;
   }
 
   [[nodiscard]] const std::vector<nlohmann::json>& events() const { return events_; }
@@ -83,21 +107,123 @@ class Sim {
   [[nodiscard]] std::size_t size() const { return agents_.size(); }
   [[nodiscard]] const std::string& id(std::size_t i) const { return ids_[i]; }
   [[nodiscard]] std::size_t messages() const { return messages_; }
+  [[nodiscard]] std::size_t index(const std::string& id) const {
+    const auto it = std::find(ids_.begin(), ids_.end(), id);
+    REQUIRE(it != ids_.end());
+    return static_cast<std::size_t>(it - ids_.begin());
+  }
+  [[nodiscard]] bool dead(std::size_t i) const { return dead_[i]; }
+  [[nodiscard]] std::uint32_t tick() const { return tick_; }
+
+  // Called before each tick's steps (failure injection points).
+  std::function<void(std::uint32_t)> before_tick;
+  // Failure injection, effective from the next tick.
+  void break_agent(std::size_t i) { agents_[i]->request_break(); }
+  void repair_agent(std::size_t i) { agents_[i]->request_repair(); }
+  void crash(std::size_t i) {
+    dead_[i] = true;
+    inbox_[i].clear();
+    events_.push_back({{"tick", tick_ + 1},
+                       {"t", (tick_ + 1) * s_.run.tick},
+                       {"agent", ids_[i]},
+                       {"event", "crash"},
+                       {"kind", "crash"},
+                       {"region", s_.workspace.regions[last_region_[i]].id}});
+  }
+  // Restarts a crashed agent where it stood (the host's --restart --at R --dead LIST).
+  void restart(std::size_t i) {
+    REQUIRE(dead_[i]);
+    firmware::RestartInfo r;
+    r.region = static_cast<std::uint16_t>(last_region_[i]);
+    for (std::size_t a = 0; a < dead_.size(); ++a)
+      if (dead_[a] && a != i) r.down.set(a);
+    agents_[i] = std::make_unique<firmware::AgentCore>();
+    REQUIRE(agents_[i]->boot_restart(teams_[i], stores_[group_of_[i]]->view(), r,
+                                     work_[i]->workspace(), failover(i)) == Status::kOk);
+    model_group_[i] = agents_[i]->model_group();
+    dead_[i] = false;
+    inbox_[i].clear();
+  }
 
  private:
+  [[nodiscard]] firmware::FailoverStorage failover(std::size_t i) {
+    return {unions_[i].get(), inherited_[i].get()};
+  }
+  [[nodiscard]] std::string agent_name(const std::optional<std::uint16_t>& a) const {
+    return a && *a < ids_.size() ? ids_[*a] : std::string();
+  }
+
   void collect(std::size_t i, std::uint32_t t) {
-    const std::size_t g = group_of_[i];
     for (const wire::Trace& tr : agents_[i]->traces()) {
+      if (tr.event == wire::TraceEvent::kBoot) model_group_[i] = group_of_[i];
+      if (tr.event == wire::TraceEvent::kModel)
+        model_group_[i] = static_cast<std::uint8_t>(tr.props);
+      if (tr.event == wire::TraceEvent::kBoot || tr.event == wire::TraceEvent::kArrive)
+        last_region_[i] = tr.region;
+      const std::size_t g = model_group_[i];
       nlohmann::json e{{"tick", t},
                        {"t", t * s_.run.tick},
                        {"agent", ids_[i]},
                        {"region", s_.workspace.regions[tr.region].id},
                        {"state", tr.product_state}};
-      const std::uint32_t q = m_.groups[g].product.states[tr.product_state].buchi;
+      const auto& states = m_.groups[g].product.states;
+      const std::uint32_t q = tr.product_state < states.size() ? states[tr.product_state].buchi : 0;
       switch (tr.event) {
         case wire::TraceEvent::kBoot:
           e["event"] = "boot";
           e["q"] = q;
+          e["model"] = s_.groups[g].name;
+          e["restart"] = tr.value == 1;
+          break;
+        case wire::TraceEvent::kModel:
+          e["event"] = "model";
+          e["q"] = q;
+          e["model"] = s_.groups[g].name;
+          e["task"] = agent_name(tr.other);
+          break;
+        case wire::TraceEvent::kInherit:
+          e["event"] = "inherit";
+          e["failed"] = agent_name(tr.other);
+          e["task"] = agent_name(tr.other);
+          e["failure"] = tr.request_id.value_or(0);
+          e["cost"] = tr.value / 1000.0;
+          e["model"] = s_.groups[tr.props].name;
+          break;
+        case wire::TraceEvent::kInheritBid:
+          e["event"] = "inherit_bid";
+          e["failed"] = agent_name(tr.other);
+          e["failure"] = tr.request_id.value_or(0);
+          e["cost"] = tr.value == std::numeric_limits<std::int32_t>::max()
+                          ? nlohmann::json(nullptr)
+                          : nlohmann::json(tr.value / 1000.0);
+          break;
+        case wire::TraceEvent::kWarningSent:
+        case wire::TraceEvent::kWarningReceived:
+          e["event"] = "warning";
+          e["failed"] = agent_name(tr.other);
+          e["failure"] = tr.request_id.value_or(0);
+          e["kind"] = tr.value == 1 ? "crash" : "break";
+          e["sent"] = tr.event == wire::TraceEvent::kWarningSent;
+          break;
+        case wire::TraceEvent::kReturn:
+          e["event"] = "return";
+          e["failure"] = tr.request_id.value_or(0);
+          e["role"] = tr.value == 1 ? "inheritor" : "repaired";
+          e["repaired"] = agent_name(tr.other);
+          e["model"] = s_.groups[group_of_[i]].name;
+          break;
+        case wire::TraceEvent::kBreak:
+          e["event"] = "break";
+          e["kind"] = "break";
+          e["failure"] = tr.request_id.value_or(0);
+          break;
+        case wire::TraceEvent::kRepair:
+          e["event"] = "repair";
+          e["kind"] = tr.value == 1 ? "crash" : "break";
+          break;
+        case wire::TraceEvent::kUnlock:
+          e["event"] = "unlock";
+          e["reason"] = tr.value == 1 ? "requester_failed" : "confirmed";
           break;
         case wire::TraceEvent::kArrive:
           e["event"] = "arrive";
@@ -111,9 +237,9 @@ class Sim {
           e["reason"] = tr.value == 1 ? "locked" : tr.value == 2 ? "election" : "replies";
           break;
         case wire::TraceEvent::kMode: {
-          static const char* names[] = {"normal", "requesting", "locked", "broken"};
+          static const char* names[] = {"normal", "requesting", "locked", "broken", "inheriting"};
           e["event"] = "mode";
-          e["mode"] = names[std::clamp(tr.value, 0, 3)];
+          e["mode"] = names[std::clamp(tr.value, 0, 4)];
           break;
         }
         case wire::TraceEvent::kRequestSent:
@@ -146,6 +272,13 @@ class Sim {
   std::vector<std::unique_ptr<model::ModelStore<>>> stores_;
   std::vector<std::unique_ptr<firmware::AgentCore>> agents_;
   std::vector<std::unique_ptr<planner::PlannerStorage<kMaxProductStates>>> work_;
+  std::vector<std::unique_ptr<model::UnionStore<>>> unions_;
+  std::vector<std::unique_ptr<firmware::InheritedModelStore>> inherited_;
+  std::vector<firmware::GroupInfo> groups_;
+  std::vector<firmware::TeamView> teams_;
+  std::vector<bool> dead_;
+  std::vector<std::uint8_t> model_group_;  // whose model each agent executes now
+  std::vector<std::uint32_t> last_region_;
   std::vector<std::uint8_t> group_of_;
   std::vector<std::uint32_t> start_of_;
   std::vector<std::string> ids_;
