@@ -638,7 +638,9 @@ void AgentCore::look_ahead() {
   double te = rp.wait_time - (moving_ ? travelled_ : 0.0);
   outstanding_.sent_at = now_;
   first_sent_at_ = now_;
-  outstanding_.inside = false;
+  // Already standing in the coupled region (a plan made there after a repair or a restart): the
+  // stay has begun, and leaving it is the crossing to confirm.
+  outstanding_.inside = rp.index == index_ && !moving_ && !on_detour_;
   te_ = te > 0.0 ? te : 0.0;
   send_request(false);
 }

@@ -154,6 +154,12 @@ class AgentCore {
   [[nodiscard]] bool on_detour() const { return on_detour_; }
   [[nodiscard]] std::uint32_t position_index() const { return index_; }
   [[nodiscard]] std::uint32_t status_errors() const { return errors_; }
+  [[nodiscard]] bool serves(std::uint16_t requester) const {
+    for (const Served& x : served_)
+      if (x.requester == requester) return true;
+    return false;
+  }
+  [[nodiscard]] std::size_t served_count() const { return served_.size(); }
   [[nodiscard]] std::uint16_t task() const { return task_; }  // whose task it runs
   [[nodiscard]] std::uint8_t model_group() const { return model_.group; }
   [[nodiscard]] const ModelView& model() const { return model_; }

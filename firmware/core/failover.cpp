@@ -70,9 +70,11 @@ bool AgentCore::free_for_failover() const {
          transfer_ == Transfer::kNone && !bridging_ && !replan_pending_;
 }
 
+// To every other agent, failed ones too: a broken agent still listens (it must know who runs its
+// task), and a frame for a crashed one is simply not sent.
 void AgentCore::broadcast(const PeerMessage& m) {
   for (std::uint16_t a = 0; a < team_.agent_count; ++a)
-    if (a != team_.self && !peers_[a].failed) send(a, m);
+    if (a != team_.self) send(a, m);
 }
 
 void AgentCore::peer_link_lost(std::uint16_t peer) {
@@ -154,6 +156,9 @@ void AgentCore::check_liveness() {
 void AgentCore::apply_control() {
   if (announce_restart_) {
     announce_restart_ = false;
+    // Request ids from before the crash may still sit in the helpers' election tables: start a
+    // fresh range, above anything the previous life can have used by this tick.
+    next_request_id_ = (tick_ << 4) + 1;
     for (std::uint16_t a = 0; a < team_.agent_count; ++a)
       if (!peers_[a].failed) {
         peers_[a].last_heard = tick_;
@@ -576,6 +581,12 @@ void AgentCore::on_return(const wire::Return& r) {
   p.task = a;
   p.last_heard = tick_;
   p.heard = true;
+  // Its elections from before are over (a restarted agent numbers its requests afresh).
+  for (std::size_t i = 0; i < elections_.size();)
+    if (elections_[i].requester == a)
+      elections_.swap_remove(i);
+    else
+      ++i;
   // Whoever ran its task goes back to its own (in every agent's book at once).
   for (std::uint16_t x = 0; x < team_.agent_count; ++x) {
     if (x == a || peers_[x].task != a) continue;

@@ -228,6 +228,7 @@ class Sim {
         case wire::TraceEvent::kArrive:
           e["event"] = "arrive";
           e["q"] = q;
+          e["accepting"] = tr.value == 1;
           break;
         case wire::TraceEvent::kDepart:
           e["event"] = "depart";
