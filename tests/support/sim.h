@@ -88,7 +88,9 @@ class Sim {
         if (dead_[i]) continue;
         std::stable_sort(inbox_[i].begin(), inbox_[i].end(),
                          [](const auto& a, const auto& b) { return a.sender < b.sender; });
+        const long before = allocation_probe ? allocation_probe() : 0;
         const Status st = agents_[i]->step(t, inbox_[i]);
+        if (allocation_probe) step_allocations_ += allocation_probe() - before;
         CHECK_MESSAGE(st == Status::kOk, "agent " << ids_[i] << " tick " << t);
         for (const auto& out : agents_[i]->outbox())
           if (!dead_.at(out.to))
@@ -115,6 +117,9 @@ class Sim {
   [[nodiscard]] bool dead(std::size_t i) const { return dead_[i]; }
   [[nodiscard]] std::uint32_t tick() const { return tick_; }
 
+  // When set, counts heap allocations inside the agents' steps (tests/support/counting_new.h).
+  std::function<long()> allocation_probe;
+  [[nodiscard]] long step_allocations() const { return step_allocations_; }
   // Called before each tick's steps (failure injection points).
   std::function<void(std::uint32_t)> before_tick;
   // Failure injection, effective from the next tick.
@@ -288,6 +293,7 @@ class Sim {
   std::vector<nlohmann::json> events_;
   std::uint32_t tick_ = 0;
   std::size_t messages_ = 0;
+  long step_allocations_ = 0;
 };
 
 }  // namespace couplet::testing
