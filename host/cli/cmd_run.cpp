@@ -1,15 +1,18 @@
 // `couplet run SCENARIO -o RUNDIR`: builds and deploys the scenario into RUNDIR/agents, runs every
-// agent as its own process on loopback (host/run), verifies the recorded trace against the true
-// products (host/verify) and prints both summaries.
+// agent as its own process on loopback (host/run), injecting the failure schedule (the scenario's,
+// --fail / --repair, --chaos), verifies the recorded trace against the true products
+// (host/verify) and prints both summaries.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <vector>
 
 #include "host/build/pipeline.h"
 #include "host/cli/command.h"
 #include "host/deploy/deploy.h"
 #include "host/report/report.h"
 #include "host/run/run.h"
+#include "host/run/schedule.h"
 #include "host/scenario/loader.h"
 #include "host/util/error.h"
 #include "host/util/text.h"
@@ -19,8 +22,9 @@ namespace couplet::cli {
 namespace {
 
 // The scenario as run, loadable from inside the run directory: a grid map's relative path is
-// made absolute.
-void write_scenario_copy(const std::string& from, const std::string& to) {
+// made absolute, and `failures` is the whole schedule of the run.
+void write_scenario_copy(const std::string& from, const std::string& to,
+                         const std::vector<scenario::Failure>& failures) {
   std::ifstream in(from);
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) throw UserError(from + ": cannot read the scenario again");
@@ -33,6 +37,10 @@ void write_scenario_copy(const std::string& from, const std::string& to) {
               .lexically_normal()
               .string();
   }
+  if (failures.empty())
+    j.erase("failures");
+  else
+    j["failures"] = run::failures_json(failures);
   std::ofstream out(to, std::ios::trunc);
   out << j.dump(2) << "\n";
   if (!out) throw UserError(to + ": cannot write the scenario copy");
@@ -49,16 +57,32 @@ int run_run(const Args& args) {
       "scale", po::value<double>()->default_value(1.0),
       "realtime: simulated seconds per wall second")("quiet,q", "no progress line")(
       "json", "print the run and verification summaries as JSON")(
-      "no-report", "do not write RUNDIR/report.html");
+      "no-report", "do not write RUNDIR/report.html")(
+      "fail", po::value<std::vector<std::string>>()->composing(),
+      "ID@T[:break|crash]: agent ID fails at T seconds (default break); repeatable")(
+      "repair", po::value<std::vector<std::string>>()->composing(),
+      "ID@T: repairs agent ID's latest failure before T that has no repair yet; repeatable")(
+      "chaos", po::value<unsigned long long>(),
+      "SEED: random failures of random agents, each repaired 20-120 s later (or at the end)")(
+      "chaos-events", po::value<long long>(),
+      "N: how many failures --chaos injects (default one per started minute of the run)");
   po::positional_options_description positional;
   positional.add("scenario", 1);
   const auto vm = parse_args(
       "couplet run SCENARIO -o RUNDIR [--ticks N | --duration S] [--clock lockstep|realtime] "
-      "[--seed N] [--scale X] [--no-report]",
+      "[--seed N] [--scale X] [--no-report] [--fail ID@T[:break|crash]]... [--repair ID@T]... "
+      "[--chaos SEED [--chaos-events N]]",
       "Deploys the scenario into RUNDIR/agents, starts every agent as its own process on "
       "loopback, keeps time (lockstep) or lets the agents run on their own clocks (realtime), "
       "records RUNDIR/trace.jsonl and RUNDIR/summary.json, stops the agents, and verifies the "
-      "run (RUNDIR/verify.json). Exit 1 if an agent failed or the run violated a task.",
+      "run (RUNDIR/verify.json). Exit 1 if an agent failed or the run violated a task.\n\n"
+      "Failures: the scenario's `failures`, every --fail and --repair and the --chaos schedule "
+      "are merged and written into RUNDIR/scenario.json. A failure or repair at T seconds "
+      "happens before tick ceil(T / tick). A break stops the agent (it stays connected); a "
+      "crash kills its process, and its repair restarts the binary where the robot stood. "
+      "--chaos SEED picks breaks and crashes of any agents at times spread over the run, the "
+      "same for the same seed, with at most one agent per group and at most agents/4 agents "
+      "down at once. An injected crash is not a run error.",
       options, positional, args);
   if (!vm) return kExitOk;
 
@@ -90,13 +114,34 @@ int run_run(const Args& args) {
   }
   if (!(o.scale > 0.0) || o.scale > 1e6) throw UserError("--scale must be positive");
 
-  const auto s = scenario::load_scenario(path);
+  run::ScheduleInput schedule;
+  if (vm->count("fail"))
+    for (const auto& f : (*vm)["fail"].as<std::vector<std::string>>())
+      schedule.fails.push_back(run::parse_fail_flag(f));
+  if (vm->count("repair"))
+    for (const auto& f : (*vm)["repair"].as<std::vector<std::string>>())
+      schedule.repairs.push_back(run::parse_repair_flag(f));
+  if (vm->count("chaos-events") && !vm->count("chaos"))
+    throw UserError("--chaos-events needs --chaos SEED");
+  if (vm->count("chaos")) {
+    run::ChaosOptions chaos;
+    chaos.seed = (*vm)["chaos"].as<unsigned long long>();
+    if (vm->count("chaos-events")) {
+      const long long n = (*vm)["chaos-events"].as<long long>();
+      if (n < 1 || n > 1000000) throw UserError("--chaos-events must be between 1 and 1000000");
+      chaos.events = static_cast<std::size_t>(n);
+    }
+    schedule.chaos = chaos;
+  }
+
+  scenario::Scenario s = scenario::load_scenario(path);
   for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
+  s.failures = run::merge_schedule(s, schedule, run::run_span(s, o));
   const auto models = build::build_models(s);
   std::error_code ec;
   std::filesystem::create_directories(rundir, ec);
   if (ec) throw UserError(rundir + ": cannot create the run directory: " + ec.message());
-  write_scenario_copy(path, (std::filesystem::path(rundir) / "scenario.json").string());
+  write_scenario_copy(path, (std::filesystem::path(rundir) / "scenario.json").string(), s.failures);
   // Ports are patched in by the run itself (fresh loopback ports), so these are placeholders.
   const auto dep = deploy::deploy_scenario(
       s, models, (std::filesystem::path(rundir) / "agents").string(), deploy::DeployOptions{});

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace couplet::run {
 
@@ -16,9 +17,10 @@ struct ExitStatus {
 
 class AgentProcess {
  public:
-  // Starts `path` (no arguments) with its output appended to `log_path`. Throws UserError when
-  // the program cannot be started.
-  void spawn(const std::string& path, const std::string& log_path);
+  // Starts `path` with `args` and its output in `log_path` (truncated first unless `append`).
+  // Throws UserError when the program cannot be started.
+  void spawn(const std::string& path, const std::string& log_path,
+             const std::vector<std::string>& args = {}, bool append = false);
 
   // The exit status once the process has ended (reaped here), nothing while it runs.
   [[nodiscard]] std::optional<ExitStatus> poll();

@@ -16,6 +16,7 @@
 #include "host/run/process.h"
 #include "host/run/trace_json.h"
 #include "host/util/error.h"
+#include "host/util/text.h"
 #include "shared/wire/codec.h"
 #include "shared/wire/handshake.h"
 #include "shared/wire/session.h"
@@ -61,6 +62,16 @@ std::string join_ids(const std::vector<std::string>& ids) {
 struct StoredTrace {
   std::uint32_t stamp = 0;
   wire::Trace trace;
+  bool host_crash = false;  // the host's `crash` line: trace.region is where the agent stood
+};
+
+// One injection: a failure or its repair, before Tick(tick) in lockstep.
+struct FailureEvent {
+  std::size_t failure = 0;  // index into the schedule
+  bool repair = false;
+  std::uint16_t agent = 0;
+  std::uint32_t tick = 0;
+  double at = 0.0;  // seconds (realtime)
 };
 
 // One agent's control connection on the host side.
@@ -87,6 +98,8 @@ struct AgentState {
   std::uint32_t done_tick = 0;  // last TickDone
   bool done_current = false;
   std::vector<StoredTrace> traces;
+  bool down = false;        // killed by an injected crash, not restarted (yet)
+  bool restarting = false;  // restarted, its TickDone(0) not in yet
 };
 
 enum class Phase { kBoot, kRunning, kStopping, kDone };
@@ -115,6 +128,29 @@ class Orchestrator {
     expected_.assign(agents_.size(), 0);
     next_expected_.assign(agents_.size(), 0);
     progress_ = !options.quiet && ::isatty(STDERR_FILENO) == 1;
+    const double tick_s = trace_ctx_.tick_seconds;
+    for (std::size_t f = 0; f < sc_.failures.size(); ++f) {
+      const scenario::Failure& x = sc_.failures[f];
+      ExecutedFailure e;
+      e.agent = x.agent;
+      e.kind = x.kind;
+      e.at = x.at;
+      e.repair_at = x.repair_at;
+      executed_.push_back(e);
+      std::uint16_t agent = 0;
+      while (agent < info_.agents.size() && info_.agents[agent].id != x.agent) ++agent;
+      if (agent == info_.agents.size()) continue;  // validated before: cannot happen
+      failure_events_.push_back({f, false, agent, event_tick(x.at, tick_s), x.at});
+      if (x.repair_at)
+        failure_events_.push_back({f, true, agent, event_tick(*x.repair_at, tick_s), *x.repair_at});
+    }
+    // Failures before repairs within a tick: a restarted agent then knows who else is down.
+    std::stable_sort(failure_events_.begin(), failure_events_.end(),
+                     [](const FailureEvent& a, const FailureEvent& b) {
+                       if (a.tick != b.tick) return a.tick < b.tick;
+                       if (a.repair != b.repair) return !a.repair;
+                       return a.agent < b.agent;
+                     });
   }
 
   RunResult run();
@@ -131,6 +167,14 @@ class Orchestrator {
   void on_agent_message(std::uint16_t agent, const wire::Received& m);
   void all_booted();
   void send_tick();
+  void dispatch_tick();
+  void apply_failures(std::uint32_t tick, double sim_seconds);
+  void inject(const FailureEvent& e, std::uint32_t tick, double sim_seconds);
+  void crash(std::uint16_t agent, std::uint32_t stamp, std::uint32_t time_ms);
+  void restart(std::uint16_t agent, std::uint32_t tick);
+  void on_restarted(std::uint16_t agent);
+  [[nodiscard]] std::uint16_t last_region(std::uint16_t agent) const;
+  [[nodiscard]] std::size_t live_count() const;
   void begin_stop(const std::string& error);
   void on_poll();
   void check_processes();
@@ -152,6 +196,14 @@ class Orchestrator {
   wire::FrameEncoder encoder_;
   std::vector<std::unique_ptr<Connection>> connections_;
   std::vector<AgentState> agents_;
+  std::vector<FailureEvent> failure_events_;  // sorted by (tick, failures first, agent)
+  std::size_t next_failure_ = 0;
+  std::vector<ExecutedFailure> executed_;
+  wire::Start start_;           // as sent at the start, again to every restarted agent
+  Clock::time_point sim_zero_;  // realtime: wall time at simulated time 0
+  double boot_timeout_ = 0.0;
+  Clock::time_point restart_deadline_;
+  std::size_t restarting_ = 0;  // restarted agents whose TickDone(0) is not in yet
 
   Phase phase_ = Phase::kBoot;
   Clock::time_point started_;
@@ -336,6 +388,10 @@ void Orchestrator::on_agent_message(std::uint16_t agent, const wire::Received& m
   }
   const auto* done = std::get_if<wire::TickDone>(&m.message);
   if (done == nullptr) return;
+  if (a.restarting) {
+    if (done->t == 0 && phase_ == Phase::kRunning) on_restarted(agent);
+    return;
+  }
   if (phase_ == Phase::kBoot) {
     if (done->t != 0 || a.outcome.booted) return;
     a.outcome.booted = true;
@@ -351,11 +407,12 @@ void Orchestrator::on_agent_message(std::uint16_t agent, const wire::Received& m
     begin_stop("");
     return;
   }
+  if (a.down) return;
   a.done_current = true;
   a.done_tick = done->t;
   for (const auto& pc : done->sent)
     if (pc.peer < next_expected_.size()) next_expected_[pc.peer] += pc.count;
-  if (++done_count_ < agents_.size()) return;
+  if (++done_count_ < live_count()) return;
   tick_wall_total_ += seconds_since(tick_sent_) * 1000.0;
   ++ticks_timed_;
   if (tick_ >= ticks_) {
@@ -380,6 +437,8 @@ void Orchestrator::all_booted() {
                     std::chrono::duration_cast<Clock::duration>(
                         std::chrono::duration<double>(duration_ / options_.scale));
   }
+  start_ = start;
+  sim_zero_ = Clock::now() + std::chrono::milliseconds(kRealtimeLeadMs);
   for (AgentState& a : agents_) send(a.connection, 0, start);
   if (options_.clock == wire::ClockMode::kRealtime) {
     if (options_.on_tick) options_.on_tick(0, view());
@@ -392,16 +451,149 @@ void Orchestrator::send_tick() {
   ++tick_;
   expected_ = next_expected_;
   std::fill(next_expected_.begin(), next_expected_.end(), 0);
+  apply_failures(tick_, tick_ * trace_ctx_.tick_seconds);
+  if (phase_ != Phase::kRunning) return;  // a restart could not be started
+  if (restarting_ > 0) {
+    // The clock stands still until the restarted agents have booted (on_restarted).
+    restart_deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(boot_timeout_));
+    return;
+  }
+  dispatch_tick();
+}
+
+void Orchestrator::dispatch_tick() {
   done_count_ = 0;
   for (AgentState& a : agents_) a.done_current = false;
   if (options_.on_tick) options_.on_tick(tick_, view());
   tick_sent_ = Clock::now();
   for (std::size_t k = 0; k < agents_.size(); ++k) {
+    if (agents_[k].down) continue;
     wire::Tick t;
     t.t = tick_;
     t.expected = static_cast<std::uint16_t>(std::min<std::uint32_t>(expected_[k], 0xFFFF));
     send(agents_[k].connection, tick_, t);
   }
+}
+
+std::size_t Orchestrator::live_count() const {
+  return static_cast<std::size_t>(
+      std::count_if(agents_.begin(), agents_.end(), [](const AgentState& a) { return !a.down; }));
+}
+
+void Orchestrator::apply_failures(std::uint32_t tick, double sim_seconds) {
+  const bool lockstep = options_.clock == wire::ClockMode::kLockstep;
+  while (next_failure_ < failure_events_.size() && phase_ == Phase::kRunning) {
+    const FailureEvent& e = failure_events_[next_failure_];
+    if (lockstep ? e.tick > tick : e.at > sim_seconds) break;
+    ++next_failure_;
+    inject(e, tick, sim_seconds);
+  }
+}
+
+void Orchestrator::inject(const FailureEvent& e, std::uint32_t tick, double sim_seconds) {
+  const scenario::Failure& f = sc_.failures[e.failure];
+  AgentState& a = agents_[e.agent];
+  ExecutedFailure& x = executed_[e.failure];
+  const bool lockstep = options_.clock == wire::ClockMode::kLockstep;
+  // Break / Repair are stamped with the tick they precede; realtime agents act on arrival.
+  const std::uint32_t stamp = lockstep ? tick : 0;
+  if (!e.repair) {
+    x.tick = tick;
+    if (f.kind == scenario::FailureKind::kBreak) {
+      send(a.connection, stamp, wire::Break{e.agent});
+    } else {
+      const auto ms = static_cast<std::uint32_t>(std::llround(sim_seconds * 1000.0));
+      crash(e.agent, lockstep ? tick : ms, ms);
+    }
+    return;
+  }
+  x.repair_tick = tick;
+  if (f.kind == scenario::FailureKind::kBreak)
+    send(a.connection, stamp, wire::Repair{e.agent});
+  else
+    restart(e.agent, tick);
+}
+
+std::uint16_t Orchestrator::last_region(std::uint16_t agent) const {
+  const auto& traces = agents_[agent].traces;
+  for (auto it = traces.rbegin(); it != traces.rend(); ++it) {
+    const auto ev = it->trace.event;
+    if (it->host_crash || ev == wire::TraceEvent::kArrive || ev == wire::TraceEvent::kBoot)
+      return it->trace.region;
+  }
+  // No trace yet (a realtime crash right after Start): it still stands at its start.
+  for (const auto& g : sc_.groups)
+    for (const auto& x : g.agents)
+      if (x.id == agents_[agent].outcome.id) return static_cast<std::uint16_t>(x.start);
+  return 0;
+}
+
+void Orchestrator::crash(std::uint16_t agent, std::uint32_t stamp, std::uint32_t time_ms) {
+  AgentState& a = agents_[agent];
+  const std::uint16_t region = last_region(agent);
+  // Everything it sent before its last TickDone is in: the host read that TickDone after them.
+  const ExitStatus st = a.process.kill_and_reap();
+  a.ended_at = Clock::now();
+  a.outcome.exit = "crashed (injected)";
+  a.outcome.exit_code = st.code;
+  a.outcome.exit_signal = st.signal;
+  if (a.connection != nullptr) close(a.connection);
+  a.connection = nullptr;
+  a.eof = false;
+  a.down = true;
+  a.done_current = false;
+  StoredTrace t;
+  t.stamp = stamp;
+  t.host_crash = true;
+  t.trace.agent = agent;
+  t.trace.region = region;
+  t.trace.time_ms = time_ms;
+  a.traces.push_back(t);
+}
+
+void Orchestrator::restart(std::uint16_t agent, std::uint32_t tick) {
+  AgentState& a = agents_[agent];
+  std::string dead;
+  for (std::size_t k = 0; k < agents_.size(); ++k)
+    if (k != agent && agents_[k].down) dead += (dead.empty() ? "" : ",") + std::to_string(k);
+  std::vector<std::string> args = {"--restart", "--at", std::to_string(last_region(agent))};
+  if (!dead.empty()) {
+    args.push_back("--dead");
+    args.push_back(dead);
+  }
+  {
+    std::ofstream log(a.outcome.log_path, std::ios::app);
+    log << "--- couplet run: restarted before tick " << tick << ":";
+    for (const auto& x : args) log << " " << x;
+    log << "\n";
+  }
+  try {
+    a.process.spawn(info_.agents[agent].path, a.outcome.log_path, args, /*append=*/true);
+  } catch (const UserError& e) {
+    begin_stop(std::string("cannot restart agent ") + a.outcome.id + ": " + e.what());
+    return;
+  }
+  a.outcome.pid = a.process.pid();
+  a.outcome.exit = "running";
+  a.outcome.exit_code = -1;
+  a.outcome.exit_signal = 0;
+  ++a.outcome.restarts;
+  a.ended_at.reset();
+  a.eof = false;
+  a.down = false;
+  a.restarting = true;
+  // Messages peers sent it while it was down are lost with the old process.
+  expected_[agent] = 0;
+  ++restarting_;
+}
+
+void Orchestrator::on_restarted(std::uint16_t agent) {
+  AgentState& a = agents_[agent];
+  a.restarting = false;
+  send(a.connection, 0, start_);
+  if (restarting_ > 0) --restarting_;
+  if (options_.clock == wire::ClockMode::kLockstep && restarting_ == 0) dispatch_tick();
 }
 
 void Orchestrator::begin_stop(const std::string& error) {
@@ -421,6 +613,7 @@ RunView Orchestrator::view() const {
     v.agent_ids.push_back(info_.agents[i].id);
     v.agent_ports.push_back(info_.agents[i].port);
     v.pids.push_back(agents_[i].process.pid());
+    v.down.push_back(agents_[i].down);
   }
   return v;
 }
@@ -437,8 +630,9 @@ void Orchestrator::check_processes() {
                        a.outcome.exit != "killed";
     if (a.outcome.exit != "killed") a.outcome.exit = clean ? "ok" : "crashed";
     if (!clean && phase_ != Phase::kStopping) {
-      std::string when =
-          phase_ == Phase::kBoot ? "during boot" : "during tick " + std::to_string(tick_);
+      std::string when = phase_ == Phase::kBoot ? "during boot"
+                         : a.restarting ? "while restarting before tick " + std::to_string(tick_)
+                                        : "during tick " + std::to_string(tick_);
       const std::string said = last_log_line(a.outcome.log_path);
       begin_stop("agent " + a.outcome.id + " died unexpectedly " + when + " (" + describe(*st) +
                  (said.empty() ? "" : ": " + said) + "); its log: " + a.outcome.log_path);
@@ -469,18 +663,35 @@ void Orchestrator::on_poll() {
     msg.pop_back();
     begin_stop(msg);
   }
+  if (phase_ == Phase::kRunning && restarting_ > 0 && now >= restart_deadline_) {
+    std::vector<std::string> late;
+    for (const AgentState& a : agents_)
+      if (a.restarting) late.push_back(a.outcome.id);
+    begin_stop("restart timeout: " + join_ids(late) + " did not report TickDone(0) within " +
+               format_number(boot_timeout_, 1) + " s of its restart before tick " +
+               std::to_string(tick_));
+  }
   if (phase_ == Phase::kRunning && options_.clock == wire::ClockMode::kLockstep &&
-      seconds_since(tick_sent_) > options_.tick_timeout) {
+      restarting_ == 0 && seconds_since(tick_sent_) > options_.tick_timeout) {
     std::vector<std::string> silent;
     for (const AgentState& a : agents_)
-      if (!a.done_current) silent.push_back(a.outcome.id);
+      if (!a.done_current && !a.down) silent.push_back(a.outcome.id);
     begin_stop("tick " + std::to_string(tick_) + " timed out after " +
                std::to_string(static_cast<int>(options_.tick_timeout)) +
                " s; agents that did not answer: " + join_ids(silent));
   }
-  if (phase_ == Phase::kRunning && options_.clock == wire::ClockMode::kRealtime &&
-      now >= realtime_end_)
-    begin_stop("");
+  if (phase_ == Phase::kRunning && options_.clock == wire::ClockMode::kRealtime) {
+    // Best effort: each failure when the simulated clock has passed its time.
+    const double sim =
+        std::max(0.0, std::chrono::duration<double>(now - sim_zero_).count()) * options_.scale;
+    const auto tick = static_cast<std::uint32_t>(sim / trace_ctx_.tick_seconds);
+    const std::size_t before = restarting_;
+    apply_failures(tick, sim);
+    if (restarting_ > before)
+      restart_deadline_ = now + std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>(boot_timeout_));
+    if (now >= realtime_end_) begin_stop("");
+  }
   if (phase_ == Phase::kStopping) {
     if (now >= stop_deadline_)
       for (AgentState& a : agents_)
@@ -542,11 +753,10 @@ void Orchestrator::show_progress(bool final) {
 
 RunResult Orchestrator::run() {
   started_ = Clock::now();
-  const double boot_timeout = options_.boot_timeout > 0.0
-                                  ? options_.boot_timeout
-                                  : 10.0 + 0.1 * static_cast<double>(agents_.size());
+  boot_timeout_ = options_.boot_timeout > 0.0 ? options_.boot_timeout
+                                              : 10.0 + 0.1 * static_cast<double>(agents_.size());
   boot_deadline_ = started_ + std::chrono::duration_cast<Clock::duration>(
-                                  std::chrono::duration<double>(boot_timeout));
+                                  std::chrono::duration<double>(boot_timeout_));
   listen();
   signals_.async_wait([this](const boost::system::error_code& ec, int sig) {
     if (!ec) begin_stop(std::string("interrupted by signal ") + std::to_string(sig));
@@ -593,7 +803,9 @@ RunResult Orchestrator::finish() {
     AgentState& a = agents_[i];
     for (std::size_t k = 0; k < a.traces.size(); ++k) {
       const StoredTrace& st = a.traces[k];
-      auto j = conv.convert(st.stamp, st.trace);
+      auto j = st.host_crash ? std::optional<OrderedJson>(
+                                   conv.crash_event(st.stamp, i, st.trace.region, st.trace.time_ms))
+                             : conv.convert(st.stamp, st.trace);
       if (!j) continue;
       const std::uint32_t tick = conv.tick_of(st.stamp);
       last_tick = std::max(last_tick, tick);
@@ -644,8 +856,11 @@ RunResult Orchestrator::finish() {
       errors_.push_back("agent " + a.outcome.id + " stopped without sending its stats");
     r.agents.push_back(a.outcome);
   }
-  const bool all_ok = std::all_of(r.agents.begin(), r.agents.end(),
-                                  [](const AgentOutcome& o) { return o.exit == "ok"; });
+  // An agent left down by an injected crash ended as scheduled.
+  const bool all_ok = std::all_of(r.agents.begin(), r.agents.end(), [](const AgentOutcome& o) {
+    return o.exit == "ok" || o.exit == "crashed (injected)";
+  });
+  r.failures = executed_;
   if (options_.clock == wire::ClockMode::kLockstep && tick_ < ticks_ && errors_.empty())
     errors_.push_back("the run ended at tick " + std::to_string(tick_) + " of " +
                       std::to_string(ticks_));
@@ -686,13 +901,39 @@ nlohmann::json summary_json(const scenario::Scenario& scenario, const RunResult&
     o["core_errors"] = a.core_errors;
     o["dropped"] = a.dropped;
     o["log"] = a.log_path;
+    o["restarts"] = a.restarts;
     j["agents"].push_back(o);
+  }
+  j["failures"] = nlohmann::ordered_json::array();
+  for (const auto& f : r.failures) {
+    nlohmann::ordered_json o;
+    o["agent"] = f.agent;
+    o["kind"] = to_string(f.kind);
+    o["at"] = f.at;
+    o["repair_at"] = f.repair_at ? nlohmann::ordered_json(*f.repair_at) : nullptr;
+    o["tick"] = f.tick ? nlohmann::ordered_json(*f.tick) : nullptr;
+    o["repair_tick"] = f.repair_tick ? nlohmann::ordered_json(*f.repair_tick) : nullptr;
+    j["failures"].push_back(o);
   }
   j["wall_seconds"] = r.wall_seconds;
   j["boot_seconds"] = r.boot_seconds;
   j["tick_wall_ms_mean"] = r.tick_wall_ms_mean;
   j["messages"] = r.messages;
   return nlohmann::json::parse(j.dump());
+}
+
+RunSpan run_span(const scenario::Scenario& scenario, const RunOptions& options) {
+  RunSpan span;
+  span.tick = scenario.run.tick > 0 ? scenario.run.tick : 0.5;
+  span.ticks = 100;
+  if (options.ticks) {
+    span.ticks = *options.ticks;
+  } else if (options.duration) {
+    if (!(*options.duration > 0.0)) throw UserError("run: the duration must be positive");
+    span.ticks = static_cast<std::uint32_t>(std::ceil(*options.duration / span.tick - 1e-9));
+  }
+  if (span.ticks == 0) throw UserError("run: the run needs at least one tick");
+  return span;
 }
 
 RunResult run_deployment(const scenario::Scenario& scenario,
@@ -735,18 +976,18 @@ RunResult run_deployment(const scenario::Scenario& scenario,
     ctx.agents.push_back({a.id, a.group_name, &*m});
   }
 
-  const double tick_s = scenario.run.tick > 0 ? scenario.run.tick : info.tick;
-  std::uint32_t ticks = 100;
-  double duration = ticks * tick_s;
-  if (options.ticks) {
-    ticks = *options.ticks;
-    duration = ticks * tick_s;
-  } else if (options.duration) {
-    if (!(*options.duration > 0.0)) throw UserError("run: the duration must be positive");
-    duration = *options.duration;
-    ticks = static_cast<std::uint32_t>(std::ceil(duration / tick_s - 1e-9));
+  for (std::size_t g = 0; g < info.groups.size(); ++g) {
+    const auto m = std::find_if(models.begin(), models.end(), [&](const image::ModelData& x) {
+      return x.group == info.groups[g];
+    });
+    ctx.groups.push_back({info.groups[g], m == models.end() ? nullptr : &*m});
   }
-  if (ticks == 0) throw UserError("run: the run needs at least one tick");
+
+  const RunSpan span = run_span(scenario, options);
+  const std::uint32_t ticks = span.ticks;
+  const double duration =
+      options.duration && !options.ticks ? *options.duration : ticks * span.tick;
+  validate_schedule(scenario, scenario.failures, span);
 
   if (options.assign_ports) {
     const auto ports = pick_free_ports(info.agents.size() + 1);

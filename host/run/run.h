@@ -1,8 +1,9 @@
 // The orchestrator behind `couplet run` (DESIGN.md, Time in a run; control-protocol.md): starts
 // every deployed agent binary as its own process on loopback, serves the control link, keeps
-// lockstep time (Tick / TickDone) or starts and ends a realtime run, collects the agents' trace
-// events into RUNDIR/trace.jsonl and writes RUNDIR/summary.json, and stops the agents cleanly
-// (Stop, then SIGKILL after a grace period). The agents talk to each other directly.
+// lockstep time (Tick / TickDone) or starts and ends a realtime run, injects the scenario's
+// failures (Break / Repair, or SIGKILL and a restart; failures-contract.md), collects the agents'
+// trace events into RUNDIR/trace.jsonl and writes RUNDIR/summary.json, and stops the agents
+// cleanly (Stop, then SIGKILL after a grace period). The agents talk to each other directly.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +17,7 @@
 
 #include "host/deploy/agents.h"
 #include "host/image/model_data.h"
+#include "host/run/schedule.h"
 #include "host/scenario/scenario.h"
 #include "shared/wire/messages.h"
 
@@ -25,7 +27,8 @@ namespace couplet::run {
 struct RunView {
   std::vector<std::string> agent_ids;      // by deployment index
   std::vector<std::uint16_t> agent_ports;  // where each agent listens (127.0.0.1)
-  std::vector<int> pids;
+  std::vector<int> pids;                   // of the current process (the last one after a restart)
+  std::vector<bool> down;                  // crashed by an injected failure and not restarted yet
   std::uint16_t control_port = 0;
 };
 
@@ -56,7 +59,8 @@ struct AgentOutcome {
   std::string group;
   std::uint16_t index = 0;
   int pid = -1;
-  // "ok" (stopped by Stop, exit 0), "crashed" (ended before Stop, or non-zero exit), "killed"
+  // Of the last process: "ok" (stopped by Stop, exit 0), "crashed" (ended before Stop, or
+  // non-zero exit), "crashed (injected)" (killed by a scheduled crash, not repaired), "killed"
   // (still running after the grace period), "not_started".
   std::string exit = "not_started";
   int exit_code = -1;
@@ -75,6 +79,17 @@ struct AgentOutcome {
   std::uint64_t core_errors = 0;  // status errors inside the collaboration core (full tables, ...)
   std::map<std::string, std::uint64_t> dropped;  // by reason
   std::string log_path;
+  std::uint32_t restarts = 0;  // processes started after an injected crash
+};
+
+// A scheduled failure as the run executed it; the ticks are unset for what the run did not reach.
+struct ExecutedFailure {
+  std::string agent;
+  scenario::FailureKind kind = scenario::FailureKind::kBreak;
+  double at = 0.0;
+  std::optional<double> repair_at;
+  std::optional<std::uint32_t> tick;
+  std::optional<std::uint32_t> repair_tick;
 };
 
 struct RunResult {
@@ -89,14 +104,21 @@ struct RunResult {
   std::vector<AgentOutcome> agents;    // by deployment index
   std::vector<nlohmann::json> events;  // the lines of trace.jsonl, in order
   std::map<std::string, std::uint64_t> messages;  // peer messages sent, by type, all agents
+  std::vector<ExecutedFailure> failures;          // the scenario's schedule, in its order
   std::string trace_path;
   std::string summary_path;
 };
 
+// The run's length in ticks for these options (RunOptions::ticks / duration, else 100 ticks).
+// Throws UserError for a length that is not positive.
+[[nodiscard]] RunSpan run_span(const scenario::Scenario& scenario, const RunOptions& options);
+
 // Runs a deployment. `models` are the groups' ModelData (any order; matched by group name) and
-// `agents` the binaries written by deploy. Throws UserError when the inputs do not fit together
-// (a scenario agent without a binary, a group without a model, a bad run length or rundir);
-// everything that goes wrong while running ends up in RunResult::errors.
+// `agents` the binaries written by deploy. `scenario.failures` is the failure schedule (see
+// schedule.h; merge_schedule gives it for the command line). Throws UserError when the inputs do
+// not fit together (a scenario agent without a binary, a group without a model, a bad run length,
+// rundir or schedule); everything that goes wrong while running ends up in RunResult::errors.
+// An injected crash is not an error.
 [[nodiscard]] RunResult run_deployment(const scenario::Scenario& scenario,
                                        const std::vector<image::ModelData>& models,
                                        const std::vector<deploy::AgentBinary>& agents,

@@ -39,6 +39,15 @@ std::vector<std::string> global_prop_names(const std::vector<image::ModelData>& 
 TraceConverter::TraceConverter(TraceContext context) : ctx_(std::move(context)) {
   modes_.assign(ctx_.agents.size(), "normal");
   counters_.resize(ctx_.agents.size());
+  for (const auto& a : ctx_.agents) {
+    models_.push_back(a.model);
+    model_names_.push_back(a.group);
+  }
+}
+
+std::string TraceConverter::group_name(std::uint64_t index) const {
+  if (index < ctx_.groups.size()) return ctx_.groups[index].name;
+  return numbered("group", index);
 }
 
 std::uint32_t TraceConverter::tick_of(std::uint32_t stamp) const {
@@ -48,7 +57,7 @@ std::uint32_t TraceConverter::tick_of(std::uint32_t stamp) const {
 std::string TraceConverter::region_of(std::uint16_t agent, std::uint32_t state,
                                       std::uint16_t fallback) const {
   const auto& regions = ctx_.scenario->workspace.regions;
-  const image::ModelData* m = agent < ctx_.agents.size() ? ctx_.agents[agent].model : nullptr;
+  const image::ModelData* m = agent < models_.size() ? models_[agent] : nullptr;
   if (m != nullptr && state < m->states.size()) {
     const std::uint32_t local = m->states[state].region;
     if (local < m->regions.size() && m->regions[local].global_id < regions.size())
@@ -58,7 +67,7 @@ std::string TraceConverter::region_of(std::uint16_t agent, std::uint32_t state,
 }
 
 std::optional<std::uint32_t> TraceConverter::q_of(std::uint16_t agent, std::uint32_t state) const {
-  const image::ModelData* m = agent < ctx_.agents.size() ? ctx_.agents[agent].model : nullptr;
+  const image::ModelData* m = agent < models_.size() ? models_[agent] : nullptr;
   if (m == nullptr || state >= m->states.size()) return std::nullopt;
   return m->states[state].buchi;
 }
@@ -119,11 +128,15 @@ std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wi
   OrderedJson j;
   switch (t.event) {
     case E::kBoot:
+      // Whatever it ran before a crash, a booted agent runs its own task in its own model.
+      models_[a] = ctx_.agents[a].model;
+      model_names_[a] = ctx_.agents[a].group;
       j = common(stamp, t, "boot");
       where(j);
       with_q(j);
       j["mode"] = "normal";
       j["model"] = ctx_.agents[a].group;
+      j["restart"] = t.value == 1;
       modes_[a] = "normal";
       break;
     case E::kPlan:
@@ -140,10 +153,12 @@ std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wi
     case E::kDepart: {
       j = common(stamp, t, "depart");
       j["region"] = region_of(a, t.product_state, t.region);
-      if (t.request_id)
-        j["to"] = region_of(a, *t.request_id, t.other.value_or(t.region));
-      else if (t.other)
+      // `other` is the global region, right even when `next` is a state of the model this
+      // agent is about to switch to (a bridge, failures-contract.md).
+      if (t.other)
         j["to"] = region_of(a, std::numeric_limits<std::uint32_t>::max(), *t.other);
+      else if (t.request_id)
+        j["to"] = region_of(a, *t.request_id, t.region);
       j["state"] = t.product_state;
       j["next"] = request();
       break;
@@ -218,7 +233,12 @@ std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wi
     case E::kUnlock:
       j = common(stamp, t, "unlock");
       where(j);
-      j["reason"] = "confirmed";
+      if (t.value == 1) {
+        j["reason"] = "requester_failed";
+        j["requester"] = agent_id(t.other);
+      } else {
+        j["reason"] = "confirmed";
+      }
       break;
     case E::kUnlockTimeout:
       j = common(stamp, t, "unlock");
@@ -231,6 +251,64 @@ std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wi
       j["mode"] = mode_name(t.value);
       j["previous"] = modes_[a];
       modes_[a] = mode_name(t.value);
+      break;
+    case E::kBreak:
+      j = common(stamp, t, "break");
+      where(j);
+      j["kind"] = "break";
+      j["failure"] = request();
+      break;
+    case E::kRepair:
+      j = common(stamp, t, "repair");
+      where(j);
+      j["kind"] = t.value == 1 ? "crash" : "break";
+      j["failure"] = request();
+      break;
+    case E::kWarningSent:
+    case E::kWarningReceived:
+      j = common(stamp, t, "warning");
+      where(j);
+      j["failed"] = agent_id(t.other);
+      j["failure"] = request();
+      j["kind"] = t.value == 1 ? "crash" : "break";
+      j["sent"] = t.event == E::kWarningSent;
+      break;
+    case E::kInheritBid:
+      j = common(stamp, t, "inherit_bid");
+      where(j);
+      j["failed"] = agent_id(t.other);
+      j["failure"] = request();
+      j["cost"] = cost();
+      break;
+    case E::kInherit:
+      j = common(stamp, t, "inherit");
+      where(j);
+      j["failed"] = agent_id(t.other);
+      j["task"] = agent_id(t.other);
+      j["failure"] = request();
+      j["cost"] = cost();
+      j["model"] = group_name(t.props);
+      break;
+    case E::kModel: {
+      // From here on this agent's states are states of that group's product.
+      const std::uint64_t g = t.props;
+      models_[a] = g < ctx_.groups.size() ? ctx_.groups[g].model : nullptr;
+      model_names_[a] = group_name(g);
+      j = common(stamp, t, "model");
+      where(j);
+      with_q(j);
+      j["model"] = model_names_[a];
+      j["task"] = agent_id(t.other);
+      break;
+    }
+    case E::kReturn:
+      j = common(stamp, t, "return");
+      where(j);
+      j["failure"] =
+          t.request_id && *t.request_id != 0 ? OrderedJson(*t.request_id) : OrderedJson(nullptr);
+      j["role"] = t.value == 1 ? "inheritor" : "repaired";
+      j["repaired"] = t.value == 1 ? agent_id(t.other) : agent_id(t.other.value_or(a));
+      j["model"] = ctx_.agents[a].group;
       break;
     case E::kPeerUp:
     case E::kPeerLost:
@@ -255,6 +333,20 @@ std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wi
       j["value"] = t.value;
       break;
   }
+  return j;
+}
+
+OrderedJson TraceConverter::crash_event(std::uint32_t stamp, std::uint16_t agent,
+                                        std::uint16_t region, std::uint32_t time_ms) {
+  wire::Trace t;
+  t.agent = agent;
+  t.time_ms = time_ms;
+  OrderedJson j = common(stamp, t, "crash");
+  j["kind"] = "crash";
+  j["failure"] = nullptr;
+  const auto& regions = ctx_.scenario->workspace.regions;
+  j["region"] = region < regions.size() ? regions[region].id : numbered("r", region);
+  if (agent < modes_.size()) modes_[agent] = "crashed";
   return j;
 }
 

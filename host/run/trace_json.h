@@ -1,7 +1,9 @@
 // Turns the agents' wire::Trace events into the JSON lines of RUNDIR/trace.jsonl
 // (control-protocol.md, "Trace conversion"; trace-format.md): product states become region ids
 // and Büchi states through each group's ModelData, proposition bits become names, agent indices
-// become ids; the end-of-run kStats counters fold into one `stats` event per agent.
+// become ids; the end-of-run kStats counters fold into one `stats` event per agent. An agent's
+// states are read in the model it executes: its own group's, until a `model` event switches it
+// to another group's (an inherited task, failures-contract.md) and a `boot` switches it back.
 #pragma once
 
 #include <cstdint>
@@ -26,9 +28,15 @@ struct TraceAgent {
   const image::ModelData* model = nullptr;  // the group's model
 };
 
+struct TraceGroup {
+  std::string name;
+  const image::ModelData* model = nullptr;
+};
+
 struct TraceContext {
   const scenario::Scenario* scenario = nullptr;
   std::vector<TraceAgent> agents;       // by deployment index
+  std::vector<TraceGroup> groups;       // by the deployment record's group index
   std::vector<std::string> prop_names;  // global proposition bit → name
   double tick_seconds = 0.5;
   bool realtime = false;
@@ -65,6 +73,10 @@ class TraceConverter {
   // One event stamped `stamp` (the frame's tick: a lockstep tick, or ms in realtime). kStats
   // events are absorbed into counters() and give nothing here.
   [[nodiscard]] std::optional<OrderedJson> convert(std::uint32_t stamp, const wire::Trace& t);
+  // The host's `crash` line for an injected crash of `agent` standing at global region `region`
+  // (stamped like the agents' traces; `time_ms` is its time in realtime).
+  [[nodiscard]] OrderedJson crash_event(std::uint32_t stamp, std::uint16_t agent,
+                                        std::uint16_t region, std::uint32_t time_ms);
   // The `stats` event of an agent whose counters arrived.
   [[nodiscard]] OrderedJson stats_event(std::uint16_t agent) const;
   [[nodiscard]] const AgentCounters& counters(std::uint16_t agent) const {
@@ -76,6 +88,7 @@ class TraceConverter {
  private:
   [[nodiscard]] OrderedJson common(std::uint32_t stamp, const wire::Trace& t,
                                    const char* event) const;
+  [[nodiscard]] std::string group_name(std::uint64_t index) const;
   [[nodiscard]] std::string region_of(std::uint16_t agent, std::uint32_t state,
                                       std::uint16_t fallback) const;
   [[nodiscard]] std::optional<std::uint32_t> q_of(std::uint16_t agent, std::uint32_t state) const;
@@ -85,7 +98,9 @@ class TraceConverter {
   void absorb_stats(std::uint32_t stamp, const wire::Trace& t);
 
   TraceContext ctx_;
-  std::vector<std::string> modes_;  // current mode per agent, for `previous`
+  std::vector<std::string> modes_;               // current mode per agent, for `previous`
+  std::vector<const image::ModelData*> models_;  // the model each agent executes now
+  std::vector<std::string> model_names_;         // its group's name
   std::vector<AgentCounters> counters_;
 };
 
