@@ -88,3 +88,109 @@ TEST_CASE("couplet run refuses bad options with exit code 2") {
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("couplet run SCENARIO -o RUNDIR") != std::string::npos);
 }
+
+TEST_CASE("couplet run --fail/--repair on the depot: the schedule is run and recorded") {
+  const std::string d = rundir("depot-break");
+  const auto r = ct::couplet("run " + std::string(COUPLET_SOURCE_DIR) +
+                             "/configs/warehouse.json --ticks 400 -q --no-report -o " + d +
+                             " --fail c2@30:break --repair c2@60");
+  INFO(r.out << r.err);
+  const json scenario = json::parse(ct::read_file(d + "/scenario.json"));
+  CHECK(scenario["failures"].dump() ==
+        R"([{"agent":"c2","at":30.0,"kind":"break","repair_at":60.0}])");
+  const json summary = json::parse(ct::read_file(d + "/summary.json"));
+  CHECK(summary["ok"] == true);
+  CHECK(summary["ticks"] == 400);
+  REQUIRE(summary["failures"].size() == 1);
+  CHECK(summary["failures"][0]["tick"] == 120);  // tick 0.25 s
+  CHECK(summary["failures"][0]["repair_tick"] == 240);
+  for (const auto& agent : summary["agents"]) CHECK(agent["exit"] == "ok");
+  // The copy in the run directory is a loadable scenario with the schedule in it.
+  const auto check = ct::couplet("check " + d + "/scenario.json");
+  CHECK(check.exit_code == 0);
+}
+
+TEST_CASE("couplet run with a crash: killed at its tick, the run completes, summary says so") {
+  const std::string d = rundir("door-crash");
+  const auto r = ct::couplet("run " + std::string(COUPLET_SOURCE_DIR) +
+                             "/configs/door-small.json --ticks 60 -q --no-report -o " + d +
+                             " --fail h2@7:crash");
+  INFO(r.out << r.err);
+  CHECK(r.out.find("run: ok, lockstep, 60 ticks") == 0);
+  const json summary = json::parse(ct::read_file(d + "/summary.json"));
+  CHECK(summary["ok"] == true);
+  CHECK(summary["errors"].empty());
+  CHECK(
+      summary["failures"].dump() ==
+      R"([{"agent":"h2","at":7.0,"kind":"crash","repair_at":null,"repair_tick":null,"tick":14}])");
+  for (const auto& agent : summary["agents"])
+    CHECK(agent["exit"] == (agent["id"] == "h2" ? "crashed (injected)" : "ok"));
+  std::size_t crash_lines = 0;
+  const std::string trace = ct::read_file(d + "/trace.jsonl");
+  for (std::size_t at = 0; at < trace.size();) {
+    const std::size_t nl = trace.find('\n', at);
+    const json e = json::parse(trace.substr(at, nl - at));
+    if (e["event"] == "crash") {
+      ++crash_lines;
+      CHECK(e["agent"] == "h2");
+      CHECK(e["tick"] == 14);
+    }
+    if (e["agent"] == "h2") CHECK(e["tick"].get<int>() <= 14);
+    at = nl + 1;
+  }
+  CHECK(crash_lines == 1);
+}
+
+TEST_CASE("couplet run refuses bad failure flags with exit code 2 and one line") {
+  const std::string cfg = std::string(COUPLET_SOURCE_DIR) + "/configs/door-small.json";
+  const std::string d = rundir("bad-fail");
+  const auto err = [&](const std::string& flags) {
+    const auto r = ct::couplet("run " + cfg + " -o " + d + " --ticks 50 " + flags);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    return r.err;
+  };
+  CHECK(err("--fail h1") ==
+        "couplet run: --fail 'h1': expected AGENT@SECONDS[:break|crash], e.g. c2@120:crash\n");
+  CHECK(err("--fail h1@3:melt") ==
+        "couplet run: --fail 'h1@3:melt': expected the kind break or crash after ':', got "
+        "'melt'\n");
+  CHECK(err("--fail zz@3") == "couplet run: --fail zz@3: unknown agent 'zz'\n");
+  CHECK(err("--fail h1@30") ==
+        "couplet run: --fail h1@30: the failure at 30 s is after the end of the run (the run "
+        "ends at 25 s, tick 50)\n");
+  CHECK(err("--fail h1@10 --repair h1@5") ==
+        "couplet run: --repair h1@5: h1 has no failure before 5 s without a repair\n");
+  CHECK(err("--fail h1@10 --fail h1@12:crash") ==
+        "couplet run: --fail h1@12:crash: the failure of h1 at 12 s overlaps its failure at 10 "
+        "s (never repaired); expected each failure to start after the previous one's repair "
+        "tick\n");
+  CHECK(err("--chaos 3").find("couplet run: --chaos 3: the scenario has 3 agents") == 0);
+  CHECK(err("--chaos-events 4") == "couplet run: --chaos-events needs --chaos SEED\n");
+  CHECK(err("--chaos 1 --chaos-events 0") ==
+        "couplet run: --chaos-events must be between 1 and 1000000\n");
+  CHECK_FALSE(std::filesystem::exists(d + "/trace.jsonl"));  // nothing ran
+  const auto help = ct::couplet("run --help");
+  for (const char* s : {"--fail", "--repair", "--chaos", "--chaos-events", "ceil(T / tick)"})
+    CHECK(help.out.find(s) != std::string::npos);
+}
+
+TEST_CASE("couplet run --chaos on the depot: the same seed gives the same schedule") {
+  const std::string a = rundir("chaos-a"), b = rundir("chaos-b");
+  const std::string args = "run " + std::string(COUPLET_SOURCE_DIR) +
+                           "/configs/warehouse.json --ticks 1200 -q --no-report --chaos 11 "
+                           "--chaos-events 4 --fail c1@10:break --repair c1@40 -o ";
+  const auto ra = ct::couplet(args + a);
+  INFO(ra.out << ra.err);
+  const json sa = json::parse(ct::read_file(a + "/scenario.json"));
+  REQUIRE(sa["failures"].size() == 5);
+  const json summary = json::parse(ct::read_file(a + "/summary.json"));
+  REQUIRE(summary["failures"].size() == 5);
+  for (std::size_t i = 0; i < 5; ++i) {
+    CHECK(summary["failures"][i]["agent"] == sa["failures"][i]["agent"]);
+    CHECK(summary["failures"][i]["at"] == sa["failures"][i]["at"]);
+  }
+  // Without a working restart a repaired crash fails the run; the schedule is still the same.
+  (void)ct::couplet(args + b);
+  CHECK(ct::read_file(a + "/scenario.json") == ct::read_file(b + "/scenario.json"));
+}

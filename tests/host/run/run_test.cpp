@@ -363,3 +363,129 @@ TEST_CASE("run inputs that do not fit together are refused") {
   opt.duration = 3.0;
   CHECK_THROWS_AS(run::run_deployment(dep.scenario, dep.models, dep.binaries, opt), UserError);
 }
+
+namespace {
+
+std::vector<json> events_of(const std::vector<json>& events, const std::string& agent,
+                            const std::string& event) {
+  std::vector<json> out;
+  for (const auto& e : events)
+    if (e["agent"] == agent && e["event"] == event) out.push_back(e);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a scheduled break and repair run to the end and are recorded as executed") {
+  const std::string dir = fresh_dir("break");
+  auto dep = testing::make_door_deployment(dir + "/agents");
+  dep.scenario.failures = {{"b1", 10.0, scenario::FailureKind::kBreak, 20.0}};
+  const auto r =
+      run::run_deployment(dep.scenario, dep.models, dep.binaries, lockstep(dir + "/run", 60));
+  print_errors(r);
+  REQUIRE(r.ok);
+  CHECK(r.ticks == 60);
+  for (const auto& a : r.agents) {
+    CHECK(a.exit == "ok");
+    CHECK(a.restarts == 0);
+    CHECK(a.steps == 60);  // a broken agent is still stepped
+  }
+  REQUIRE(r.failures.size() == 1);
+  CHECK(r.failures[0].agent == "b1");
+  CHECK(r.failures[0].tick == 20u);  // ceil(10 s / 0.5 s)
+  CHECK(r.failures[0].repair_tick == 40u);
+  const json summary = json::parse(testing::read_file(r.summary_path));
+  CHECK(summary["ok"] == true);
+  REQUIRE(summary["failures"].size() == 1);
+  CHECK(summary["failures"][0].dump() ==
+        R"({"agent":"b1","at":10.0,"kind":"break","repair_at":20.0,"repair_tick":40,"tick":20})");
+  CHECK(summary["agents"][1]["restarts"] == 0);
+  // The agent's own trace of the Break and Repair it got (once the firmware handles them), at
+  // the ticks they preceded.
+  for (const auto& e : events_of(r.events, "b1", "break")) CHECK(e["tick"] == 20);
+  for (const auto& e : events_of(r.events, "b1", "repair")) CHECK(e["tick"] == 40);
+}
+
+TEST_CASE("an injected crash kills the agent before its tick; the run goes on without it") {
+  const std::string dir = fresh_dir("crash");
+  auto dep = testing::make_door_deployment(dir + "/agents");
+  dep.scenario.failures = {{"m1", 5.0, scenario::FailureKind::kCrash, std::nullopt}};
+  auto opt = lockstep(dir + "/run", 40);
+  int pid = -1;
+  std::vector<bool> alive_before, gone_at;
+  opt.on_tick = [&](std::uint32_t tick, const run::RunView& v) {
+    if (tick == 1) pid = v.pids[2];
+    if (tick == 9) alive_before = {!v.down[2], !process_gone(v.pids[2])};
+    if (tick == 10) gone_at = {static_cast<bool>(v.down[2]), process_gone(pid)};
+  };
+  const auto r = run::run_deployment(dep.scenario, dep.models, dep.binaries, opt);
+  print_errors(r);
+  REQUIRE(r.ok);  // an injected crash is not a run error
+  CHECK(r.ticks == 40);
+  CHECK(alive_before == std::vector<bool>{true, true});
+  CHECK(gone_at == std::vector<bool>{true, true});  // killed and reaped before Tick(10)
+  CHECK(r.agents[2].exit == "crashed (injected)");
+  CHECK(r.agents[2].exit_signal == SIGKILL);
+  CHECK_FALSE(r.agents[2].stats_received);
+  CHECK(r.agents[0].exit == "ok");
+  CHECK(r.agents[1].exit == "ok");
+  CHECK(r.agents[0].steps == 40);
+  REQUIRE(r.failures.size() == 1);
+  CHECK(r.failures[0].tick == 10u);
+  CHECK_FALSE(r.failures[0].repair_tick.has_value());
+
+  // The host's crash line, where m1 last arrived; nothing of m1 after it.
+  const auto crashes = events_of(r.events, "m1", "crash");
+  REQUIRE(crashes.size() == 1);
+  std::string last_region;
+  for (const auto& e : r.events)
+    if (e["agent"] == "m1" && e["tick"] < 10 && (e["event"] == "arrive" || e["event"] == "boot"))
+      last_region = e["region"];
+  CHECK(crashes[0] == json::parse(R"({"tick":10,"t":5.0,"agent":"m1","event":"crash",)"
+                                  R"("kind":"crash","failure":null,"region":")" +
+                                  last_region + R"("})"));
+  for (const auto& e : r.events)
+    if (e["agent"] == "m1") CHECK(e["tick"] <= 10);
+  const json summary = json::parse(testing::read_file(r.summary_path));
+  CHECK(summary["ok"] == true);
+  CHECK(summary["agents"][2]["exit"] == "crashed (injected)");
+  CHECK(summary["failures"][0]["tick"] == 10);
+  CHECK(summary["failures"][0]["repair_tick"] == nullptr);
+  for (const auto& a : r.agents) CHECK(process_gone(a.pid));
+}
+
+TEST_CASE("a crash in a realtime run kills the agent at its simulated time") {
+  const std::string dir = fresh_dir("realtime-crash");
+  auto dep = testing::make_door_deployment(dir + "/agents");
+  dep.scenario.failures = {{"m1", 6.0, scenario::FailureKind::kCrash, std::nullopt}};
+  run::RunOptions opt;
+  opt.clock = wire::ClockMode::kRealtime;
+  opt.duration = 20.0;
+  opt.scale = 10.0;
+  opt.rundir = dir + "/run";
+  opt.quiet = true;
+  const auto r = run::run_deployment(dep.scenario, dep.models, dep.binaries, opt);
+  print_errors(r);
+  REQUIRE(r.ok);
+  CHECK(r.agents[2].exit == "crashed (injected)");
+  REQUIRE(r.failures.size() == 1);
+  REQUIRE(r.failures[0].tick.has_value());
+  CHECK(*r.failures[0].tick >= 12u);  // best effort: not before its time
+  const auto crashes = events_of(r.events, "m1", "crash");
+  REQUIRE(crashes.size() == 1);
+  CHECK(crashes[0]["t"].get<double>() >= 6.0);
+  CHECK(crashes[0]["t"].get<double>() < 12.0);
+  CHECK(r.agents[0].exit == "ok");
+}
+
+TEST_CASE("a schedule that does not fit the run is refused before anything starts") {
+  const std::string dir = fresh_dir("bad-schedule");
+  auto dep = testing::make_door_deployment(dir + "/agents");
+  dep.scenario.failures = {{"m1", 50.0, scenario::FailureKind::kCrash, std::nullopt}};
+  CHECK_THROWS_WITH_AS(
+      run::run_deployment(dep.scenario, dep.models, dep.binaries, lockstep(dir + "/run", 40)),
+      "scenario: /failures/0/at: the failure at 50 s is after the end of the run (the run ends "
+      "at 20 s, tick 40)",
+      UserError);
+  CHECK_FALSE(std::filesystem::exists(dir + "/run/trace.jsonl"));
+}
