@@ -157,10 +157,17 @@ int run_run(const Args& args) {
   std::ofstream(std::filesystem::path(rundir) / "verify.json")
       << verify::to_json(report).dump(2) << "\n";
 
-  std::string report_path;
+  // The run and its verification stand without the page: a report that cannot be written is a
+  // warning, not a reason to lose the summary below.
+  std::string report_path, report_error;
   if (!vm->count("no-report")) {
     report_path = (std::filesystem::path(rundir) / "report.html").string();
-    report::write_report(rundir, report_path);
+    try {
+      report::write_report(rundir, report_path);
+    } catch (const UserError& e) {
+      report_error = e.what();
+      report_path.clear();
+    }
   }
 
   if (vm->count("json")) {
@@ -181,6 +188,8 @@ int run_run(const Args& args) {
     if (!report_path.empty()) std::cout << "report: " << report_path << "\n";
   }
   for (const auto& e : r.errors) std::cerr << "couplet run: " << e << "\n";
+  if (!report_error.empty())
+    std::cerr << "couplet run: warning: no report written: " << report_error << "\n";
   return r.ok && report.ok ? kExitOk : kExitInfeasible;
 }
 

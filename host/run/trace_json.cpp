@@ -262,7 +262,9 @@ std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wi
       j = common(stamp, t, "repair");
       where(j);
       j["kind"] = t.value == 1 ? "crash" : "break";
-      j["failure"] = request();
+      // A restarted agent does not know its failure's id (0): no id is 0, (tick << 8) | agent.
+      j["failure"] = t.request_id && *t.request_id != 0 ? OrderedJson(*t.request_id)
+                                                       : OrderedJson(nullptr);
       break;
     case E::kWarningSent:
     case E::kWarningReceived:

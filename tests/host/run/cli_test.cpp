@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <map>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -190,7 +192,83 @@ TEST_CASE("couplet run --chaos on the depot: the same seed gives the same schedu
     CHECK(summary["failures"][i]["agent"] == sa["failures"][i]["agent"]);
     CHECK(summary["failures"][i]["at"] == sa["failures"][i]["at"]);
   }
-  // Without a working restart a repaired crash fails the run; the schedule is still the same.
-  (void)ct::couplet(args + b);
+  CHECK(summary["ok"] == true);
+  std::size_t injected = 0;
+  for (const auto& f : summary["failures"]) {
+    CHECK(f["tick"].is_number());
+    CHECK(f["repair_tick"].is_number());  // every chaos failure is repaired within the run
+    injected += f["kind"] == "crash" ? 1 : 0;
+  }
+  std::size_t restarts = 0;
+  for (const auto& agent : summary["agents"]) {
+    CHECK(agent["exit"] == "ok");
+    restarts += agent["restarts"].get<std::size_t>();
+  }
+  CHECK(restarts == injected);
+  const auto rb = ct::couplet(args + b);
   CHECK(ct::read_file(a + "/scenario.json") == ct::read_file(b + "/scenario.json"));
+  CHECK(ct::read_file(a + "/trace.jsonl") == ct::read_file(b + "/trace.jsonl"));
+}
+
+TEST_CASE("couplet run: a collector crashes and is restarted; its task is inherited and returned") {
+  const std::string d = rundir("depot-crash");
+  const auto r =
+      ct::couplet("run " + std::string(COUPLET_SOURCE_DIR) + "/configs/warehouse.json -o " + d +
+                  " --ticks 2400 -q --fail c2@120:crash --repair c2@300");
+  INFO(r.out << r.err);
+  CHECK(r.out.find("run: ok, lockstep, 2400 ticks") == 0);
+  const json summary = json::parse(ct::read_file(d + "/summary.json"));
+  CHECK(summary["ok"] == true);
+  REQUIRE(summary["failures"].size() == 1);
+  CHECK(summary["failures"][0]["tick"] == 480);
+  CHECK(summary["failures"][0]["repair_tick"] == 1200);
+  for (const auto& agent : summary["agents"]) {
+    CHECK(agent["exit"] == "ok");
+    CHECK(agent["restarts"] == (agent["id"] == "c2" ? 1 : 0));
+  }
+  std::map<std::string, std::vector<json>> by_event;
+  const std::string trace = ct::read_file(d + "/trace.jsonl");
+  for (std::size_t at = 0; at < trace.size();) {
+    const std::size_t nl = trace.find('\n', at);
+    const json e = json::parse(trace.substr(at, nl - at));
+    by_event[e["event"].get<std::string>()].push_back(e);
+    at = nl + 1;
+  }
+  REQUIRE(by_event["crash"].size() == 1);
+  CHECK(by_event["crash"][0]["agent"] == "c2");
+  CHECK(by_event["crash"][0]["tick"] == 480);
+  // Reported within 3 s + 1 tick, by a live collector, to everyone.
+  bool sent = false;
+  for (const auto& w : by_event["warning"]) {
+    CHECK(w["failed"] == "c2");
+    CHECK(w["kind"] == "crash");
+    CHECK(w["tick"].get<int>() <= 480 + 12 + 1);
+    sent = sent || (w["sent"] == true && w["agent"] != "c2");
+  }
+  CHECK(sent);
+  REQUIRE(by_event["inherit"].size() == 1);
+  const json inherit = by_event["inherit"][0];
+  CHECK(inherit["task"] == "c2");
+  CHECK(inherit["model"] == "collectors");
+  const std::string heir = inherit["agent"];
+  CHECK(heir.rfind("b", 0) == 0);  // a belt agent, the less important group
+  // Into c2's task and back into its own, by `model` events.
+  std::vector<std::string> switches;
+  for (const auto& m : by_event["model"])
+    if (m["agent"] == heir) switches.push_back(m["model"].get<std::string>());
+  REQUIRE(switches.size() == 2);
+  CHECK(switches[0] == "collectors");
+  CHECK(switches[1] != "collectors");
+  std::set<std::string> roles;
+  for (const auto& x : by_event["return"]) roles.insert(x["role"].get<std::string>());
+  CHECK(roles == std::set<std::string>{"inheritor", "repaired"});
+  std::size_t restarts = 0;
+  for (const auto& b : by_event["boot"])
+    if (b["restart"] == true) {
+      ++restarts;
+      CHECK(b["agent"] == "c2");
+      CHECK(b["tick"] == 1200);
+      CHECK(b["region"] == by_event["crash"][0]["region"]);
+    }
+  CHECK(restarts == 1);
 }

@@ -400,10 +400,21 @@ TEST_CASE("a scheduled break and repair run to the end and are recorded as execu
   CHECK(summary["failures"][0].dump() ==
         R"({"agent":"b1","at":10.0,"kind":"break","repair_at":20.0,"repair_tick":40,"tick":20})");
   CHECK(summary["agents"][1]["restarts"] == 0);
-  // The agent's own trace of the Break and Repair it got (once the firmware handles them), at
-  // the ticks they preceded.
-  for (const auto& e : events_of(r.events, "b1", "break")) CHECK(e["tick"] == 20);
-  for (const auto& e : events_of(r.events, "b1", "repair")) CHECK(e["tick"] == 40);
+  // The agent's own trace of the Break and Repair it got, at the ticks they preceded.
+  const auto breaks = events_of(r.events, "b1", "break");
+  const auto repairs = events_of(r.events, "b1", "repair");
+  REQUIRE(breaks.size() == 1);
+  REQUIRE(repairs.size() == 1);
+  CHECK(breaks[0]["tick"] == 20);
+  CHECK(repairs[0]["tick"] == 40);
+  CHECK(repairs[0]["kind"] == "break");
+  CHECK(repairs[0]["failure"] == breaks[0]["failure"]);
+  CHECK(breaks[0]["failure"] == (20 << 8 | 1));  // (tick of the warning << 8) | agent index
+  // It warned the team itself.
+  const auto warned = events_of(r.events, "b1", "warning");
+  CHECK(std::any_of(warned.begin(), warned.end(), [](const json& e) {
+    return e["sent"] == true && e["failed"] == "b1" && e["kind"] == "break";
+  }));
 }
 
 TEST_CASE("an injected crash kills the agent before its tick; the run goes on without it") {
@@ -454,6 +465,66 @@ TEST_CASE("an injected crash kills the agent before its tick; the run goes on wi
   for (const auto& a : r.agents) CHECK(process_gone(a.pid));
 }
 
+TEST_CASE("a repaired crash restarts the binary where the robot stood and the run goes on") {
+  const std::string dir = fresh_dir("restart");
+  auto dep = testing::make_door_deployment(dir + "/agents");
+  dep.scenario.failures = {{"m1", 5.0, scenario::FailureKind::kCrash, 12.0}};
+  auto opt = lockstep(dir + "/run", 60);
+  std::vector<int> pids;
+  std::vector<bool> down_at;
+  opt.on_tick = [&](std::uint32_t tick, const run::RunView& v) {
+    if (tick == 9 || tick == 24) pids.push_back(v.pids[2]);
+    if (tick == 10 || tick == 23 || tick == 24) down_at.push_back(v.down[2]);
+  };
+  const auto r = run::run_deployment(dep.scenario, dep.models, dep.binaries, opt);
+  print_errors(r);
+  REQUIRE(r.ok);
+  CHECK(r.ticks == 60);
+  CHECK(down_at == std::vector<bool>{true, true, false});
+  REQUIRE(pids.size() == 2);
+  CHECK(pids[0] != pids[1]);
+  CHECK(process_gone(pids[0]));
+  const auto& m1 = r.agents[2];
+  CHECK(m1.exit == "ok");  // its last process stopped cleanly
+  CHECK(m1.restarts == 1);
+  CHECK(m1.stats_received);
+  CHECK(m1.steps == 60 - 24 + 1);  // the new process steps from tick 24 on
+  REQUIRE(r.failures.size() == 1);
+  CHECK(r.failures[0].tick == 10u);
+  CHECK(r.failures[0].repair_tick == 24u);
+
+  const auto crashes = events_of(r.events, "m1", "crash");
+  const auto boots = events_of(r.events, "m1", "boot");
+  REQUIRE(crashes.size() == 1);
+  REQUIRE(boots.size() == 2);
+  CHECK(boots[0]["restart"] == false);
+  CHECK(boots[1]["restart"] == true);
+  CHECK(boots[1]["tick"] == 24);                      // sent with its first step
+  CHECK(boots[1]["region"] == crashes[0]["region"]);  // --at: where it stood
+  const auto repairs = events_of(r.events, "m1", "repair");
+  REQUIRE(repairs.size() == 1);
+  CHECK(repairs[0]["kind"] == "crash");
+  // Nothing of m1 while it was down.
+  for (const auto& e : r.events)
+    if (e["agent"] == "m1" && e["event"] != "crash") CHECK((e["tick"] < 10 || e["tick"] >= 24));
+  // The one log holds both processes, the restart's arguments in between.
+  const std::string log = testing::read_file(m1.log_path);
+  const auto mark = log.find("--- couplet run: restarted before tick 24: --restart --at ");
+  REQUIRE(mark != std::string::npos);
+  CHECK(log.find("mesh complete", mark) != std::string::npos);
+  const json summary = json::parse(testing::read_file(r.summary_path));
+  CHECK(summary["ok"] == true);
+  CHECK(summary["agents"][2]["restarts"] == 1);
+  CHECK(summary["failures"][0]["repair_tick"] == 24);
+  for (const auto& a : r.agents) CHECK(process_gone(a.pid));
+
+  // Lockstep with a restart still repeats itself byte for byte.
+  const auto again =
+      run::run_deployment(dep.scenario, dep.models, dep.binaries, lockstep(dir + "/run2", 60));
+  REQUIRE(again.ok);
+  CHECK(testing::read_file(r.trace_path) == testing::read_file(again.trace_path));
+}
+
 TEST_CASE("a crash in a realtime run kills the agent at its simulated time") {
   const std::string dir = fresh_dir("realtime-crash");
   auto dep = testing::make_door_deployment(dir + "/agents");
@@ -488,4 +559,44 @@ TEST_CASE("a schedule that does not fit the run is refused before anything start
       "at 20 s, tick 40)",
       UserError);
   CHECK_FALSE(std::filesystem::exists(dir + "/run/trace.jsonl"));
+}
+
+namespace {
+
+// Replaces a deployed binary (its process keeps running from the unlinked file) with a script.
+void replace_binary(const std::string& path, const std::string& script) {
+  std::filesystem::remove(path);
+  std::ofstream(path) << "#!/bin/sh\n" << script << "\n";
+  std::filesystem::permissions(path, std::filesystem::perms::owner_all);
+}
+
+}  // namespace
+
+TEST_CASE("a restart that dies or does not boot in time ends the run with a clear error") {
+  for (const bool hang : {false, true}) {
+    CAPTURE(hang);
+    const std::string dir = fresh_dir(hang ? "restart-hangs" : "restart-dies");
+    auto dep = testing::make_door_deployment(dir + "/agents");
+    dep.scenario.failures = {{"m1", 2.0, scenario::FailureKind::kCrash, 4.0}};
+    auto opt = lockstep(dir + "/run", 20);
+    opt.boot_timeout = 1.5;
+    opt.stop_grace = 0.5;
+    opt.on_tick = [&](std::uint32_t tick, const run::RunView&) {
+      if (tick == 2)
+        replace_binary(dep.binaries[2].path, hang ? "exec sleep 30" : "echo cannot boot; exit 3");
+    };
+    const auto r = run::run_deployment(dep.scenario, dep.models, dep.binaries, opt);
+    CHECK_FALSE(r.ok);
+    REQUIRE_FALSE(r.errors.empty());
+    if (hang)
+      CHECK(r.errors[0] ==
+            "restart timeout: m1 did not report TickDone(0) within 1.5 s of its restart before "
+            "tick 8");
+    else
+      CHECK(r.errors[0].find("agent m1 died unexpectedly while restarting before tick 8 (exit "
+                             "code 3: cannot boot)") == 0);
+    CHECK(r.ticks == 8);
+    CHECK(r.agents[2].restarts == 1);
+    for (const auto& a : r.agents) CHECK(process_gone(a.pid));
+  }
 }

@@ -143,7 +143,7 @@ TEST_CASE("a crash, the host's crash line and a restart boot reset the agent's m
   CHECK(convert(c, 60, trace(1, E::kBoot, 1, 1)) ==
         R"({"tick":60,"t":30.0,"agent":"c2","event":"boot","region":"b","state":1,"q":1,)"
         R"("mode":"normal","model":"collectors","restart":true})");
-  CHECK(convert(c, 60, with(trace(1, E::kRepair, 1, 1), std::nullopt)) ==
+  CHECK(convert(c, 60, with(trace(1, E::kRepair, 1, 1), std::nullopt, 0)) ==
         R"({"tick":60,"t":30.0,"agent":"c2","event":"repair","region":"b","state":1,)"
         R"("kind":"crash","failure":null})");
   CHECK(convert(c, 60, with(trace(1, E::kReturn, 1, 0), 1, 0)) ==
