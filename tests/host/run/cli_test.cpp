@@ -107,6 +107,24 @@ TEST_CASE("couplet run --fail/--repair on the depot: the schedule is run and rec
   CHECK(summary["failures"][0]["tick"] == 120);  // tick 0.25 s
   CHECK(summary["failures"][0]["repair_tick"] == 240);
   for (const auto& agent : summary["agents"]) CHECK(agent["exit"] == "ok");
+  // c2 traced the Break and the Repair at the ticks they preceded, and warned the others.
+  std::vector<json> mine;
+  std::size_t warned = 0;
+  const std::string trace = ct::read_file(d + "/trace.jsonl");
+  for (std::size_t at = 0; at < trace.size();) {
+    const std::size_t nl = trace.find('\n', at);
+    const json e = json::parse(trace.substr(at, nl - at));
+    if (e["agent"] == "c2" && (e["event"] == "break" || e["event"] == "repair")) mine.push_back(e);
+    if (e["event"] == "warning" && e["failed"] == "c2" && e["sent"] == false) ++warned;
+    at = nl + 1;
+  }
+  REQUIRE(mine.size() == 2);
+  CHECK(mine[0]["event"] == "break");
+  CHECK(mine[0]["tick"] == 120);
+  CHECK(mine[1]["event"] == "repair");
+  CHECK(mine[1]["tick"] == 240);
+  CHECK(mine[1]["kind"] == "break");
+  CHECK(warned == 14);  // every agent learns of it once, c2 included
   // The copy in the run directory is a loadable scenario with the schedule in it.
   const auto check = ct::couplet("check " + d + "/scenario.json");
   CHECK(check.exit_code == 0);
