@@ -504,11 +504,15 @@ Status AgentCore::start_inheritance(const Failover& f) {
 }
 
 Status AgentCore::start_return() {
-  const std::uint32_t failure = peers_[task_].failure_id;
-  trace(wire::TraceEvent::kReturn, task_, true, failure, true, 0, 1);
+  const std::uint16_t owner = task_;
+  const std::uint32_t failure = peers_[owner].failure_id;
   task_ = team_.self;
   peers_[team_.self].task = team_.self;
-  return resume_own_task();
+  const Status st = resume_own_task();
+  // After the plan is in place: the event's state is where the way back starts (the reverse
+  // search may start from another Büchi state of the same region, like the inheritance).
+  trace(wire::TraceEvent::kReturn, owner, true, failure, true, 0, 1);
+  return st;
 }
 
 Status AgentCore::resume_own_task() {
@@ -594,12 +598,12 @@ void AgentCore::on_return(const wire::Return& r) {
     if (x == team_.self && task_ == a) {
       if (transfer_ == Transfer::kInherit && model_.group == own_model_.group && !bridging_) {
         // Still walking to the bridge: turn around where it stands.
-        trace(wire::TraceEvent::kReturn, a, true, p.failure_id, true, 0, 1);
         task_ = team_.self;
         if (moving_)
           replan_pending_ = true;
         else
           fail(resume_own_task());
+        trace(wire::TraceEvent::kReturn, a, true, p.failure_id, true, 0, 1);
       } else {
         return_pending_ = true;
       }
@@ -633,9 +637,10 @@ Status AgentCore::boot_restart(const TeamView& team, const ModelView& model,
   planner::StateId at[kMaxBuchiStates];
   const std::uint32_t local = region_in(model);
   if (local != std::numeric_limits<std::uint32_t>::max()) {
-    // The task starts afresh here: a state whose Büchi state the automaton reaches in one step
-    // from its initial state on this region's label (as a union bridge enters a task), the one
-    // with the cheapest lasso; any state of the region when none is.
+    // The task starts afresh here, as at boot: in the automaton's initial state when the
+    // product has that state at this region; otherwise in a state the automaton reaches in one
+    // step from its initial state on this region's label (as a union bridge enters a task); the
+    // one with the cheapest lasso; any state of the region when none is.
     const std::uint32_t n = states_at(model, local, at, kMaxBuchiStates);
     if (n == 0) return Status::kNotFound;
     bool fresh[kMaxBuchiStates] = {};
@@ -645,11 +650,14 @@ Status AgentCore::boot_restart(const TeamView& team, const ModelView& model,
       if (img.ok()) {
         const PropSet label = img->region_labels(local);
         const std::uint32_t q0 = img->buchi_initial();
-        for (std::uint32_t e = img->buchi_begin(q0); e < img->buchi_end(q0); ++e)
-          for (std::uint32_t c = img->guard_begin(e); c < img->guard_end(e); ++c)
-            if (img->cube(c).holds(label))
-              for (std::uint32_t i = 0; i < n; ++i)
-                if (model.state_q[at[i]] == img->buchi_target(e)) fresh[i] = any_fresh = true;
+        for (std::uint32_t i = 0; i < n; ++i)
+          if (model.state_q[at[i]] == q0) fresh[i] = any_fresh = true;
+        if (!any_fresh)
+          for (std::uint32_t e = img->buchi_begin(q0); e < img->buchi_end(q0); ++e)
+            for (std::uint32_t c = img->guard_begin(e); c < img->guard_end(e); ++c)
+              if (img->cube(c).holds(label))
+                for (std::uint32_t i = 0; i < n; ++i)
+                  if (model.state_q[at[i]] == img->buchi_target(e)) fresh[i] = any_fresh = true;
       }
     }
     Status best_status = Status::kNotFound;

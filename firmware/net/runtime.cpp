@@ -133,7 +133,11 @@ void Runtime::on_host_message(const wire::Received& m) {
     if (clock_ == wire::ClockMode::kRealtime) {
       period_ms_ = static_cast<double>(tick_ms_) * 1000.0 / s->scale_milli;
       origin_ms_ = steady_ms() + (static_cast<std::int64_t>(s->start_time_ms) - unix_ms());
+      // A restarted agent joins a run in progress: it starts at the step now due, not at 1.
       next_step_ = 1;
+      const std::int64_t late = steady_ms() - origin_ms_;
+      if (restarted_ && late > 0)
+        next_step_ = static_cast<std::uint32_t>(static_cast<double>(late) / period_ms_) + 1;
       node_->wake_at(origin_ms_ + static_cast<std::int64_t>(std::llround(period_ms_)));
     }
     return;
