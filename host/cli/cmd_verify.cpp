@@ -1,5 +1,7 @@
-// `couplet verify RUNDIR [--json]`: replays RUNDIR/trace.jsonl against the scenario the run used,
-// independent of the agents' own claims (DESIGN.md Semantics 11), and writes RUNDIR/verify.json.
+// `couplet verify RUNDIR [--bound S] [--json]`: replays RUNDIR/trace.jsonl against the scenario the
+// run used, independent of the agents' own claims (DESIGN.md Semantics 11), and writes
+// RUNDIR/verify.json.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -12,6 +14,7 @@
 #include "host/cli/command.h"
 #include "host/scenario/loader.h"
 #include "host/util/error.h"
+#include "host/util/text.h"
 #include "host/verify/verifier.h"
 
 namespace couplet::cli {
@@ -43,28 +46,42 @@ int run_verify(const Args& args) {
   po::options_description options("options");
   options.add_options()("rundir", po::value<std::string>()->required(), "run directory")(
       "scenario", po::value<std::string>(),
-      "the scenario the run used (default: RUNDIR/scenario.json)")("json",
+      "the scenario the run used (default: RUNDIR/scenario.json)")(
+      "bound", po::value<double>(),
+      "seconds a requester may wait, a helper stay locked for a failed requester, or a failed "
+      "agent's task stay unheld (default: 2 x run.ultimate_time)")("json",
                                                                    "print the report as JSON");
   po::positional_options_description positional;
   positional.add("rundir", 1);
   const auto vm = parse_args(
-      "couplet verify RUNDIR [--scenario FILE] [--json]",
+      "couplet verify RUNDIR [--scenario FILE] [--bound S] [--json]",
       "Checks that every agent's executed sequence of product states in RUNDIR/trace.jsonl is a "
       "run of its true product (no couple-edges) on the actual global labels: each transition's "
-      "guard must hold at every instant of the stay in the region it leaves. Reports violations "
-      "(time, agent, what was required, what held), accepting visits, waiting and locked time, "
-      "requests and messages; writes RUNDIR/verify.json. Exit 1 on any violation.",
+      "guard must hold at every instant of the stay in the region it leaves. A run is split at "
+      "model switches (inheritance and return bridges, checked themselves) and restarts. "
+      "Violations (time, agent, what was required, what held) are attributed to an injected "
+      "failure or to the protocol; also reported: each failure with its warning, inheritance, "
+      "repair and return, progress per task across whoever ran it, accepting visits, waiting "
+      "and locked time, requests and messages. Writes RUNDIR/verify.json. Exit 1 on any "
+      "protocol violation.",
       options, positional, args);
   if (!vm) return kExitOk;
   const fs::path rundir = (*vm)["rundir"].as<std::string>();
   if (!fs::is_directory(rundir)) throw UserError(rundir.string() + ": not a run directory");
   const std::string scenario_path = vm->count("scenario") ? (*vm)["scenario"].as<std::string>()
                                                           : (rundir / "scenario.json").string();
+  verify::Options opts;
+  if (vm->count("bound")) {
+    opts.bound = (*vm)["bound"].as<double>();
+    if (!(*opts.bound > 0.0) || !std::isfinite(*opts.bound))
+      throw UserError("--bound: expected a positive number of seconds, got " +
+                      format_number(*opts.bound));
+  }
   const auto s = scenario::load_scenario(scenario_path);
   std::vector<automata::Buchi> nbas;
   for (const auto& g : s.groups) nbas.push_back(automata::translate(g.task));
   const auto events = read_trace((rundir / "trace.jsonl").string());
-  const verify::Report report = verify::verify_trace(s, nbas, events);
+  const verify::Report report = verify::verify_trace(s, nbas, events, opts);
   std::ofstream(rundir / "verify.json") << verify::to_json(report).dump(2) << "\n";
   if (vm->count("json"))
     std::cout << verify::to_json(report).dump(2) << "\n";

@@ -109,15 +109,20 @@ TEST_CASE("a move along a non-edge or outside the partial workspace is a violati
   CHECK(r.violations[0].kind == "edge");
 }
 
-TEST_CASE("a crashed helper no longer holds its switch") {
+TEST_CASE("a crashed helper no longer holds its switch: the violation is the crash's") {
   const auto s = door_scenario();
   const std::vector<automata::Buchi> nbas = {door_nba(), always_true("o"), always_true("o2")};
   auto events = crossing(5.0);
-  events.push_back({{"t", 3.0}, {"agent", "b1"}, {"event", "crash"}});
+  events.push_back({{"t", 3.0}, {"agent", "b1"}, {"event", "crash"}, {"kind", "crash"}});
   std::stable_sort(events.begin(), events.end(), [](const json& a, const json& b) {
     return a["t"].get<double>() < b["t"].get<double>();
   });
   const auto r = verify::verify_trace(s, nbas, events);
-  REQUIRE_FALSE(r.ok);
+  REQUIRE(r.violations.size() == 1);
   CHECK(r.violations[0].t == doctest::Approx(3.0));
+  CHECK(r.violations[0].by_failure);
+  CHECK(r.violations[0].cause == "crash of b1 at 3 s");
+  CHECK(r.ok);  // no protocol violation
+  CHECK(r.protocol_violations == 0);
+  CHECK(r.failure_violations == 1);
 }

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "host/scenario/loader.h"
+#include "tests/host/verify/trace_builder.h"
 #include "tests/support/process.h"
 #include "tests/support/sim.h"
 
@@ -63,4 +64,33 @@ TEST_CASE("verify refuses what is not a run directory") {
   CHECK(r.err.find("not a run directory") != std::string::npos);
   r = testing::couplet("verify");
   CHECK(r.exit_code == 2);
+}
+
+TEST_CASE("verify shows an inheritance and its return with 0 protocol violations") {
+  testing::TraceBuilder b(testing::door_team_json());
+  testing::correct_inheritance(b);
+  const auto dir = std::filesystem::temp_directory_path() / "couplet-verify-inherit";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "scenario.json", std::ios::trunc) << testing::door_team_json().dump(2);
+  {
+    std::ofstream out(dir / "trace.jsonl", std::ios::trunc);
+    for (const auto& e : b.events()) out << e.dump() << "\n";
+  }
+  auto r = testing::couplet("verify " + dir.string());
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("0 protocol violations") != std::string::npos);
+  CHECK(r.out.find("inherited: by h1") != std::string::npos);
+  CHECK(r.out.find("returned:  h1 handed the task back") != std::string::npos);
+  const auto j = nlohmann::json::parse(testing::couplet("verify " + dir.string() + " --json").out);
+  CHECK(j["failures"][0]["agent"] == "c1");
+  CHECK(j["tasks"]["c1"]["by"]["h1"] == 1);
+  CHECK(j["bound"] == 120.0);
+  // c1's task was held by nobody from its break (20 s) to h1's inherit (21 s).
+  r = testing::couplet("verify " + dir.string() + " --bound 0.5");
+  CHECK(r.exit_code == 1);
+  CHECK(r.out.find("task_unheld") != std::string::npos);
+  r = testing::couplet("verify " + dir.string() + " --bound 0");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--bound") != std::string::npos);
 }
