@@ -1316,8 +1316,9 @@ std::string failure_block(const FailureReport& f, const Report& r) {
 
 std::string to_text(const Report& r) {
   std::ostringstream o;
-  o << "verification: " << (r.ok ? "OK" : "VIOLATED") << " (" << r.protocol_violations
-    << " protocol violations, " << r.failure_violations << " attributed to failures, over "
+  o << "verification: " << (r.ok ? "OK" : "VIOLATED") << " (" << r.violations.size()
+    << (r.violations.size() == 1 ? " violation: " : " violations: ") << r.protocol_violations
+    << " protocol, " << r.failure_violations << " attributed to failures, over "
     << format_number(r.duration, 1) << " s)\n";
   for (const auto& v : r.violations)
     o << "  t=" << format_number(v.t, 2) << " " << v.agent << " " << v.kind << " " << v.from

@@ -90,7 +90,7 @@ TEST_CASE("the text report says what happened to each failure") {
   testing::correct_inheritance(b);
   const std::string text = verify::to_text(b.verify());
   INFO(text);
-  CHECK(text.find("verification: OK (0 protocol violations, 0 attributed to failures") !=
+  CHECK(text.find("verification: OK (0 violations: 0 protocol, 0 attributed to failures") !=
         std::string::npos);
   CHECK(text.find("break of c1 at 20 s") != std::string::npos);
   CHECK(text.find("warning:   t=20 s, broadcast by c1") != std::string::npos);
@@ -141,7 +141,8 @@ TEST_CASE("a helper crash while the requester is in the door is attributed to th
   CHECK(r.failure_violations == 1);
   REQUIRE(r.failures.size() == 1);
   CHECK(r.failures[0].violations == 1);
-  CHECK(dump(r).find("0 protocol violations, 1 attributed to failures") != std::string::npos);
+  CHECK(dump(r).find("verification: OK (1 violation: 0 protocol, 1 attributed to failures") !=
+        std::string::npos);
 }
 
 TEST_CASE("the same guard failure with no failure is the protocol's") {

@@ -79,7 +79,7 @@ TEST_CASE("verify shows an inheritance and its return with 0 protocol violations
   auto r = testing::couplet("verify " + dir.string());
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
-  CHECK(r.out.find("0 protocol violations") != std::string::npos);
+  CHECK(r.out.find("verification: OK (0 violations: 0 protocol") != std::string::npos);
   CHECK(r.out.find("inherited: by h1") != std::string::npos);
   CHECK(r.out.find("returned:  h1 handed the task back") != std::string::npos);
   const auto j = nlohmann::json::parse(testing::couplet("verify " + dir.string() + " --json").out);
