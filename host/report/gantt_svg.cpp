@@ -202,7 +202,7 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
   }
   o << "</g>\n";
 
-  // Failures, repairs, inheritance and returns.
+  // Failures, warnings, repairs, inheritances, model switches and returns.
   o << "<g class=\"marks\">\n";
   for (std::size_t i = 0; i < tl.agents.size(); ++i) {
     for (const auto& m : tl.agents[i].marks) {
@@ -217,6 +217,12 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
       } else if (m.kind == "repair") {
         o << "<path d=\"M" << num(x - 5) << " " << num(cy) << "l4 4l7 -9\" fill=\"none\" "
           << "stroke=\"#2ca02c\" stroke-width=\"2.5\" stroke-linecap=\"round\"/>";
+      } else if (m.kind == "warning") {  // an outlined triangle, as a road sign
+        o << "<path d=\"M" << num(x) << " " << num(cy - 7) << "l6 11h-12z\" fill=\"#fff\" "
+          << "stroke=\"" << kBrokenColor << "\" stroke-width=\"2\"/>";
+      } else if (m.kind == "model") {  // the bridge into another model: a diamond
+        o << "<path d=\"M" << num(x) << " " << num(cy - 6) << "l5 6l-5 6l-5 -6z\" fill=\""
+          << kInheritingColor << "\" stroke=\"#fff\"/>";
       } else {
         const double dir = m.kind == "return" ? 1.0 : -1.0;  // inherit ▲, return ▼
         o << "<path d=\"M" << num(x) << " " << num(cy + dir * 7) << "l6 " << num(-dir * 11)
@@ -242,7 +248,7 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
     o << "<text x=\"" << num(x) << "\" y=\"" << num(legend_y)
       << "\">normal: the group's colour · ids: requester served / helpers that replied · red tie: "
          "a "
-         "Reply · ✕ failure ✓ repair ▲ inherit ▼ return</text></g>\n";
+         "Reply · ✕ failure △ warning ✓ repair ▲ inherit ◆ model ▼ return</text></g>\n";
   }
   if (opt.replay)
     o << "<rect id=\"cp-gantt-col\" x=\"" << num(kLeft) << "\" y=\"" << num(kTop) << "\" width=\""

@@ -346,13 +346,52 @@ std::string live_table(const scenario::Scenario& s, const Timeline& tl) {
   return o.str();
 }
 
+std::string when(const std::optional<double>& t) {
+  return t ? secs(*t) : "–";
+}
+
+// One row per injected failure (verify's failure timeline): what the team did about it and what
+// became of the failed agent's task.
+std::string failures_html(const verify::Report& v) {
+  if (v.failures.empty()) return "";
+  std::ostringstream o;
+  o << "<table class=\"data\" id=\"cp-failures\"><tr><th class=\"text\">failure</th>"
+       "<th>warning (s)</th><th class=\"text\">by</th><th class=\"text\">inherited by</th>"
+       "<th>at (s)</th><th>cost</th><th>entered the task (s)</th><th>repaired (s)</th>"
+       "<th>return (s)</th><th>inheritor back (s)</th><th>deliveries before</th><th>during</th>"
+       "<th>after</th><th>violations</th></tr>";
+  for (const auto& f : v.failures) {
+    std::vector<std::string> who, at, cost, entered, back;
+    for (const auto& x : f.inheritances) {
+      who.push_back(x.agent);
+      at.push_back(secs(x.t));
+      cost.push_back(x.cost ? format_number(*x.cost, 2) : "–");
+      entered.push_back(when(x.entered_t));
+      back.push_back(when(x.back_t ? x.back_t : x.return_t));
+    }
+    const auto cell = [](const std::vector<std::string>& parts) {
+      return parts.empty() ? std::string("–") : join(parts, ", ");
+    };
+    o << "<tr data-agent=\"" << xml_escape(f.agent) << "\" data-kind=\"" << xml_escape(f.kind)
+      << "\">" << td(f.cause, true) << td(when(f.warning_t)) << td(f.reporter, true)
+      << td(who.empty() ? "nobody" : join(who, ", "), true) << td(cell(at)) << td(cell(cost))
+      << td(cell(entered)) << td(when(f.repair_t)) << td(when(f.return_t)) << td(cell(back))
+      << td(f.before) << td(f.during) << td(f.after) << td(f.violations) << "</tr>";
+  }
+  o << "</table>";
+  return o.str();
+}
+
 std::string summary_html(const scenario::Scenario& s, const Timeline& tl, const Summary& sum) {
   const verify::Report& v = sum.verification;
   std::ostringstream o;
   o << "<p>Verification (" << (sum.from_file ? "verify.json" : "computed from the trace") << "): "
     << (v.ok ? "<span class=\"ok-text\">OK</span>" : "<span class=\"bad-text\">VIOLATED</span>")
-    << " — " << v.violations.size() << (v.violations.size() == 1 ? " violation" : " violations")
-    << " over " << secs(v.duration) << " s; helpers still locked at the end: " << v.locked_at_end
+    << " — " << v.violations.size() << (v.violations.size() == 1 ? " violation" : " violations");
+  if (!v.failures.empty() || v.failure_violations > 0)
+    o << " (" << v.protocol_violations << " protocol, " << v.failure_violations
+      << " attributed to injected failures)";
+  o << " over " << secs(v.duration) << " s; helpers still locked at the end: " << v.locked_at_end
     << ".</p>";
   o << "<div class=\"tables\"><table class=\"data\" id=\"cp-summary\"><tr><th class=\"text\">agent"
        "</th><th class=\"text\">group</th><th>deliveries</th><th>waiting (s)</th><th>locked (s)"
@@ -385,6 +424,7 @@ std::string summary_html(const scenario::Scenario& s, const Timeline& tl, const 
     << td(secs(waiting)) << td(secs(locked)) << td(sent) << td(resent) << td(answered) << td(open)
     << td(messages_text(v.messages), true) << (sum.exits.empty() ? "" : "<td></td>") << "</tr>";
   o << "</table>";
+  o << failures_html(v);
   o << "<table class=\"data\" id=\"cp-messages\"><tr><th class=\"text\">message</th><th>sent</th>"
        "</tr>";
   std::size_t total = 0;
@@ -401,7 +441,11 @@ std::string summary_html(const scenario::Scenario& s, const Timeline& tl, const 
     << "<tr>" << td("helper engagements", true) << td(tl.engagements.size()) << "</tr>"
     << "<tr>" << td("… answered with a Reply", true) << td(engagements) << "</tr>";
   std::size_t marks = 0;
-  for (const auto& a : tl.agents) marks += a.marks.size();
+  for (const auto& a : tl.agents)
+    for (const auto& m : a.marks)
+      if (m.kind == "break" || m.kind == "crash" || m.kind == "repair" || m.kind == "inherit" ||
+          m.kind == "return")
+        ++marks;
   o << "<tr>" << td("failures, repairs, inheritances, returns", true) << td(marks) << "</tr>";
   if (sum.wall_seconds)
     o << "<tr>" << td("wall time (s)", true) << td(secs(*sum.wall_seconds)) << "</tr>";
@@ -462,9 +506,13 @@ std::string report_html(const RunData& run, const Timeline& tl, const Summary& s
     << "</b> trace events</span>";
   if (!sum.clock.empty()) o << "<span>clock <b>" << xml_escape(sum.clock) << "</b></span>";
   o << "</div><div class=\"verdict " << (ok ? "ok" : "bad") << "\" id=\"cp-verdict\">"
-    << (ok ? "verified: 0 violations"
-           : "violated: " + std::to_string(sum.verification.violations.size()) +
-                 (sum.verification.violations.size() == 1 ? " violation" : " violations"))
+    << (ok ? (sum.verification.violations.empty()
+                  ? std::string("verified: 0 violations")
+                  : "verified: 0 protocol violations, " +
+                        std::to_string(sum.verification.failure_violations) +
+                        " attributed to failures")
+           : "violated: " + std::to_string(sum.verification.protocol_violations) +
+                 (sum.verification.protocol_violations == 1 ? " violation" : " violations"))
     << "</div></header>\n";
   if (!s.description.empty()) o << "<p class=\"desc\">" << xml_escape(s.description) << "</p>\n";
   o << "<main>\n<section class=\"card replay\"><h2>Workspace, motion paths and replay</h2>"
@@ -494,7 +542,8 @@ std::string report_html(const RunData& run, const Timeline& tl, const Summary& s
   o << "<section class=\"card wide\"><h2>Agent states over time</h2><p class=\"hint\">One row "
        "per agent. On a replying/locked bar the requester it serves is written at its start, on a "
        "requesting bar the helpers that replied; red ticks tie a helper's Reply to its requester. "
-       "✕ failure, ✓ repair, ▲ inherits a task, ▼ returns. Click to move the replay.</p>"
+       "✕ failure, △ warning, ✓ repair, ▲ inherits a task, ◆ enters another model, ▼ returns. "
+       "Click to move the replay.</p>"
     << "<div class=\"gantt-wrap\" id=\"cp-gantt-wrap\">";
   GanttOptions go;
   go.standalone = false;

@@ -306,15 +306,19 @@ struct Writer {
       const AgentTimeline& a = tl.agents[i];
       const Eigen::Vector2d off = agent_offset(geo, i, n);
       // Cut every leg at the state changes inside it; join pieces of one state into a polyline.
+      // A leg after a `model` event belongs to the model the agent then runs: drawn in that
+      // group's colour (an inheritor walking the inherited task's regions), named in data-model.
       struct Piece {
         AgentState state;
+        std::size_t model;
         std::vector<Eigen::Vector2d> points;
       };
       std::vector<Piece> pieces;
-      auto add = [&](AgentState st, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1) {
-        if (pieces.empty() || pieces.back().state != st ||
+      auto add = [&](AgentState st, std::size_t model, const Eigen::Vector2d& p0,
+                     const Eigen::Vector2d& p1) {
+        if (pieces.empty() || pieces.back().state != st || pieces.back().model != model ||
             (pieces.back().points.back() - p0).norm() > 1e-9)
-          pieces.push_back({st, {p0}});
+          pieces.push_back({st, model, {p0}});
         pieces.back().points.push_back(p1);
       };
       for (const Leg& l : a.legs) {
@@ -324,7 +328,7 @@ struct Writer {
         cuts.push_back(l.t1);
         for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
           const AgentState st = state_at(a, cuts[k]);
-          add(st, position_at(a, s.workspace, cuts[k]) + off,
+          add(st, l.model, position_at(a, s.workspace, cuts[k]) + off,
               k + 2 == cuts.size() ? s.workspace.regions[l.to].pos + off
                                    : position_at(a, s.workspace, cuts[k + 1]) + off);
         }
@@ -332,8 +336,11 @@ struct Writer {
       for (const auto& pc : pieces) {
         const bool normal = pc.state == AgentState::kNormal;
         o << "<polyline class=\"path\" data-agent=\"" << xml_escape(a.id) << "\" data-state=\""
-          << to_string(pc.state) << "\" stroke=\"" << state_color(s, a.group, pc.state)
-          << "\" stroke-width=\"" << num(u() * (normal ? 0.09 : 0.13)) << "\" stroke-opacity=\""
+          << to_string(pc.state) << "\"";
+        if (pc.model != a.group)
+          o << " data-model=\"" << xml_escape(s.groups[pc.model].name) << "\"";
+        o << " stroke=\"" << state_color(s, pc.model, pc.state) << "\" stroke-width=\""
+          << num(u() * (normal ? 0.09 : 0.13)) << "\" stroke-opacity=\""
           << (normal ? "0.75" : "0.9") << "\" points=\"";
         for (std::size_t k = 0; k < pc.points.size(); ++k) o << (k ? " " : "") << pt(pc.points[k]);
         o << "\"/>\n";
@@ -353,7 +360,9 @@ struct Writer {
         const double r = u() * 0.28;
         const bool failure = m.kind == "break" || m.kind == "crash";
         const std::string colour = failure ? (m.kind == "crash" ? kCrashedColor : kBrokenColor)
-                                           : (m.kind == "repair" ? "#2ca02c" : kInheritingColor);
+                                   : m.kind == "repair"  ? "#2ca02c"
+                                   : m.kind == "warning" ? kBrokenColor
+                                                         : kInheritingColor;
         o << "<g class=\"mark\" data-kind=\"" << m.kind << "\" data-agent=\"" << xml_escape(a.id)
           << "\"><title>t=" << num(m.t) << " s: " << xml_escape(m.text) << "</title>";
         if (failure)

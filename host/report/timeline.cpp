@@ -107,7 +107,19 @@ Timeline build_timeline(const scenario::Scenario& sc, const std::vector<Json>& e
   for (std::size_t i = 0; i < tl.agents.size(); ++i) {
     track[i].at = tl.agents[i].start;
     tl.agents[i].segments.push_back({0.0, 0.0, AgentState::kNormal, {}});
+    tl.agents[i].models.push_back({0.0, tl.agents[i].group, tl.agents[i].id});
   }
+  auto group_named = [&](const Json& e) -> std::optional<std::size_t> {
+    auto it = e.find("model");
+    if (it == e.end()) return std::nullopt;
+    if (it->is_number_integer() && it->get<long long>() >= 0 &&
+        static_cast<std::size_t>(it->get<long long>()) < sc.groups.size())
+      return static_cast<std::size_t>(it->get<long long>());
+    if (it->is_string())
+      for (std::size_t g = 0; g < sc.groups.size(); ++g)
+        if (sc.groups[g].name == it->get<std::string>()) return g;
+    return std::nullopt;
+  };
   for (const auto& e : events) {
     if (e.is_object() && e.contains("t") && e["t"].is_number())
       tl.duration = std::max(tl.duration, e["t"].get<double>());
@@ -141,16 +153,48 @@ Timeline build_timeline(const scenario::Scenario& sc, const std::vector<Json>& e
     const std::string& ev = str(e, "event");
     const auto region = sc.workspace.find(str(e, "region"));
     if (ev == "boot") {
-      if (region) tr.at = a.start = *region;
+      const bool restart = e.value("restart", false) == true;
+      if (region) {
+        tr.at = *region;
+        if (!restart) a.start = *region;
+      }
       if (!str(e, "mode").empty()) tr.mode = str(e, "mode");
+      if (restart) {
+        // A restart runs its own model again (failures contract).
+        tr.crashed = tr.broken = tr.inheriting = false;
+        a.models.push_back({t, a.group, a.id});
+      }
+    } else if (ev == "model") {
+      if (const auto g = group_named(e)) {
+        std::string task = str(e, "task");
+        if (task.empty()) task = *g == a.group ? a.id : a.models.back().task;
+        a.models.push_back({t, *g, task});
+        const bool own = task == a.id;
+        std::string text =
+            a.id + (own ? " is back in its own model (" + sc.groups[*g].name + ")"
+                        : " enters " + sc.groups[*g].name + "'s model to run " + task + "'s task");
+        a.marks.push_back({t, "model", text});
+        if (!own) tr.inheriting = true;
+      }
+    } else if (ev == "warning") {
+      // One mark per failure: the broadcaster's (every agent traces the Warning it received).
+      if (e.value("sent", true) == true) {
+        const std::string& failed = str(e, "failed");
+        std::string text = failed == a.id || failed.empty()
+                               ? a.id + " broadcasts a Warning: it is down"
+                               : a.id + " broadcasts a Warning for " + failed;
+        if (!str(e, "kind").empty()) text += " (" + str(e, "kind") + ")";
+        a.marks.push_back({t, "warning", text});
+      }
     } else if (ev == "depart") {
       tr.moving = Pending{t, region.value_or(tr.at)};
     } else if (ev == "arrive") {
       const RegionId to = region.value_or(tr.at);
+      const std::size_t model = a.models.back().group;
       if (tr.moving)
-        a.legs.push_back({tr.moving->t, t, tr.moving->from, to});
+        a.legs.push_back({tr.moving->t, t, tr.moving->from, to, model});
       else if (to != tr.at)
-        a.legs.push_back({t, t, tr.at, to});
+        a.legs.push_back({t, t, tr.at, to, model});
       tr.moving.reset();
       tr.at = to;
       if (e.value("accepting", false) == true) ++a.accepting_visits;
@@ -168,13 +212,16 @@ Timeline build_timeline(const scenario::Scenario& sc, const std::vector<Json>& e
       a.marks.push_back({t, "repair", a.id + " is repaired"});
     } else if (ev == "inherit") {
       tr.inheriting = true;
-      std::string text = a.id + " inherits the task of " + str(e, "failed");
+      const std::string& task = str(e, "task").empty() ? str(e, "failed") : str(e, "task");
+      std::string text = a.id + " inherits the task of " + task;
       if (!str(e, "model").empty()) text += " (" + str(e, "model") + ")";
       a.marks.push_back({t, "inherit", text});
     } else if (ev == "return") {
       tr.inheriting = false;
-      std::string text = a.id + " returns";
-      if (!str(e, "model").empty()) text += " to " + str(e, "model");
+      const bool repaired = str(e, "role") == "repaired";
+      std::string text =
+          repaired ? a.id + " announces its return to its own task" : a.id + " returns";
+      if (!repaired && !str(e, "model").empty()) text += " to " + str(e, "model");
       a.marks.push_back({t, "return", text});
     } else if (ev == "elected") {
       if (!str(e, "requester").empty()) {
@@ -266,6 +313,12 @@ AgentState state_at(const AgentTimeline& a, double t) {
                              [](double x, const StateSegment& s) { return x < s.t0; });
   if (it == a.segments.begin()) return AgentState::kNormal;
   return std::prev(it)->state;
+}
+
+const ModelSpan& model_at(const AgentTimeline& a, double t) {
+  auto it = std::upper_bound(a.models.begin(), a.models.end(), t,
+                             [](double x, const ModelSpan& m) { return x < m.t; });
+  return it == a.models.begin() ? a.models.front() : *std::prev(it);
 }
 
 }  // namespace couplet::report

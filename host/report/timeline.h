@@ -28,18 +28,30 @@ struct StateSegment {
   std::vector<std::string> partners;
 };
 
-// The agent travels from `from` (at t0, its depart) to `to` (at t1, its arrive).
+// The agent travels from `from` (at t0, its depart) to `to` (at t1, its arrive), running group
+// `model`'s model when it arrives (its own group's, or an inherited task's after a `model` event).
 struct Leg {
   double t0 = 0.0;
   double t1 = 0.0;
   scenario::RegionId from = 0;
   scenario::RegionId to = 0;
+  std::size_t model = 0;
 };
 
-// A failure, repair, inheritance or return, as marked on the Gantt chart and the map.
+// From t on the agent runs group `group`'s model for the task of agent `task` (trace `boot` and
+// `model` events; failures contract).
+struct ModelSpan {
+  double t = 0.0;
+  std::size_t group = 0;
+  std::string task;
+};
+
+// A failure and what follows it, as marked on the Gantt chart and the map; `kind` is the trace
+// event's name (failures contract): "break", "crash", "repair", "warning" (the broadcaster's),
+// "inherit", "model", "return".
 struct Mark {
   double t = 0.0;
-  std::string kind;  // "break", "crash", "repair", "inherit", "return"
+  std::string kind;
   std::string text;  // one line for a tooltip
 };
 
@@ -50,6 +62,7 @@ struct AgentTimeline {
   std::vector<Leg> legs;         // by t0
   std::vector<StateSegment> segments;  // contiguous from 0 to the run's duration
   std::vector<Mark> marks;
+  std::vector<ModelSpan> models;  // by t; the first is its own group's from 0
   std::size_t accepting_visits = 0;
 };
 
@@ -83,5 +96,7 @@ struct Timeline {
 [[nodiscard]] Eigen::Vector2d position_at(const AgentTimeline& agent,
                                           const scenario::Workspace& workspace, double t);
 [[nodiscard]] AgentState state_at(const AgentTimeline& agent, double t);
+// The model the agent runs at time t.
+[[nodiscard]] const ModelSpan& model_at(const AgentTimeline& agent, double t);
 
 }  // namespace couplet::report

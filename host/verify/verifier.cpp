@@ -1203,8 +1203,6 @@ Report from_json(const Json& j) {
   }
   for (const auto& v : r.violations)
     (v.by_failure ? r.failure_violations : r.protocol_violations)++;
-  r.protocol_violations = j.value("protocol_violations", r.protocol_violations);
-  r.failure_violations = j.value("failure_violations", r.failure_violations);
   for (const auto& a : j.value("agents", Json::array())) {
     AgentReport x;
     x.id = a.value("id", "");

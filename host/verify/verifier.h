@@ -116,7 +116,8 @@ struct Report {
                                   const Options& options = {});
 
 [[nodiscard]] nlohmann::json to_json(const Report& report);
-// to_json read back (verify.json); throws nlohmann::json::exception on a field of the wrong type.
+// to_json read back (verify.json); the protocol / failure counts are recounted from the
+// violations. Throws nlohmann::json::exception on a field of the wrong type.
 [[nodiscard]] Report from_json(const nlohmann::json& j);
 [[nodiscard]] std::string to_text(const Report& report);
 
