@@ -70,6 +70,7 @@ void check_events(const scenario::Scenario& s, const std::vector<Json>& events,
       const char* key;
       bool (*ok)(const Json&);
       const char* expected;
+      const char* event = nullptr;  // only in this event (nullptr: any)
     };
     static const Typed kTyped[] = {
         {"request", [](const Json& v) { return v.is_number(); }, "a request id (a number)"},
@@ -82,9 +83,14 @@ void check_events(const scenario::Scenario& s, const std::vector<Json>& events,
         {"requester", [](const Json& v) { return v.is_string(); }, "an agent id (a string)"},
         {"helper", [](const Json& v) { return v.is_string(); }, "an agent id (a string)"},
         {"failed", [](const Json& v) { return v.is_string(); }, "an agent id (a string)"},
-        {"sent", [](const Json& v) { return v.is_object(); }, "counts by message type (an object)"},
+        // `stats` counts messages by type; a `warning` says whether this agent broadcast it.
+        {"sent", [](const Json& v) { return v.is_object(); }, "counts by message type (an object)",
+         "stats"},
+        {"sent", [](const Json& v) { return v.is_boolean(); }, "true or false", "warning"},
+        {"restart", [](const Json& v) { return v.is_boolean(); }, "true or false"},
     };
     for (const auto& typed : kTyped) {
+      if (typed.event != nullptr && *ev != typed.event) continue;
       const auto f = e.find(typed.key);
       if (f != e.end() && !typed.ok(*f))
         throw UserError(at + "/" + typed.key + ": expected " + typed.expected);

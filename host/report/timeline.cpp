@@ -170,9 +170,9 @@ Timeline build_timeline(const scenario::Scenario& sc, const std::vector<Json>& e
         if (task.empty()) task = *g == a.group ? a.id : a.models.back().task;
         a.models.push_back({t, *g, task});
         const bool own = task == a.id;
-        std::string text =
-            a.id + (own ? " is back in its own model (" + sc.groups[*g].name + ")"
-                        : " enters " + sc.groups[*g].name + "'s model to run " + task + "'s task");
+        std::string text = a.id + (own ? " is back in its own model (" + sc.groups[*g].name + ")"
+                                       : " enters the " + sc.groups[*g].name + " model to run " +
+                                             task + "'s task");
         a.marks.push_back({t, "model", text});
         if (!own) tr.inheriting = true;
       }
