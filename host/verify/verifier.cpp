@@ -1304,7 +1304,10 @@ std::string failure_block(const FailureReport& f, const Report& r) {
   for (const auto& x : f.inheritances)
     if (x.visits > 0) by.push_back(std::to_string(x.visits) + " by " + x.agent);
   if (!by.empty()) o << " (" << join(by, ", ") << ")";
-  o << ", " << f.after << " after the repair\n";
+  if (f.repair_t)
+    o << ", " << f.after << " after the repair\n";
+  else
+    o << " (no repair)\n";
   o << "    violations attributed to it: " << f.violations << "\n";
   (void)r;
   return o.str();
