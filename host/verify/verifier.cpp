@@ -807,9 +807,17 @@ class Verifier {
     }
     // A restart in a foreign area stands outside its own product until its return bridge.
     if (!models_[a.group].in_workspace[s.region]) return;
-    if (s.q != nba.initial)
-      add_violation({s.t, a.id, "start", state_text(sc_, s.region, s.q), "",
-                     state_text(sc_, s.region, nba.initial), "", "protocol"});
+    if (s.q == nba.initial) return;
+    // A restart starts its task afresh where it stands: the initial state, or one step of the
+    // automaton from it on the label there (a zero-length wait, as a bridge enters a task).
+    if (!first)
+      for (const auto& be : nba.edges[nba.initial])
+        if (be.target == s.q && !guard_failure(models_[a.group], s.region, s.t, s.t, be.guard))
+          return;
+    add_violation({s.t, a.id, "start", state_text(sc_, s.region, s.q), "",
+                   state_text(sc_, s.region, nba.initial) +
+                       (first ? "" : " or a successor of it on the label there"),
+                   "", "protocol"});
   }
 
   void check_step(std::size_t i, const Stay& s, const Stay& n) {
@@ -1300,14 +1308,12 @@ std::string failure_block(const FailureReport& f, const Report& r) {
   }
   o << "    deliveries of " << f.agent << "'s task: " << f.before << " before, " << f.during
     << " during";
-  std::vector<std::string> by;
-  for (const auto& x : f.inheritances)
-    if (x.visits > 0) by.push_back(std::to_string(x.visits) + " by " + x.agent);
-  if (!by.empty()) o << " (" << join(by, ", ") << ")";
   if (f.repair_t)
     o << ", " << f.after << " after the repair\n";
   else
     o << " (no repair)\n";
+  for (const auto& x : f.inheritances)
+    o << "    by " << x.agent << " while it held the task: " << x.visits << "\n";
   o << "    violations attributed to it: " << f.violations << "\n";
   (void)r;
   return o.str();

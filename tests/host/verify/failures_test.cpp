@@ -100,8 +100,8 @@ TEST_CASE("the text report says what happened to each failure") {
   CHECK(
       text.find("returned:  h1 handed the task back at t=51 s, in its own task again at t=52 s") !=
       std::string::npos);
-  CHECK(text.find("deliveries of c1's task: 2 before, 1 during (1 by h1), 1 after the repair") !=
-        std::string::npos);
+  CHECK(text.find("deliveries of c1's task: 2 before, 1 during, 1 after the repair\n"
+                  "    by h1 while it held the task: 1\n") != std::string::npos);
   CHECK(text.find("c1 (collectors): 4 = c1 3 + h1 1") != std::string::npos);
 }
 
@@ -265,6 +265,17 @@ TEST_CASE("a restart must boot where the agent last arrived") {
     CHECK(r.violations[0].agent == "c1");
     CHECK(r.violations[0].t == doctest::Approx(10));
     CHECK_FALSE(r.ok);
+  }
+  SUBCASE("in place, one automaton step from the initial state on the label there") {
+    // Collectors q0 → q1 on a label without g and d (a12 has none).
+    b.add(10, "c1", "boot", {{"region", "a12"}, {"q", 1}, {"restart", true}});
+    CHECK(b.verify().violations.empty());
+  }
+  SUBCASE("in place, in a state the automaton cannot reach in one step there") {
+    b.add(10, "c1", "boot", {{"region", "a12"}, {"q", 3}, {"restart", true}});
+    const auto r = b.verify();
+    REQUIRE(count_kind(r, "start") == 1);
+    CHECK(r.violations[0].t == doctest::Approx(10));
   }
   SUBCASE("in place: a new segment in its own model") {
     b.boot(10, "c1", "a12", true);
