@@ -45,6 +45,10 @@ struct Stay {
   std::size_t line;     // trace line, for messages
   std::size_t segment;  // index into the agent's segments
   double since;         // arrival in this region in body (a restart stays where it crashed)
+  // Its automaton state no longer binds the next step: an inheritor leaves from any state of its
+  // region when it inherits (into the inherited task) and when it returns (back to its own), as
+  // the union searches start from every state at the agent's region (Sec. VI, Algorithm 4).
+  bool q_free = false;
 };
 
 // Sorted, disjoint half-open intervals [from, to).
@@ -559,6 +563,7 @@ class Verifier {
       }
       holds_.push_back({i, task, t, std::numeric_limits<double>::infinity(), f, k});
       a.inherited_task = task;
+      if (!a.stays.empty()) a.stays.back().q_free = true;
       held_by(task, i, t);
     } else if (ev == "model") {
       const auto g = group_of(e, "model");
@@ -582,6 +587,7 @@ class Verifier {
         }
     } else if (ev == "return") {
       if (str(e, "role") == "inheritor") {
+        if (!a.stays.empty()) a.stays.back().q_free = true;
         for (auto& h : holds_)
           if (h.runner == i && h.to > t && h.failure != kNone && h.inherit != kNone) {
             Inheritance& inh = failures_[h.failure].rep.inheritances[h.inherit];
@@ -629,10 +635,12 @@ class Verifier {
           a.locked = true;
           a.piece_from = t;
         }
-      } else if (mode != "locked" && a.locked_since >= 0) {
-        ar.locked_time += t - a.locked_since;
-        a.locked_since = -1.0;
-        locked_now_.erase(i);
+      } else if (mode != "locked") {
+        if (a.locked_since >= 0) {
+          ar.locked_time += t - a.locked_since;
+          a.locked_since = -1.0;
+          locked_now_.erase(i);
+        }
         if (mode != "broken") a.unlock(t);  // a broken helper still holds its region
       }
     } else if (ev == "request") {
@@ -728,12 +736,17 @@ class Verifier {
 
   // Attribution (failures contract, Verifier): the latest injected failure in [from, to] of the
   // violating agent itself, of an agent serving it, or of one standing on a region labelled with
-  // a proposition the guard needed (`needed`: run-wide bits).
+  // a proposition the guard needed (`needed`: run-wide bits). A helper serving it counts from
+  // one bound before the violation on, whatever the stay: a requester holding its Reply walks
+  // into the coupled region trusting it before the helper's crash can be detected, and the
+  // protocol has the bound to recover.
   std::size_t attribute(std::size_t agent, double from, double to, PropSet needed) const {
     for (std::size_t f = failures_.size(); f-- > 0;) {
       const FailureRec& fr = failures_[f];
-      if (fr.rep.t < from - kEps || fr.rep.t > to + kEps) continue;
-      if (fr.agent == agent || served(fr.agent, agent, fr.rep.t)) return f;
+      if (fr.rep.t > to + kEps) continue;
+      if (fr.rep.t >= to - bound_ - kEps && served(fr.agent, agent, fr.rep.t)) return f;
+      if (fr.rep.t < from - kEps) continue;
+      if (fr.agent == agent) return f;
       if (fr.region != kDead && (region_global_[static_cast<std::size_t>(fr.region)] & needed))
         return f;
     }
@@ -831,6 +844,25 @@ class Verifier {
       add_violation({n.t, a.id, "edge", state_text(sc_, s.region, s.q),
                      state_text(sc_, n.region, n.q),
                      "a workspace edge inside the partial workspace", "none", "protocol"});
+      return;
+    }
+    if (s.q_free) {
+      // Any automaton state at s.region may be the departure point: one of them must have an
+      // edge to n.q whose guard holds over the stay.
+      const std::vector<Cube>* first = nullptr;
+      for (std::uint32_t q = 0; q < nba.state_count(); ++q)
+        for (const auto& be : nba.edges[q]) {
+          if (be.target != n.q) continue;
+          if (!guard_failure(m, s.region, s.t, n.t, be.guard)) return;
+          if (first == nullptr) first = &be.guard;
+        }
+      if (first != nullptr) {
+        check_guard(i, m, s, n, *first, "guard");
+        return;
+      }
+      add_violation({n.t, a.id, "edge", state_text(sc_, s.region, s.q),
+                     state_text(sc_, n.region, n.q),
+                     "an automaton transition into q" + std::to_string(n.q), "none", "protocol"});
       return;
     }
     const automata::BuchiEdge* edge = nullptr;

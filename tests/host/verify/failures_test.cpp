@@ -456,3 +456,84 @@ TEST_CASE("a scheduled failure missing from the trace is reported") {
     CHECK(count_kind(r, "moved_while_broken") == 1);
   }
 }
+
+TEST_CASE(
+    "an inheritor leaves from any automaton state of its region when it inherits or returns") {
+  auto b = team();
+  posts(b);
+  b.walk(0, "h1", {"n1"});  // ⟨n1, q1⟩ of the north task
+  // q1 → q2 needs pa, which n1 lacks; q2 → q2 needs nothing.
+  SUBCASE("without an inherit the jump is a guard violation") {
+    b.add(2, "h1", "arrive", {{"region", "n2"}, {"q", 2}});
+    const auto r = b.verify();
+    REQUIRE(r.violations.size() == 1);
+    CHECK(r.violations[0].kind == "guard");
+  }
+  SUBCASE("right after its inherit") {
+    b.add(1.5, "h1", "inherit", {{"failed", "c1"}, {"task", "c1"}, {"cost", 3.0}});
+    b.add(2, "h1", "arrive", {{"region", "n2"}, {"q", 2}});
+    b.add(3, "h1", "arrive", {{"region", "n3"}, {"q", 2}});
+    CHECK(b.verify().violations.empty());
+  }
+  SUBCASE("right after its return, in the inherited model") {
+    b.add(1.5, "h1", "inherit", {{"failed", "c1"}, {"task", "c1"}, {"cost", 3.0}});
+    b.walk(1.5, "h1", {"n2"});
+    b.bridge(3, "h1", "collectors", "c1", "a12");  // ⟨a12, q1⟩: q1 → q3 needs g
+    b.add(10, "h1", "return", {{"role", "inheritor"}, {"repaired", "c1"}});
+    b.add(11, "h1", "arrive", {{"region", "a11"}, {"q", 3}});
+    const auto r = b.verify();
+    INFO(dump(r));
+    CHECK(r.violations.empty());
+    // Only the first step after it is free: q3 → q1 is no automaton edge.
+    b.add(12, "h1", "arrive", {{"region", "a12"}, {"q", 1}});
+    CHECK(count_kind(b.verify(), "edge") == 1);
+  }
+}
+
+TEST_CASE("entering the door on the Reply of a helper that crashed just before is the crash's") {
+  auto b = team();
+  posts(b);
+  b.walk(0, "c1", {"a11", "a12", "a02"});  // at a02 over [3, 4)
+  b.add(3.5, "h3", "crash", {{"kind", "crash"}, {"failure", nullptr}, {"region", "sw_o"}});
+  SUBCASE("h3 served c1") {
+    b.add(1, "h3", "elected", {{"request", 1}, {"requester", "c1"}, {"prop", "o"}});
+    b.walk(3, "c1", {"door", "b00"});
+    const auto r = b.verify();
+    INFO(dump(r));
+    REQUIRE(r.violations.size() == 1);
+    CHECK(r.violations[0].t == doctest::Approx(4));
+    CHECK(r.violations[0].cause == "crash of h3 at 3.5 s");
+  }
+  SUBCASE("h3 did not serve c1: c1 entered without its Reply") {
+    b.walk(3, "c1", {"door", "b00"});
+    const auto r = b.verify();
+    REQUIRE(r.violations.size() == 1);
+    CHECK(r.violations[0].cause == "protocol");
+  }
+  SUBCASE("a crash longer than the bound ago is no excuse") {
+    b.add(1, "h3", "elected", {{"request", 1}, {"requester", "c1"}, {"prop", "o"}});
+    b.add(130, "c1", "arrive", {{"region", "door"}, {"q", 3}});
+    b.add(131, "c1", "arrive", {{"region", "b00"}, {"q", 3}});
+    const auto r = b.verify();
+    REQUIRE(r.violations.size() == 1);
+    CHECK(r.violations[0].cause == "protocol");
+  }
+}
+
+TEST_CASE("a helper whose break ended its lock is not locked_forever") {
+  auto b = team();
+  posts(b);
+  b.add(3, "h3", "elected", {{"request", 1}, {"requester", "c1"}, {"prop", "o"}});
+  b.add(3, "h3", "mode", {{"mode", "locked"}, {"previous", "normal"}});
+  b.add(4, "h3", "break", {{"kind", "break"}, {"failure", 1}});
+  b.add(4, "h3", "mode", {{"mode", "broken"}, {"previous", "locked"}});
+  b.add(10, "h3", "repair", {{"kind", "break"}, {"failure", 1}});
+  b.add(10, "h3", "mode", {{"mode", "normal"}, {"previous", "broken"}});
+  b.add(20, "c1", "crash", {{"kind", "crash"}, {"failure", nullptr}, {"region", "a10"}});
+  b.add(25, "h1", "inherit", {{"failed", "c1"}, {"task", "c1"}, {"cost", 9.0}});
+  b.add(200, "h2", "stats");
+  const auto r = b.verify();
+  INFO(dump(r));
+  CHECK(count_kind(r, "locked_forever") == 0);
+  CHECK(r.locked_at_end == 0);
+}
