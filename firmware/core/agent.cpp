@@ -69,7 +69,7 @@ Status AgentCore::boot(const TeamView& team, const ModelView& model, planner::St
   detour_.clear();
   first_sent_at_ = 0.0;
 
-  on_detour_ = detour_pending_ = false;
+  on_detour_ = detour_pending_ = detour_swap_ = false;
   index_ = 0;
   moving_ = false;
   travelled_ = edge_time_ = 0.0;
@@ -209,6 +209,19 @@ void AgentCore::handle(const Incoming& in) {
   }
 }
 
+// Decided elections are kept only to recognise re-sends; when the table is full the oldest goes
+// (a busy door fills 32 entries well within the 4·T_u they would otherwise stay).
+bool AgentCore::evict_decided_election() {
+  std::size_t oldest = elections_.size();
+  for (std::size_t i = 0; i < elections_.size(); ++i)
+    if (elections_[i].decided &&
+        (oldest == elections_.size() || elections_[i].decided_at < elections_[oldest].decided_at))
+      oldest = i;
+  if (oldest == elections_.size()) return false;
+  elections_.swap_remove(oldest);
+  return true;
+}
+
 AgentCore::Election* AgentCore::find_election(std::uint16_t requester, std::uint32_t id,
                                               std::uint8_t p) {
   for (Election& e : elections_)
@@ -225,17 +238,11 @@ void AgentCore::on_request(std::uint16_t sender, std::uint32_t sent_tick, const 
     if (((r.chi >> p) & 1u) == 0 || !provides(p)) continue;
     Election* e = find_election(r.requester, r.request_id, p);
     if (e != nullptr && e->decided) {
-      if (e->have_winner) {
-        // A re-send: the winner repeats its Reply if it is already there.
-        if (e->winner == team_.self && at_provider_)
-          for (Served& s : served_)
-            if (s.requester == r.requester && s.request_id == r.request_id && s.prop == p) {
-              send(r.requester, wire::Reply{team_.self, r.requester, r.request_id, p});
-              ++stats_.sent_reply;
-            }
-        continue;
-      }
-      // Nobody could help last time: elect again.
+      // A duplicate of the first send changes nothing. A re-send means the Reply for p has not
+      // come within T_u: nobody could help, or the winner could not take it after all (it had
+      // started back from an earlier help, say). Every candidate sees the same re-send, so all
+      // elect again; a winner that does serve it bids "already serving" and keeps it.
+      if (e->have_winner && r.resend_count == 0) continue;
       const std::uint16_t req = e->requester;
       *e = Election{};
       e->requester = req;
@@ -243,7 +250,7 @@ void AgentCore::on_request(std::uint16_t sender, std::uint32_t sent_tick, const 
       e->prop = p;
     }
     if (e == nullptr) {
-      if (elections_.full()) {
+      if (elections_.full() && !evict_decided_election()) {
         ++stats_.ignored;
         continue;
       }
@@ -285,8 +292,15 @@ std::int32_t AgentCore::my_bid(Election& e, bool& serving) {
   if (broken_ || outstanding_.active || task_ != team_.self || transfer_ != Transfer::kNone ||
       inherit_pending_ || replan_pending_)
     return kDecline;
+  // Sec. V-B reuses a locked helper for overlapping requests; a queue of requesters would then
+  // keep it locked for good and starve its own task. After T_u of continuous service it lets
+  // another candidate take the next request (it still keeps those it serves).
+  const bool fresh = now_ - serving_since_ < team_.ultimate_time - kEps;
   if (!served_.empty()) {
-    if (serving_prop_ == e.prop) {
+    bool same = false;
+    for (const Served& s : served_)
+      same = same || (s.requester == e.requester && s.request_id == e.request_id);
+    if (serving_prop_ == e.prop && (fresh || same)) {
       serving = true;
       return 0;
     }
@@ -294,14 +308,16 @@ std::int32_t AgentCore::my_bid(Election& e, bool& serving) {
   }
   // Just unlocked and still standing where it provided this proposition: serve again at once
   // (Sec. V-B, a request overlapping the one just confirmed).
-  if (on_detour_ && index_ == detour_via_ && !moving_ && serving_prop_ == e.prop) {
+  if (on_detour_ && index_ == detour_via_ && !moving_ && serving_prop_ == e.prop && fresh) {
     serving = true;
     return 0;
   }
   // One detour at a time: decline a second proposition while a bid for another one is open.
   for (const Election& o : elections_)
     if (&o != &e && !o.decided && o.my_real_bid && o.prop != e.prop) return kDecline;
-  if (on_detour_) return kDecline;  // still walking back from the last help
+  // Walking back from the last help: the detour leads to the plan's next accepting state, and
+  // the helper gets there before it helps again, so its own task keeps progressing.
+  if (on_detour_ || detour_pending_ || detour_swap_) return kDecline;
   planner::Detour d;
   double cost_minus = 0.0, offset = 0.0;
   std::uint32_t target_index = 0;
@@ -313,6 +329,31 @@ std::int32_t AgentCore::my_bid(Election& e, bool& serving) {
 
 Status AgentCore::compute_detour(std::uint8_t prop, planner::Detour& out, double& cost_minus,
                                  std::uint32_t& target_index, double& offset) {
+  FixedVector<std::uint32_t, kMaxRegions> providing;
+  for (std::uint32_t r = 0; r < model_.region_labels.size(); ++r)
+    if ((model_.region_labels[r] >> prop) & 1u) COUPLET_TRY(providing.push_back(r));
+  if (providing.empty()) return Status::kNotFound;
+  if (on_detour_) {
+    // On the way back from a help: R− is the rest of that way, R+ a new detour from the next
+    // node to the same plan state.
+    std::uint32_t from = index_;
+    offset = 0.0;
+    if (moving_) {
+      from = index_ + 1;
+      offset = edge_time_ - travelled_;
+    }
+    if (from >= detour_.size()) return Status::kOutOfRange;
+    cost_minus = 0.0;
+    for (std::uint32_t k = from; k + 1 < detour_.size(); ++k)
+      cost_minus += static_cast<double>(detour_.weight(k));
+    target_index = detour_resume_;
+    planner::DetourQuery q{detour_.state(from), plan_.state(detour_resume_), model_.state_region,
+                           providing.span()};
+    auto d = planner::find_detour(model_.graph, model_.reverse, q, ws_, candidate_);
+    if (!d.ok()) return d.status();
+    out = *d;
+    return Status::kOk;
+  }
   std::uint32_t from_index = index_;
   offset = 0.0;
   if (moving_) {
@@ -329,10 +370,6 @@ Status AgentCore::compute_detour(std::uint8_t prop, planner::Detour& out, double
   if (!walk.ok()) return walk.status();
   cost_minus = *walk;
 
-  FixedVector<std::uint32_t, kMaxRegions> providing;
-  for (std::uint32_t r = 0; r < model_.region_labels.size(); ++r)
-    if ((model_.region_labels[r] >> prop) & 1u) COUPLET_TRY(providing.push_back(r));
-  if (providing.empty()) return Status::kNotFound;
   planner::DetourQuery q{plan_.state(from_index), plan_.state(target_index), model_.state_region,
                          providing.span()};
   auto d = planner::find_detour(model_.graph, model_.reverse, q, ws_, candidate_);
@@ -344,7 +381,7 @@ Status AgentCore::compute_detour(std::uint8_t prop, planner::Detour& out, double
 void AgentCore::on_bid(const wire::Bid& b) {
   Election* e = find_election(b.requester, b.request_id, b.proposition);
   if (e == nullptr) {
-    if (!provides(b.proposition) || elections_.full()) {
+    if (!provides(b.proposition) || (elections_.full() && !evict_decided_election())) {
       ++stats_.ignored;
       return;
     }
@@ -393,6 +430,18 @@ void AgentCore::win(Election& e) {
     return;
   }
   if (!served_.empty()) {
+    bool already = false;
+    for (const Served& s : served_)
+      already = already ||
+                (s.requester == e.requester && s.request_id == e.request_id && s.prop == e.prop);
+    if (already) {
+      // Re-elected for a request it serves (a re-send): say so again if it is there.
+      if (at_provider_) {
+        send(e.requester, wire::Reply{team_.self, e.requester, e.request_id, e.prop});
+        ++stats_.sent_reply;
+      }
+      return;
+    }
     if (serving_prop_ != e.prop || served_.full()) {
       ++stats_.ignored;
       return;
@@ -412,19 +461,29 @@ void AgentCore::win(Election& e) {
   planner::Detour d;
   double cost_minus = 0.0, offset = 0.0;
   std::uint32_t target_index = 0;
-  if (on_detour_ || detour_pending_ ||
+  const bool walking_back = on_detour_;
+  if (detour_pending_ || detour_swap_ ||
       compute_detour(e.prop, d, cost_minus, target_index, offset) != Status::kOk ||
-      detour_.copy_from(candidate_) != Status::kOk) {
+      (walking_back && moving_ ? pending_detour_.copy_from(candidate_)
+                               : detour_.copy_from(candidate_)) != Status::kOk) {
     ++stats_.ignored;  // the requester re-sends after T_u and a new election follows
     return;
   }
-  detour_via_ = d.via_index;
+  if (walking_back && moving_) {
+    // The new detour starts at the node this edge leads to: switch to it on arrival.
+    detour_swap_ = true;
+    pending_via_ = d.via_index;
+  } else {
+    detour_via_ = d.via_index;
+  }
   detour_resume_ = target_index;
   fail(served_.push_back({e.requester, e.request_id, e.prop, false}));
   serving_prop_ = e.prop;
+  serving_since_ = now_;
   set_mode(AgentMode::kLocked);
   trace(wire::TraceEvent::kElected, e.requester, true, e.request_id, true, PropSet{1} << e.prop,
         wire::to_fixed_cost(d.cost));
+  if (walking_back && moving_) return;
   if (moving_) {
     detour_pending_ = true;  // the detour starts at the state this edge leads to
   } else {
@@ -448,13 +507,31 @@ void AgentCore::arrive_at_provider() {
 }
 
 void AgentCore::on_reply(const wire::Reply& r) {
-  if (!outstanding_.active || r.requester != team_.self || r.request_id != outstanding_.id ||
-      r.proposition >= kMaxPropositions) {
+  if (r.requester != team_.self || r.proposition >= kMaxPropositions || r.helper >= kMaxAgents) {
     ++stats_.ignored;
     return;
   }
   const PropSet bit = PropSet{1} << r.proposition;
-  if ((outstanding_.chi & bit) == 0 || (outstanding_.replied & bit) != 0) return;
+  const bool current = outstanding_.active && r.request_id == outstanding_.id;
+  if (!current || (outstanding_.chi & bit) == 0 ||
+      ((outstanding_.replied & bit) != 0 && outstanding_.helper[r.proposition] != r.helper)) {
+    // A helper that arrived for a request already served (or finished) by another one: nothing
+    // will confirm it otherwise, so release it now (or with the crossing, if one is under way).
+    if (current && outstanding_.inside) {
+      outstanding_.extra.set(r.helper);
+    } else if (!current || (outstanding_.replied & bit) != 0) {
+      wire::Confirm c;
+      c.requester = team_.self;
+      c.request_id = r.request_id;
+      c.propositions = bit;
+      fail(c.helpers.push_back(r.helper));
+      send(r.helper, c);
+      ++stats_.sent_confirm;
+    }
+    ++stats_.ignored;
+    return;
+  }
+  if ((outstanding_.replied & bit) != 0) return;
   outstanding_.replied |= bit;
   outstanding_.helper[r.proposition] = r.helper;
   trace(wire::TraceEvent::kReplyReceived, r.helper, true, r.request_id, true, bit);
@@ -565,7 +642,12 @@ void AgentCore::arrive() {
   }
   if (on_detour_) {
     ++index_;
-    if (index_ + 1 >= detour_.size()) {  // back on the plan
+    if (detour_swap_) {  // elected on the way back: the new detour starts here
+      detour_swap_ = false;
+      fail(detour_.copy_from(pending_detour_));
+      index_ = 0;
+      detour_via_ = pending_via_;
+    } else if (index_ + 1 >= detour_.size()) {  // back on the plan
       on_detour_ = false;
       index_ = detour_resume_;
       detour_.clear();
@@ -602,6 +684,12 @@ void AgentCore::arrive() {
           for (std::uint16_t h : c.helpers) dup = dup || h == outstanding_.helper[p];
           if (!dup) fail(c.helpers.push_back(outstanding_.helper[p]));
         }
+      for (std::uint16_t h = 0; h < team_.agent_count; ++h) {
+        if (!outstanding_.extra.test(h)) continue;
+        bool dup = false;
+        for (std::uint16_t x : c.helpers) dup = dup || x == h;
+        if (!dup && !c.helpers.full()) fail(c.helpers.push_back(h));
+      }
       for (std::uint16_t h : c.helpers) {
         send(h, c);
         ++stats_.sent_confirm;

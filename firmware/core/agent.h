@@ -208,7 +208,8 @@ class AgentCore {
     std::uint16_t helper[kMaxPropositions] = {};
     double sent_at = 0.0;
     std::uint8_t resends = 0;
-    bool inside = false;  // arrived at c: in the coupled region
+    bool inside = false;            // arrived at c: in the coupled region
+    std::bitset<kMaxAgents> extra;  // helpers that arrived late, while inside: confirmed too
   };
 
   struct PeerInfo {  // what this agent knows of every agent (itself included)
@@ -258,6 +259,7 @@ class AgentCore {
   void look_ahead();
   void send_request(bool resend);
 
+  [[nodiscard]] bool evict_decided_election();
   [[nodiscard]] Election* find_election(std::uint16_t requester, std::uint32_t id, std::uint8_t p);
   [[nodiscard]] std::int32_t my_bid(Election& e, bool& serving);
   // Prices R+ into candidate_.
@@ -340,8 +342,11 @@ class AgentCore {
   std::uint16_t bridge_region_ = 0;  // global region of the target
   planner::PlannerWorkspace ws_{};
   planner::PlanBuffer<> plan_;
-  planner::PathBuffer<> detour_;     // the detour being walked
-  planner::PathBuffer<> candidate_;  // detours priced for bids (never the one being walked)
+  planner::PathBuffer<> detour_;          // the detour being walked
+  planner::PathBuffer<> candidate_;       // detours priced for bids (never the one being walked)
+  planner::PathBuffer<> pending_detour_;  // elected on the way back while moving: next detour
+  bool detour_swap_ = false;
+  std::uint32_t pending_via_ = 0;
   bool on_detour_ = false;
   bool detour_pending_ = false;      // elected while moving: join the detour on arrival
   std::uint32_t detour_via_ = 0;     // index of v in detour_
@@ -362,6 +367,7 @@ class AgentCore {
   FixedVector<Election, kMaxElections> elections_;
   FixedVector<Served, kMaxServed> served_;
   std::uint8_t serving_prop_ = 0;
+  double serving_since_ = 0.0;  // start of the current run of service at one providing region
   bool at_provider_ = false;
 
   FixedVector<Outgoing, kMaxOutbox> outbox_;

@@ -164,7 +164,9 @@ void AgentCore::apply_control() {
         peers_[a].last_heard = tick_;
         peers_[a].heard = true;
       }
-    trace(wire::TraceEvent::kBoot, 0, false, 0, false, 0, 1);
+    // Value 2: it stands in another group's workspace, in that group's product (props).
+    const bool foreign = model_.group != own_model_.group;
+    trace(wire::TraceEvent::kBoot, 0, false, 0, false, foreign ? model_.group : 0, foreign ? 2 : 1);
     trace(wire::TraceEvent::kPlan, 0, false, plan_.gamma(), true, 0,
           static_cast<std::int32_t>(plan_.size()));
     trace(wire::TraceEvent::kRepair, 0, false, 0, true, 0, 1);
@@ -480,7 +482,7 @@ Status AgentCore::install_transfer(const model::UnionModel& u, const model::Unio
   bridge_task_ = target_task;
   bridge_region_ = static_cast<std::uint16_t>(u.region_global[u.state_region[entry]]);
   transfer_ = inherit ? Transfer::kInherit : Transfer::kReturn;
-  on_detour_ = detour_pending_ = false;
+  on_detour_ = detour_pending_ = detour_swap_ = false;
   detour_.clear();
   index_ = 0;
   return Status::kOk;
@@ -539,7 +541,7 @@ Status AgentCore::replan_here() {
   planner::LassoQuery q{s, model_.accepting_states, team_.alpha};
   COUPLET_TRY(planner::plan_lasso(model_.graph, q, ws_, plan_));
   index_ = 0;
-  on_detour_ = detour_pending_ = false;
+  on_detour_ = detour_pending_ = detour_swap_ = false;
   detour_.clear();
   trace(wire::TraceEvent::kPlan, 0, false, plan_.gamma(), true, 0,
         static_cast<std::int32_t>(plan_.size()));
@@ -704,9 +706,23 @@ Status AgentCore::boot_restart(const TeamView& team, const ModelView& model,
     const std::uint32_t r = region_in(model_);
     const std::uint32_t n = states_at(model_, r, at, kMaxBuchiStates);
     if (n == 0) return Status::kNotFound;
+    // Stands in that task's product as if it had just entered it (a bridge's entry: one step of
+    // the automaton from its initial state on this region's label), else in its first state.
+    std::uint32_t pick = 0;
+    const PropSet label = img->region_labels(r);
+    const std::uint32_t q0 = img->buchi_initial();
+    bool picked = false;
+    for (std::uint32_t e = img->buchi_begin(q0); e < img->buchi_end(q0) && !picked; ++e)
+      for (std::uint32_t c = img->guard_begin(e); c < img->guard_end(e) && !picked; ++c)
+        if (img->cube(c).holds(label))
+          for (std::uint32_t i = 0; i < n && !picked; ++i)
+            if (model_.state_q[at[i]] == img->buchi_target(e)) {
+              pick = i;
+              picked = true;
+            }
     const std::uint8_t none = planner::kNoRequirement;
     const float zero = 0.0f;
-    COUPLET_TRY(plan_.assign(std::span<const planner::StateId>(&at[0], 1),
+    COUPLET_TRY(plan_.assign(std::span<const planner::StateId>(&at[pick], 1),
                              std::span<const std::uint8_t>(&none, 1),
                              std::span<const float>(&zero, 1), 0));
     COUPLET_TRY(resume_own_task());

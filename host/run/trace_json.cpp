@@ -128,15 +128,21 @@ std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wi
   OrderedJson j;
   switch (t.event) {
     case E::kBoot:
-      // Whatever it ran before a crash, a booted agent runs its own task in its own model.
+      // Whatever it ran before a crash, a booted agent runs its own task in its own model —
+      // unless it restarted in another group's workspace (value 2, props = that group), where it
+      // stands in that group's product until it has walked back.
       models_[a] = ctx_.agents[a].model;
       model_names_[a] = ctx_.agents[a].group;
+      if (t.value == 2 && t.props < ctx_.groups.size()) {
+        models_[a] = ctx_.groups[t.props].model;
+        model_names_[a] = group_name(t.props);
+      }
       j = common(stamp, t, "boot");
       where(j);
       with_q(j);
       j["mode"] = "normal";
-      j["model"] = ctx_.agents[a].group;
-      j["restart"] = t.value == 1;
+      j["model"] = model_names_[a];
+      j["restart"] = t.value == 1 || t.value == 2;
       modes_[a] = "normal";
       break;
     case E::kPlan:
@@ -263,8 +269,8 @@ std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wi
       where(j);
       j["kind"] = t.value == 1 ? "crash" : "break";
       // A restarted agent does not know its failure's id (0): no id is 0, (tick << 8) | agent.
-      j["failure"] = t.request_id && *t.request_id != 0 ? OrderedJson(*t.request_id)
-                                                       : OrderedJson(nullptr);
+      j["failure"] =
+          t.request_id && *t.request_id != 0 ? OrderedJson(*t.request_id) : OrderedJson(nullptr);
       break;
     case E::kWarningSent:
     case E::kWarningReceived:

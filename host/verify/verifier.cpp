@@ -483,7 +483,12 @@ class Verifier {
           a.crashed = false;
           a.broken = false;
         }
-        a.segments.push_back({a.group, i, restart ? SegmentStart::kRestart : SegmentStart::kBoot});
+        // A restart in another group's workspace stands in that group's product (`model`).
+        std::size_t seg_group = a.group;
+        if (restart)
+          if (const auto g = group_of(e, "model")) seg_group = *g;
+        a.segments.push_back(
+            {seg_group, i, restart ? SegmentStart::kRestart : SegmentStart::kBoot});
         a.stays.push_back({t, *r, q, line, a.segments.size() - 1, since});
       } else {
         if (a.stays.empty()) {  // a trace without the boot: the first state is checked as one
@@ -812,25 +817,30 @@ class Verifier {
 
   void check_start(std::size_t i, const Stay& s, bool first) {
     const AgentInfo& a = agents_[i];
-    const automata::Buchi& nba = *models_[a.group].nba;
+    const std::size_t group = a.segments[s.segment].group;
+    const automata::Buchi& nba = *models_[group].nba;
     if (first && s.region != a.start) {
       add_violation({s.t, a.id, "start", state_text(sc_, s.region, s.q), "",
                      state_text(sc_, a.start, nba.initial), "", "protocol"});
       return;
     }
     // A restart in a foreign area stands outside its own product until its return bridge.
-    if (!models_[a.group].in_workspace[s.region]) return;
+    if (!models_[group].in_workspace[s.region]) return;
     if (s.q == nba.initial) return;
     // A restart starts its task afresh where it stands: the initial state, or one step of the
     // automaton from it on the label there (a zero-length wait, as a bridge enters a task).
     if (!first)
       for (const auto& be : nba.edges[nba.initial])
-        if (be.target == s.q && !guard_failure(models_[a.group], s.region, s.t, s.t, be.guard))
+        if (be.target == s.q && !guard_failure(models_[group], s.region, s.t, s.t, be.guard))
           return;
+    // A robot restarted where no fresh start of its task exists (inside a coupled region, say)
+    // stands there because it crashed: the crash is the cause.
+    const std::size_t f = first ? kNone : latest_failure(i, s.t);
     add_violation({s.t, a.id, "start", state_text(sc_, s.region, s.q), "",
                    state_text(sc_, s.region, nba.initial) +
                        (first ? "" : " or a successor of it on the label there"),
-                   "", "protocol"});
+                   "", "protocol"},
+                  f);
   }
 
   void check_step(std::size_t i, const Stay& s, const Stay& n) {
