@@ -17,6 +17,7 @@
 #include "firmware/core/agent.h"
 #include "host/build/pipeline.h"
 #include "host/build/product.h"
+#include "host/run/trace_json.h"
 #include "shared/image/reader.h"
 #include "shared/model/model_store.h"
 #include "shared/planner/storage.h"
@@ -128,12 +129,13 @@ class Sim {
   void crash(std::size_t i) {
     dead_[i] = true;
     inbox_[i].clear();
-    events_.push_back({{"tick", tick_ + 1},
-                       {"t", (tick_ + 1) * s_.run.tick},
-                       {"agent", ids_[i]},
-                       {"event", "crash"},
-                       {"kind", "crash"},
-                       {"region", s_.workspace.regions[last_region_[i]].id}});
+    const std::uint32_t t = tick_ + 1;
+    const auto ms = static_cast<std::uint32_t>(t * s_.run.tick * 1000.0 + 0.5);
+    events_.push_back(
+        nlohmann::json::parse(converter()
+                                  .crash_event(t, static_cast<std::uint16_t>(i),
+                                               static_cast<std::uint16_t>(last_region_[i]), ms)
+                                  .dump()));
   }
   // Restarts a crashed agent where it stood (the host's --restart --at R --dead LIST).
   void restart(std::size_t i) {
@@ -158,119 +160,33 @@ class Sim {
     return a && *a < ids_.size() ? ids_[*a] : std::string();
   }
 
+  // The agents' trace events as trace.jsonl has them: the host's converter, the same context.
   void collect(std::size_t i, std::uint32_t t) {
     for (const wire::Trace& tr : agents_[i]->traces()) {
-      if (tr.event == wire::TraceEvent::kBoot) model_group_[i] = group_of_[i];
+      if (tr.event == wire::TraceEvent::kBoot)
+        model_group_[i] = tr.value == 2 ? static_cast<std::uint8_t>(tr.props) : group_of_[i];
       if (tr.event == wire::TraceEvent::kModel)
         model_group_[i] = static_cast<std::uint8_t>(tr.props);
       if (tr.event == wire::TraceEvent::kBoot || tr.event == wire::TraceEvent::kArrive)
         last_region_[i] = tr.region;
-      const std::size_t g = model_group_[i];
-      nlohmann::json e{{"tick", t},
-                       {"t", t * s_.run.tick},
-                       {"agent", ids_[i]},
-                       {"region", s_.workspace.regions[tr.region].id},
-                       {"state", tr.product_state}};
-      const auto& states = m_.groups[g].product.states;
-      const std::uint32_t q = tr.product_state < states.size() ? states[tr.product_state].buchi : 0;
-      switch (tr.event) {
-        case wire::TraceEvent::kBoot:
-          e["event"] = "boot";
-          e["q"] = q;
-          e["model"] = s_.groups[g].name;
-          e["restart"] = tr.value == 1;
-          break;
-        case wire::TraceEvent::kModel:
-          e["event"] = "model";
-          e["q"] = q;
-          e["model"] = s_.groups[g].name;
-          e["task"] = agent_name(tr.other);
-          break;
-        case wire::TraceEvent::kInherit:
-          e["event"] = "inherit";
-          e["failed"] = agent_name(tr.other);
-          e["task"] = agent_name(tr.other);
-          e["failure"] = tr.request_id.value_or(0);
-          e["cost"] = tr.value / 1000.0;
-          e["model"] = s_.groups[tr.props].name;
-          break;
-        case wire::TraceEvent::kInheritBid:
-          e["event"] = "inherit_bid";
-          e["failed"] = agent_name(tr.other);
-          e["failure"] = tr.request_id.value_or(0);
-          e["cost"] = tr.value == std::numeric_limits<std::int32_t>::max()
-                          ? nlohmann::json(nullptr)
-                          : nlohmann::json(tr.value / 1000.0);
-          break;
-        case wire::TraceEvent::kWarningSent:
-        case wire::TraceEvent::kWarningReceived:
-          e["event"] = "warning";
-          e["failed"] = agent_name(tr.other);
-          e["failure"] = tr.request_id.value_or(0);
-          e["kind"] = tr.value == 1 ? "crash" : "break";
-          e["sent"] = tr.event == wire::TraceEvent::kWarningSent;
-          break;
-        case wire::TraceEvent::kReturn:
-          e["event"] = "return";
-          e["failure"] = tr.request_id.value_or(0);
-          e["role"] = tr.value == 1 ? "inheritor" : "repaired";
-          e["repaired"] = agent_name(tr.other);
-          e["model"] = s_.groups[group_of_[i]].name;
-          break;
-        case wire::TraceEvent::kBreak:
-          e["event"] = "break";
-          e["kind"] = "break";
-          e["failure"] = tr.request_id.value_or(0);
-          break;
-        case wire::TraceEvent::kRepair:
-          e["event"] = "repair";
-          e["kind"] = tr.value == 1 ? "crash" : "break";
-          break;
-        case wire::TraceEvent::kUnlock:
-          e["event"] = "unlock";
-          e["reason"] = tr.value == 1 ? "requester_failed" : "confirmed";
-          break;
-        case wire::TraceEvent::kArrive:
-          e["event"] = "arrive";
-          e["q"] = q;
-          e["accepting"] = tr.value == 1;
-          break;
-        case wire::TraceEvent::kDepart:
-          e["event"] = "depart";
-          break;
-        case wire::TraceEvent::kWaitBegin:
-          e["event"] = "wait";
-          e["reason"] = tr.value == 1 ? "locked" : tr.value == 2 ? "election" : "replies";
-          break;
-        case wire::TraceEvent::kMode: {
-          static const char* names[] = {"normal", "requesting", "locked", "broken", "inheriting"};
-          e["event"] = "mode";
-          e["mode"] = names[std::clamp(tr.value, 0, 4)];
-          break;
-        }
-        case wire::TraceEvent::kRequestSent:
-        case wire::TraceEvent::kRequestResent:
-          e["event"] = "request";
-          e["request"] = tr.request_id.value_or(0);
-          e["resend"] = tr.event == wire::TraceEvent::kRequestResent ? 1 : 0;
-          e["props"] = names(tr.props);
-          break;
-        case wire::TraceEvent::kReplyReceived:
-          e["event"] = "replied";
-          e["request"] = tr.request_id.value_or(0);
-          e["prop"] = names(tr.props).empty() ? "" : names(tr.props).front();
-          break;
-        default:
-          e["event"] = wire::to_string(tr.event);
-      }
-      events_.push_back(e);
+      if (auto j = converter().convert(t, tr)) events_.push_back(nlohmann::json::parse(j->dump()));
     }
   }
-  [[nodiscard]] std::vector<std::string> names(PropSet set) const {
-    std::vector<std::string> out;
-    for (std::size_t b = 0; b < m_.global_props.size(); ++b)
-      if ((set >> b) & 1u) out.push_back(m_.global_props[b]);
-    return out;
+  run::TraceConverter& converter() {
+    if (!converter_) {
+      run::TraceContext ctx;
+      ctx.scenario = &s_;
+      for (std::size_t a = 0; a < ids_.size(); ++a)
+        ctx.agents.push_back(
+            {ids_[a], s_.groups[group_of_[a]].name, &m_.groups[group_of_[a]].data});
+      for (std::size_t g = 0; g < s_.groups.size(); ++g)
+        ctx.groups.push_back({s_.groups[g].name, &m_.groups[g].data});
+      ctx.prop_names = m_.global_props;
+      ctx.tick_seconds = s_.run.tick;
+      ctx.tick_ms = static_cast<std::uint32_t>(s_.run.tick * 1000.0 + 0.5);
+      converter_ = std::make_unique<run::TraceConverter>(std::move(ctx));
+    }
+    return *converter_;
   }
 
   const scenario::Scenario& s_;
@@ -294,6 +210,7 @@ class Sim {
   std::uint32_t tick_ = 0;
   std::size_t messages_ = 0;
   long step_allocations_ = 0;
+  std::unique_ptr<run::TraceConverter> converter_;
 };
 
 }  // namespace couplet::testing

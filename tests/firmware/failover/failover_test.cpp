@@ -10,6 +10,7 @@
 #include <set>
 
 #include "host/scenario/loader.h"
+#include "host/verify/verifier.h"
 #include "tests/support/sim.h"
 
 using namespace couplet;
@@ -85,11 +86,22 @@ std::uint8_t group_of(const Depot& d, std::size_t agent) {
   return 0xFF;
 }
 
+// No core errors, and the verifier finds no protocol fault in the trace (violations an injected
+// failure causes are allowed: they are reported apart).
 void no_errors(const testing::Sim& sim) {
   for (std::size_t i = 0; i < sim.size(); ++i) {
     INFO(sim.id(i));
     CHECK(sim.agent(i).status_errors() == 0);
   }
+  const Depot& d = depot();
+  std::vector<automata::Buchi> nbas;
+  for (const auto& g : d.m.groups) nbas.push_back(g.nba);
+  const verify::Report r = verify::verify_trace(d.s, nbas, sim.events());
+  for (const auto& v : r.violations)
+    if (v.cause == "protocol")
+      MESSAGE(v.t << " " << v.agent << " " << v.kind << " " << v.from << " -> " << v.to << " needs "
+                  << v.required << " held " << v.held);
+  CHECK(r.protocol_violations == 0);
 }
 
 // Every agent's view of who runs `owner`'s task.
