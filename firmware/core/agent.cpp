@@ -79,7 +79,10 @@ Status AgentCore::boot(const TeamView& team, const ModelView& model, planner::St
   served_.clear();
   at_provider_ = false;
   stats_ = {};
-  for (std::uint16_t a = 0; a < kMaxAgents; ++a) peers_[a] = PeerInfo{false, 0, a};
+  for (std::uint16_t a = 0; a < kMaxAgents; ++a) {
+    peers_[a] = PeerInfo{};
+    peers_[a].task = a;
+  }
   failovers_.clear();
   broken_ = break_requested_ = repair_requested_ = announce_restart_ = restarted_ = false;
   inherit_pending_ = return_pending_ = replan_pending_ = bridging_ = false;
@@ -140,6 +143,9 @@ void AgentCore::trace_boot(std::uint32_t tick) {
 }
 
 void AgentCore::send(std::uint16_t to, const PeerMessage& m) {
+  // Nothing goes to an agent known to have crashed until it says it is back: whether a frame to
+  // a dead link is refused or lost depends on when the OS notices, not on the protocol.
+  if (to < kMaxAgents && peers_[to].crashed) return;
   fail(outbox_.push_back({to, m}));
 }
 
@@ -393,14 +399,8 @@ void AgentCore::on_bid(const wire::Bid& b) {
   }
   if (e->decided || b.bidder >= kMaxAgents || e->bids_from.test(b.bidder)) return;
   e->bids_from.set(b.bidder);
-  const bool serving = (b.flags & wire::kBidAlreadyServing) != 0;
-  if (!e->any_bid ||
-      better(serving, b.cost, b.bidder, e->best_serving, e->best_cost, e->best_bidder)) {
-    e->any_bid = true;
-    e->best_serving = serving;
-    e->best_cost = b.cost;
-    e->best_bidder = b.bidder;
-  }
+  e->costs[b.bidder] = b.cost;
+  if ((b.flags & wire::kBidAlreadyServing) != 0) e->serving_bids.set(b.bidder);
 }
 
 void AgentCore::decide_elections() {
@@ -412,6 +412,19 @@ void AgentCore::decide_elections() {
     if (!complete && now_ - e.opened_at < kElectionTimeoutTicks * team_.tick - kEps) continue;
     e.decided = true;
     e.decided_at = now_;
+    // The best bid among the candidates still live (a bidder that failed meanwhile is out).
+    e.any_bid = false;
+    for (std::uint16_t x = 0; x < team_.agent_count; ++x) {
+      if (!e.bids_from.test(x) || !e.candidates.test(x)) continue;
+      const bool serving = e.serving_bids.test(x);
+      if (!e.any_bid ||
+          better(serving, e.costs[x], x, e.best_serving, e.best_cost, e.best_bidder)) {
+        e.any_bid = true;
+        e.best_serving = serving;
+        e.best_cost = e.costs[x];
+        e.best_bidder = x;
+      }
+    }
     e.have_winner = e.any_bid && (e.best_serving || e.best_cost != kDecline);
     e.winner = e.best_bidder;
     if (e.have_winner && e.winner == team_.self) win(e);
@@ -419,6 +432,12 @@ void AgentCore::decide_elections() {
 }
 
 void AgentCore::win(Election& e) {
+  // Failed, or gone to another task since it bid: the requester re-sends after T_u and every
+  // candidate elects again.
+  if (broken_ || task_ != team_.self || transfer_ != Transfer::kNone || inherit_pending_) {
+    ++stats_.ignored;
+    return;
+  }
   if (served_.empty() && on_detour_ && index_ == detour_via_ && !moving_ &&
       serving_prop_ == e.prop) {
     // Still at the providing state of the last detour: lock again here.
@@ -507,7 +526,8 @@ void AgentCore::arrive_at_provider() {
 }
 
 void AgentCore::on_reply(const wire::Reply& r) {
-  if (r.requester != team_.self || r.proposition >= kMaxPropositions || r.helper >= kMaxAgents) {
+  if (r.requester != team_.self || r.proposition >= kMaxPropositions || r.helper >= kMaxAgents ||
+      peers_[r.helper].failed) {
     ++stats_.ignored;
     return;
   }
@@ -701,7 +721,7 @@ void AgentCore::arrive() {
   }
   if (replan_pending_) {
     replan_pending_ = false;
-    fail(resume_own_task());
+    fail(resume_own_task(resume_leaving_, resume_failure_));
   }
 }
 
@@ -747,7 +767,7 @@ void AgentCore::send_request(bool resend) {
   const double te = resend ? (te_ > elapsed ? te_ - elapsed : 0.0) : te_;
   r.t_e_ms = to_ms(te);
   if (resend) {
-    ++outstanding_.resends;
+    if (outstanding_.resends < 0xFF) ++outstanding_.resends;
     outstanding_.sent_at = now_;
   }
   r.resend_count = outstanding_.resends;

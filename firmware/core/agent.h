@@ -182,6 +182,8 @@ class AgentCore {
     std::uint16_t winner = 0;
     std::bitset<kMaxAgents> candidates;
     std::bitset<kMaxAgents> bids_from;
+    std::bitset<kMaxAgents> serving_bids;          // bidders that bid "already serving"
+    std::array<std::int32_t, kMaxAgents> costs{};  // each bidder's bid
     std::int32_t best_cost = 0;
     std::uint16_t best_bidder = 0;
     bool best_serving = false;
@@ -207,13 +209,14 @@ class AgentCore {
     PropSet replied = 0;
     std::uint16_t helper[kMaxPropositions] = {};
     double sent_at = 0.0;
-    std::uint8_t resends = 0;
+    std::uint8_t resends = 0;       // saturates: a re-send never reads as a first send
     bool inside = false;            // arrived at c: in the coupled region
     std::bitset<kMaxAgents> extra;  // helpers that arrived late, while inside: confirmed too
   };
 
   struct PeerInfo {  // what this agent knows of every agent (itself included)
     bool failed = false;
+    bool crashed = false;  // failed by a crash (a broken agent still listens)
     std::uint32_t failure_id = 0;
     std::uint16_t task = 0;        // whose task it runs
     std::uint32_t last_heard = 0;  // tick of its last message
@@ -282,7 +285,9 @@ class AgentCore {
   void start_pending();
   [[nodiscard]] Status start_inheritance(const Failover& f);
   [[nodiscard]] Status start_return();
-  [[nodiscard]] Status resume_own_task();
+  // `leaving`: the owner of the task it stops running (traced as an inheritor's return, the
+  // point from which its Büchi state is free), or kNoAgent.
+  [[nodiscard]] Status resume_own_task(std::uint16_t leaving = kNoAgent, std::uint32_t failure = 0);
   [[nodiscard]] Status replan_here();
   // Union model of the own task and group g's; plans into union_plan_ from the own (inherit) or
   // the inherited (return) state `local`.
@@ -331,8 +336,10 @@ class AgentCore {
   std::uint32_t heartbeat_period_ = 1;  // ticks
   bool inherit_pending_ = false;        // won an election; starts once free and standing
   std::uint32_t pending_failure_ = 0;
-  bool return_pending_ = false;          // the owner of the held task is back
-  bool replan_pending_ = false;          // repaired mid-edge: replan on arrival
+  bool return_pending_ = false;            // the owner of the held task is back
+  bool replan_pending_ = false;            // repaired mid-edge: replan on arrival
+  std::uint16_t resume_leaving_ = 0xFFFF;  // resume_own_task's arguments for that replan
+  std::uint32_t resume_failure_ = 0;
   Transfer transfer_ = Transfer::kNone;  // walking to a bridge
   bool bridging_ = false;                // on the bridge edge
   planner::StateId bridge_to_ = 0;       // target state, in the target model

@@ -6,6 +6,7 @@
 // agree on who failed and who runs which task without a coordinator.
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "firmware/core/agent.h"
 #include "shared/image/reader.h"
@@ -67,7 +68,8 @@ AgentMode AgentCore::base_mode() const {
 
 bool AgentCore::free_for_failover() const {
   return !broken_ && served_.empty() && !outstanding_.active && !on_detour_ && !detour_pending_ &&
-         transfer_ == Transfer::kNone && !bridging_ && !replan_pending_;
+         transfer_ == Transfer::kNone && !bridging_ && !replan_pending_ && task_ == team_.self &&
+         model_.group == own_model_.group;
 }
 
 // To every other agent, failed ones too: a broken agent still listens (it must know who runs its
@@ -77,8 +79,14 @@ void AgentCore::broadcast(const PeerMessage& m) {
     if (a != team_.self) send(a, m);
 }
 
+// A lost link shortens the bound to one more heartbeat period of silence (a link that drops and
+// comes back is not a crash).
 void AgentCore::peer_link_lost(std::uint16_t peer) {
-  if (peer < kMaxAgents && peer != team_.self && peers_[peer].heard) peers_[peer].last_heard = 0;
+  if (peer >= kMaxAgents || peer == team_.self || !peers_[peer].heard) return;
+  const std::uint32_t bound = kHeartbeatMisses * heartbeat_period_;
+  const std::uint32_t soon =
+      tick_ + heartbeat_period_ > bound ? tick_ + heartbeat_period_ - bound : 0;
+  if (peers_[peer].last_heard > soon) peers_[peer].last_heard = soon;
 }
 
 // --- liveness ----------------------------------------------------------------------------------
@@ -208,16 +216,24 @@ void AgentCore::apply_control() {
     repair_requested_ = false;
     if (broken_) {
       broken_ = false;
+      return_pending_ = inherit_pending_ = false;
+      served_.clear();
+      at_provider_ = false;
       trace(wire::TraceEvent::kRepair, 0, false, my_failure_id_, true, 0, 0);
       const wire::Return r{my_failure_id_, team_.self, current_state()};
       broadcast(r);
       trace(wire::TraceEvent::kReturn, team_.self, true, my_failure_id_, true, 0, 0);
       on_return(r);
+      const std::uint16_t leaving = task_ != team_.self ? task_ : kNoAgent;
+      const std::uint32_t failure = leaving != kNoAgent ? peers_[leaving].failure_id : 0;
       task_ = team_.self;
-      if (moving_)
+      if (moving_) {
         replan_pending_ = true;  // finishes the edge it stopped on, then replans
-      else
-        fail(resume_own_task());
+        resume_leaving_ = leaving;
+        resume_failure_ = failure;
+      } else {
+        fail(resume_own_task(leaving, failure));
+      }
       set_mode(base_mode());
     }
   }
@@ -228,13 +244,25 @@ void AgentCore::apply_control() {
 void AgentCore::on_warning(const wire::Warning& w) {
   const std::uint16_t a = w.failed_agent;
   if (a >= team_.agent_count) return;
+  if (a == team_.self && !broken_) {
+    // Reported crashed while alive (a link dropped for longer than the bound): it says it is
+    // back at once, so whoever inherits its task returns it.
+    const wire::Return r{w.failure_id, team_.self, current_state()};
+    broadcast(r);
+    trace(wire::TraceEvent::kReturn, team_.self, true, w.failure_id, true, 0, 0);
+    return;
+  }
   PeerInfo& p = peers_[a];
   if (p.failed) return;  // idempotent: one failure, however many reports
   p.failed = true;
+  p.crashed = w.kind == wire::FailureKind::kCrash;
   p.failure_id = w.failure_id;
   trace(wire::TraceEvent::kWarningReceived, a, true, w.failure_id, true, 0,
         w.kind == wire::FailureKind::kCrash ? 1 : 0);
-  const std::uint16_t task = p.task < team_.agent_count ? p.task : w.task;
+  // A restarted agent's book may not know who ran what; the reporter's does.
+  const std::uint16_t task = restarted_ && w.task < team_.agent_count ? w.task
+                             : p.task < team_.agent_count             ? p.task
+                                                                      : w.task;
 
   // A helper serving the failed requester unlocks (it would wait for a Confirm forever).
   bool served_any = false;
@@ -270,7 +298,13 @@ void AgentCore::on_warning(const wire::Warning& w) {
       const PropSet bit = PropSet{1} << q;
       if ((outstanding_.replied & bit) && outstanding_.helper[q] == a) outstanding_.replied &= ~bit;
     }
-    if ((outstanding_.replied & outstanding_.chi) != outstanding_.chi) send_request(true);
+    // Ask again when the failed agent held, or could have been elected for, a missing one.
+    bool provider = false;
+    for (std::uint8_t q = 0; q < kMaxPropositions && !provider; ++q)
+      provider = ((outstanding_.chi & ~outstanding_.replied) >> q & 1u) != 0 &&
+                 q < team_.prop_providers.size() &&
+                 ((team_.prop_providers[q] >> group_of(a)) & 1u) != 0;
+    if (provider) send_request(true);
   }
   // Inheritance elections lose the candidate.
   for (Failover& f : failovers_) f.candidates.reset(a);
@@ -293,26 +327,38 @@ void AgentCore::open_failover(std::uint32_t failure_id, std::uint16_t failed, st
     if (((team_.groups[h].inherits >> g) & 1u) == 0) continue;
     if (team_.groups[h].importance < lowest) lowest = team_.groups[h].importance;
   }
-  if (lowest == std::numeric_limits<std::int32_t>::max()) return;  // nobody may take it over
   Failover f;
   f.failure_id = failure_id;
   f.failed = failed;
   f.task = task;
   f.group = g;
   f.opened_at = now_;
-  for (std::uint16_t x = 0; x < team_.agent_count; ++x) {
+  if (lowest == std::numeric_limits<std::int32_t>::max()) {
+    // Nobody may take it over now: a decided election without a winner, elected again after
+    // T_u (a candidate may be free by then).
+    f.decided = true;
+    f.decided_at = now_;
+  }
+  for (std::uint16_t x = 0; x < team_.agent_count && !f.decided; ++x) {
     const std::uint8_t h = group_of(x);
     if (x == task || !live_own(x) || h >= team_.groups.size()) continue;
     if (((team_.groups[h].inherits >> g) & 1u) && team_.groups[h].importance == lowest)
       f.candidates.set(x);
   }
-  // Forget the oldest finished election when the table is full.
+  // A full table forgets the oldest closed election; failing that, the oldest decided one
+  // whose task is held (never a pending winner's, nor one waiting to be elected again).
   if (failovers_.full()) {
-    for (std::size_t i = 0; i < failovers_.size(); ++i)
-      if (failovers_[i].closed || failovers_[i].decided) {
-        failovers_.swap_remove(i);
-        break;
+    std::size_t drop = failovers_.size();
+    for (int pass = 0; pass < 2 && drop == failovers_.size(); ++pass)
+      for (std::size_t i = 0; i < failovers_.size(); ++i) {
+        const Failover& x = failovers_[i];
+        const bool ok = pass == 0 ? x.closed
+                                  : x.decided && runner_of(x.task) != kNoAgent &&
+                                        !(inherit_pending_ && pending_failure_ == x.failure_id);
+        if (ok && (drop == failovers_.size() || x.failure_id < failovers_[drop].failure_id))
+          drop = i;
       }
+    if (drop < failovers_.size()) failovers_.swap_remove(drop);
   }
   if (failovers_.push_back(f) != Status::kOk) {
     ++stats_.ignored;
@@ -370,6 +416,10 @@ void AgentCore::on_inherit(const wire::Inherit& b) {
 }
 
 void AgentCore::decide_failovers() {
+  // In failure order, so every agent (whatever its table's order) assigns the same winners.
+  for (std::size_t i = 1; i < failovers_.size(); ++i)
+    for (std::size_t j = i; j > 0 && failovers_[j].failure_id < failovers_[j - 1].failure_id; --j)
+      std::swap(failovers_[j], failovers_[j - 1]);
   for (Failover& f : failovers_) {
     if (f.closed) continue;
     if (f.decided) {
@@ -388,10 +438,11 @@ void AgentCore::decide_failovers() {
     if (!complete && now_ - f.opened_at < kFailoverTimeoutTicks * team_.tick - kEps) continue;
     f.decided = true;
     f.decided_at = now_;
-    // The minimum among the candidates still live (ties: the lower id).
+    // The minimum among the candidates still live and free (ties: the lower id); one that an
+    // earlier election of this tick took is not free.
     f.any_bid = false;
     for (std::uint16_t x = 0; x < team_.agent_count; ++x) {
-      if (!f.candidates.test(x) || !f.bids_from.test(x)) continue;
+      if (!f.candidates.test(x) || !f.bids_from.test(x) || !live_own(x)) continue;
       if (!f.any_bid || f.costs[x] < f.best_cost) {
         f.any_bid = true;
         f.best_cost = f.costs[x];
@@ -469,7 +520,9 @@ Status AgentCore::install_transfer(const model::UnionModel& u, const model::Unio
     weights[i] = i + 1 < n ? union_plan_.weight(i) : 0.0f;
     req[i] = planner::kNoRequirement;
     const std::uint8_t r = union_plan_.requirement(i);
-    if (r != planner::kNoRequirement && i + 1 < n) {
+    if (r != planner::kNoRequirement) {
+      // A coupled bridge is not walked (failover_bid declines it too).
+      if (i + 1 == n) return Status::kNotFound;
       req[i] = requirement_index(model_, u.requirements[r]);
       if (req[i] == planner::kNoRequirement) return Status::kNotFound;
     }
@@ -510,27 +563,31 @@ Status AgentCore::start_return() {
   const std::uint32_t failure = peers_[owner].failure_id;
   task_ = team_.self;
   peers_[team_.self].task = team_.self;
-  const Status st = resume_own_task();
-  // After the plan is in place: the event's state is where the way back starts (the reverse
-  // search may start from another Büchi state of the same region, like the inheritance).
-  trace(wire::TraceEvent::kReturn, owner, true, failure, true, 0, 1);
-  return st;
+  return resume_own_task(owner, failure);
 }
 
-Status AgentCore::resume_own_task() {
+Status AgentCore::resume_own_task(std::uint16_t leaving, std::uint32_t failure) {
+  // The event comes after the plan is in place: its state is where the way back starts (the
+  // reverse search may start from another Büchi state of the same region, like the inheritance).
+  const auto returned = [&] {
+    if (leaving != kNoAgent) trace(wire::TraceEvent::kReturn, leaving, true, failure, true, 0, 1);
+  };
   if (model_.group == own_model_.group) {
     transfer_ = Transfer::kNone;
     bridging_ = false;
     COUPLET_TRY(replan_here());
+    returned();
     set_mode(base_mode());
     return Status::kOk;
   }
+  if (leaving == kNoAgent) leaving = team_.self;
   // In another group's workspace: back through the union model (the reverse search).
   const Result<model::UnionPlan> p = plan_union(model_.group, false, current_state());
   if (!p.ok()) return p.status();
   const model::UnionModel u = failover_.union_store->model();
   COUPLET_TRY(install_transfer(u, *p, false, own_model_.group, team_.self));
   set_mode(base_mode());
+  returned();
   trace(wire::TraceEvent::kPlan, 0, false, plan_.gamma(), true, 0,
         static_cast<std::int32_t>(plan_.size()));
   return Status::kOk;
@@ -550,6 +607,11 @@ Status AgentCore::replan_here() {
 
 void AgentCore::cross_bridge_arrived() {
   bridging_ = false;
+  if (replan_pending_) {
+    // Repaired on the bridge (it broke there): it runs its own task again, not the one the
+    // bridge led to, which has been elected anew meanwhile.
+    bridge_task_ = team_.self;
+  }
   const bool inherit = transfer_ == Transfer::kInherit;
   transfer_ = Transfer::kNone;
   model_ = inherit ? failover_.inherited->view() : own_model_;
@@ -576,6 +638,11 @@ void AgentCore::cross_bridge_arrived() {
   }
   trace(wire::TraceEvent::kPlan, 0, false, plan_.gamma(), true, 0,
         static_cast<std::int32_t>(plan_.size()));
+  if (replan_pending_) {
+    replan_pending_ = false;
+    task_ = team_.self;
+    fail(resume_own_task(resume_leaving_, resume_failure_));
+  }
   set_mode(base_mode());
 }
 
@@ -583,7 +650,7 @@ void AgentCore::on_return(const wire::Return& r) {
   const std::uint16_t a = r.agent;
   if (a >= team_.agent_count) return;
   PeerInfo& p = peers_[a];
-  p.failed = false;
+  p.failed = p.crashed = false;
   p.task = a;
   p.last_heard = tick_;
   p.heard = true;
@@ -598,14 +665,17 @@ void AgentCore::on_return(const wire::Return& r) {
     if (x == a || peers_[x].task != a) continue;
     peers_[x].task = x;
     if (x == team_.self && task_ == a) {
-      if (transfer_ == Transfer::kInherit && model_.group == own_model_.group && !bridging_) {
+      if (transfer_ == Transfer::kInherit && model_.group == own_model_.group && !bridging_ &&
+          !outstanding_.active) {
         // Still walking to the bridge: turn around where it stands.
         task_ = team_.self;
-        if (moving_)
+        if (moving_) {
           replan_pending_ = true;
-        else
-          fail(resume_own_task());
-        trace(wire::TraceEvent::kReturn, a, true, p.failure_id, true, 0, 1);
+          resume_leaving_ = a;
+          resume_failure_ = p.failure_id;
+        } else {
+          fail(resume_own_task(a, p.failure_id));
+        }
       } else {
         return_pending_ = true;
       }
@@ -731,7 +801,7 @@ Status AgentCore::boot_restart(const TeamView& team, const ModelView& model,
   restarted_ = true;
   announce_restart_ = true;
   for (std::uint16_t a = 0; a < team.agent_count; ++a)
-    if (restart.down.test(a) && a != team.self) peers_[a].failed = true;
+    if (restart.down.test(a) && a != team.self) peers_[a].failed = peers_[a].crashed = true;
   return Status::kOk;
 }
 

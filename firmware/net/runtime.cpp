@@ -257,6 +257,7 @@ void Runtime::step(std::uint32_t tick, std::uint32_t stamp) {
   sent_to_.fill(0);
   for (const Outgoing& o : core_->outbox()) {
     const wire::Message msg = std::visit([](const auto& x) { return wire::Message(x); }, o.message);
+    ++asked_[static_cast<std::uint8_t>(wire::type_of(msg)) & 63u];
     if (node_->send_peer(o.to, stamp, msg) == Status::kOk && o.to < sent_to_.size())
       ++sent_to_[o.to];
   }
@@ -314,7 +315,16 @@ std::array<std::uint32_t, static_cast<std::size_t>(wire::DropReason::kCount)> Ru
 }
 
 void Runtime::report_network_events(std::uint32_t stamp) {
+  // Lockstep traces are the agents' logic, identical for identical runs. When a peer's process
+  // dies, the tick at which the OS reports its link closed, and whether a frame to it was still
+  // queued or refused, are not: in lockstep those go to the log, not to the trace.
+  const bool lockstep = clock_ == wire::ClockMode::kLockstep;
   for (const PendingLink& l : link_events_) {
+    if (lockstep) {
+      std::fprintf(stderr, "couplet-agent: link to agent %u %s before tick %u\n", l.peer,
+                   l.up ? "up" : "lost", stamp);
+      continue;
+    }
     wire::Trace t =
         event_trace(l.up ? wire::TraceEvent::kPeerUp : wire::TraceEvent::kPeerLost, stamp);
     t.other = l.peer;
@@ -324,6 +334,7 @@ void Runtime::report_network_events(std::uint32_t stamp) {
   const auto now = drop_totals();
   for (std::size_t r = 0; r < now.size(); ++r) {
     if (now[r] == reported_drops_[r]) continue;
+    if (lockstep && r == static_cast<std::size_t>(wire::DropReason::kNotConnected)) continue;
     wire::Trace t = event_trace(wire::TraceEvent::kFrameDropped, stamp);
     t.value = static_cast<std::int32_t>(r);
     t.request_id = now[r] - reported_drops_[r];
@@ -383,12 +394,19 @@ void Runtime::send_stats(std::uint32_t stamp) {
   };
   for (std::uint8_t type = static_cast<std::uint8_t>(wire::MessageType::kHeartbeat);
        type <= static_cast<std::uint8_t>(wire::MessageType::kReturn); ++type) {
-    if (s.sent[type] > 0) emit(wire::StatsKind::kSent, type, s.sent[type]);
+    // Lockstep: what the core sent (a frame to a dead link counts, as it would on a real network).
+    const std::uint32_t sent = clock_ == wire::ClockMode::kLockstep ? asked_[type] : s.sent[type];
+    if (sent > 0) emit(wire::StatsKind::kSent, type, sent);
     if (s.received[type] > 0) emit(wire::StatsKind::kReceived, type, s.received[type]);
   }
   const auto drops = drop_totals();
-  for (std::size_t r = 0; r < drops.size(); ++r)
+  for (std::size_t r = 0; r < drops.size(); ++r) {
+    // As in report_network_events: frames for a dead link are the OS's timing in lockstep.
+    if (clock_ == wire::ClockMode::kLockstep &&
+        r == static_cast<std::size_t>(wire::DropReason::kNotConnected))
+      continue;
     if (drops[r] > 0) emit(wire::StatsKind::kDropped, static_cast<std::uint16_t>(r), drops[r]);
+  }
   emit(wire::StatsKind::kResent, std::nullopt, core_->stats().resent_request);
   emit(wire::StatsKind::kHandlerFallbacks, std::nullopt, handler_memory_stats().fallbacks);
   emit(wire::StatsKind::kHandlerBytes, std::nullopt, handler_memory_stats().largest_request);

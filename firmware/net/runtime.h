@@ -111,6 +111,7 @@ class Runtime final : public NodeEvents {
   std::array<Arrivals, 4> arrivals_{};
   std::uint32_t last_tick_ = 0;
   std::array<std::uint16_t, kMaxAgents> sent_to_{};
+  std::array<std::uint32_t, 64> asked_{};  // peer frames the core sent, by type
 
   // Realtime.
   std::int64_t origin_ms_ = 0;  // steady clock reading at simulated time 0
