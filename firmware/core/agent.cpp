@@ -399,8 +399,14 @@ void AgentCore::on_bid(const wire::Bid& b) {
   }
   if (e->decided || b.bidder >= kMaxAgents || e->bids_from.test(b.bidder)) return;
   e->bids_from.set(b.bidder);
-  e->costs[b.bidder] = b.cost;
-  if ((b.flags & wire::kBidAlreadyServing) != 0) e->serving_bids.set(b.bidder);
+  const bool serving = (b.flags & wire::kBidAlreadyServing) != 0;
+  if (!e->any_bid ||
+      better(serving, b.cost, b.bidder, e->best_serving, e->best_cost, e->best_bidder)) {
+    e->any_bid = true;
+    e->best_serving = serving;
+    e->best_cost = b.cost;
+    e->best_bidder = b.bidder;
+  }
 }
 
 void AgentCore::decide_elections() {
@@ -412,19 +418,6 @@ void AgentCore::decide_elections() {
     if (!complete && now_ - e.opened_at < kElectionTimeoutTicks * team_.tick - kEps) continue;
     e.decided = true;
     e.decided_at = now_;
-    // The best bid among the candidates still live (a bidder that failed meanwhile is out).
-    e.any_bid = false;
-    for (std::uint16_t x = 0; x < team_.agent_count; ++x) {
-      if (!e.bids_from.test(x) || !e.candidates.test(x)) continue;
-      const bool serving = e.serving_bids.test(x);
-      if (!e.any_bid ||
-          better(serving, e.costs[x], x, e.best_serving, e.best_cost, e.best_bidder)) {
-        e.any_bid = true;
-        e.best_serving = serving;
-        e.best_cost = e.costs[x];
-        e.best_bidder = x;
-      }
-    }
     e.have_winner = e.any_bid && (e.best_serving || e.best_cost != kDecline);
     e.winner = e.best_bidder;
     if (e.have_winner && e.winner == team_.self) win(e);

@@ -26,9 +26,11 @@ namespace couplet::firmware {
 
 using model::ModelView;
 
-inline constexpr std::size_t kMaxOutbox = 1024;   // messages one tick may send
-inline constexpr std::size_t kMaxTraces = 256;    // trace events one tick may record
-inline constexpr std::size_t kMaxElections = 32;  // open elections an agent takes part in
+inline constexpr std::size_t kMaxOutbox = 1024;  // messages one tick may send
+inline constexpr std::size_t kMaxTraces = 256;   // trace events one tick may record
+// Elections an agent takes part in at once: one per requester and proposition in the worst
+// case (a 57-collector depot opens that many for one switch within a tick).
+inline constexpr std::size_t kMaxElections = kMaxAgents;
 inline constexpr std::size_t kMaxServed = 32;     // requests a locked helper serves at once
 inline constexpr std::size_t kMaxFailovers = 16;  // inheritance elections remembered at once
 inline constexpr std::size_t kMaxGroups = 16;     // groups of one deployment
@@ -182,8 +184,6 @@ class AgentCore {
     std::uint16_t winner = 0;
     std::bitset<kMaxAgents> candidates;
     std::bitset<kMaxAgents> bids_from;
-    std::bitset<kMaxAgents> serving_bids;          // bidders that bid "already serving"
-    std::array<std::int32_t, kMaxAgents> costs{};  // each bidder's bid
     std::int32_t best_cost = 0;
     std::uint16_t best_bidder = 0;
     bool best_serving = false;

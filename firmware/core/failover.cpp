@@ -289,6 +289,26 @@ void AgentCore::on_warning(const wire::Warning& w) {
     }
     e.candidates.reset(a);
     if (e.decided && e.have_winner && e.winner == a) e.have_winner = false;
+    if (!e.decided && e.any_bid && e.best_bidder == a) {
+      // The favourite is gone: every candidate bids again (all see this Warning in the same
+      // tick), so the best of the live ones wins without keeping every bid.
+      e.bids_from.reset();
+      e.any_bid = false;
+      e.opened_at = now_;
+      if (e.bid_sent && e.candidates.test(team_.self)) {
+        bool serving = false;
+        const std::int32_t cost = my_bid(e, serving);
+        e.my_real_bid = !serving && cost != kDecline;
+        e.my_serving = serving;
+        const wire::Bid bid{
+            e.request_id, e.requester,
+            e.prop,       cost,
+            team_.self,   static_cast<std::uint8_t>(serving ? wire::kBidAlreadyServing : 0)};
+        for (std::uint16_t x = 0; x < team_.agent_count; ++x)
+          if (x != team_.self && e.candidates.test(x)) send(x, bid);
+        on_bid(bid);
+      }
+    }
     ++i;
   }
   // The own request: a proposition the failed agent held (or was to hold) is asked for again,
