@@ -138,8 +138,30 @@ void AgentCore::trace_boot(std::uint32_t tick) {
   now_ = tick * team_.tick;
   traces_.clear();
   trace(wire::TraceEvent::kBoot);
+  trace_plan();
+}
+
+void AgentCore::trace_plan() {
   trace(wire::TraceEvent::kPlan, 0, false, plan_.gamma(), true, 0,
         static_cast<std::int32_t>(plan_.size()));
+}
+
+// The arrival at the current state (and the visit, when it is accepting: e.g. a delivery).
+void AgentCore::trace_arrival() {
+  const bool accepting = model_.accepting[current_state()] != 0;
+  trace(wire::TraceEvent::kArrive, 0, false, 0, false, 0, accepting ? 1 : 0);
+  if (accepting) {
+    ++stats_.accepting_visits;
+    trace(wire::TraceEvent::kAccept);
+  }
+}
+
+// A plan of one state with no cost: the agent stands there.
+Status AgentCore::stand_at(planner::StateId s) {
+  const std::uint8_t none = planner::kNoRequirement;
+  const float zero = 0.0f;
+  return plan_.assign(std::span<const planner::StateId>(&s, 1),
+                      std::span<const std::uint8_t>(&none, 1), std::span<const float>(&zero, 1), 0);
 }
 
 void AgentCore::send(std::uint16_t to, const PeerMessage& m) {
@@ -673,13 +695,7 @@ void AgentCore::arrive() {
       index_ = 0;
     }
   }
-  const planner::StateId s = current_state();
-  const bool accepting = model_.accepting[s] != 0;
-  trace(wire::TraceEvent::kArrive, 0, false, 0, false, 0, accepting ? 1 : 0);
-  if (accepting) {
-    ++stats_.accepting_visits;
-    trace(wire::TraceEvent::kAccept);
-  }
+  trace_arrival();
   if (on_detour_ && index_ == detour_via_ && !served_.empty() && !at_provider_)
     arrive_at_provider();
   if (outstanding_.active && !on_detour_) {

@@ -313,6 +313,9 @@ class AgentCore {
              std::uint32_t request = 0, bool has_request = false, PropSet props = 0,
              std::int32_t value = 0);
   void set_mode(AgentMode m);
+  void trace_plan();
+  void trace_arrival();
+  [[nodiscard]] Status stand_at(planner::StateId s);
   void fail(Status s) { errors_ += s == Status::kOk ? 0 : 1; }
 
   TeamView team_{};

@@ -175,8 +175,7 @@ void AgentCore::apply_control() {
     // Value 2: it stands in another group's workspace, in that group's product (props).
     const bool foreign = model_.group != own_model_.group;
     trace(wire::TraceEvent::kBoot, 0, false, 0, false, foreign ? model_.group : 0, foreign ? 2 : 1);
-    trace(wire::TraceEvent::kPlan, 0, false, plan_.gamma(), true, 0,
-          static_cast<std::int32_t>(plan_.size()));
+    trace_plan();
     trace(wire::TraceEvent::kRepair, 0, false, 0, true, 0, 1);
     wire::Return r{0, team_.self, current_state()};
     broadcast(r);
@@ -573,8 +572,7 @@ Status AgentCore::start_inheritance(const Failover& f) {
   set_mode(AgentMode::kInheriting);
   trace(wire::TraceEvent::kInherit, f.task, true, f.failure_id, true, f.group,
         wire::to_fixed_cost(p->cost));
-  trace(wire::TraceEvent::kPlan, 0, false, plan_.gamma(), true, 0,
-        static_cast<std::int32_t>(plan_.size()));
+  trace_plan();
   return Status::kOk;
 }
 
@@ -608,8 +606,7 @@ Status AgentCore::resume_own_task(std::uint16_t leaving, std::uint32_t failure) 
   COUPLET_TRY(install_transfer(u, *p, false, own_model_.group, team_.self));
   set_mode(base_mode());
   returned();
-  trace(wire::TraceEvent::kPlan, 0, false, plan_.gamma(), true, 0,
-        static_cast<std::int32_t>(plan_.size()));
+  trace_plan();
   return Status::kOk;
 }
 
@@ -620,8 +617,7 @@ Status AgentCore::replan_here() {
   index_ = 0;
   on_detour_ = detour_pending_ = detour_swap_ = false;
   detour_.clear();
-  trace(wire::TraceEvent::kPlan, 0, false, plan_.gamma(), true, 0,
-        static_cast<std::int32_t>(plan_.size()));
+  trace_plan();
   return Status::kOk;
 }
 
@@ -641,23 +637,12 @@ void AgentCore::cross_bridge_arrived() {
   index_ = 0;
   if (st != Status::kOk) {
     // No lasso from the entry state (it had one in the union search): stand there.
-    const std::uint8_t none = planner::kNoRequirement;
-    const float zero = 0.0f;
-    fail(plan_.assign(std::span<const planner::StateId>(&bridge_to_, 1),
-                      std::span<const std::uint8_t>(&none, 1), std::span<const float>(&zero, 1),
-                      0));
+    fail(stand_at(bridge_to_));
     fail(st);
   }
   trace(wire::TraceEvent::kModel, bridge_task_, true, 0, false, bridge_group_);
-  const planner::StateId s = current_state();
-  const bool accepting = model_.accepting[s] != 0;
-  trace(wire::TraceEvent::kArrive, 0, false, 0, false, 0, accepting ? 1 : 0);
-  if (accepting) {
-    ++stats_.accepting_visits;
-    trace(wire::TraceEvent::kAccept);
-  }
-  trace(wire::TraceEvent::kPlan, 0, false, plan_.gamma(), true, 0,
-        static_cast<std::int32_t>(plan_.size()));
+  trace_arrival();
+  trace_plan();
   if (replan_pending_) {
     replan_pending_ = false;
     task_ = team_.self;
@@ -810,11 +795,7 @@ Status AgentCore::boot_restart(const TeamView& team, const ModelView& model,
               pick = i;
               picked = true;
             }
-    const std::uint8_t none = planner::kNoRequirement;
-    const float zero = 0.0f;
-    COUPLET_TRY(plan_.assign(std::span<const planner::StateId>(&at[pick], 1),
-                             std::span<const std::uint8_t>(&none, 1),
-                             std::span<const float>(&zero, 1), 0));
+    COUPLET_TRY(stand_at(at[pick]));
     COUPLET_TRY(resume_own_task());
     traces_.clear();
   }
