@@ -11,8 +11,6 @@ namespace couplet::firmware {
 
 namespace {
 
-constexpr std::int32_t kDecline = std::numeric_limits<std::int32_t>::max();
-constexpr double kEps = 1e-9;
 constexpr int kMaxStepsPerTick = 256;
 constexpr double kElectionTimeoutTicks = 4.0;
 
@@ -294,25 +292,28 @@ void AgentCore::on_request(std::uint16_t sender, std::uint32_t sent_tick, const 
     for (std::uint16_t a = 0; a < team_.agent_count; ++a)
       if (a != r.requester && is_candidate(a, p)) e->candidates.set(a);
     e->t_e = r.t_e_ms / 1000.0 - (now_ - sent_tick * team_.tick);
-    bool serving = false;
-    const std::int32_t cost = my_bid(*e, serving);
-    e->bid_sent = true;
-    e->my_real_bid = !serving && cost != kDecline;
-    e->my_serving = serving;
-    const wire::Bid bid{r.request_id,
-                        r.requester,
-                        p,
-                        cost,
-                        team_.self,
-                        static_cast<std::uint8_t>(serving ? wire::kBidAlreadyServing : 0)};
-    for (std::uint16_t a = 0; a < team_.agent_count; ++a)
-      if (a != team_.self && e->candidates.test(a)) {
-        send(a, bid);
-        ++stats_.sent_bid;
-      }
-    trace(wire::TraceEvent::kBidSent, r.requester, true, r.request_id, true, PropSet{1} << p, cost);
-    on_bid(bid);
+    send_bid(*e);
   }
+}
+
+// Eq. 1 (or a decline, or "already serving") to the other candidates, and to itself.
+void AgentCore::send_bid(Election& e) {
+  bool serving = false;
+  const std::int32_t cost = my_bid(e, serving);
+  e.bid_sent = true;
+  e.my_real_bid = !serving && cost != kDecline;
+  e.my_serving = serving;
+  const wire::Bid bid{
+      e.request_id, e.requester, e.prop,
+      cost,         team_.self,  static_cast<std::uint8_t>(serving ? wire::kBidAlreadyServing : 0)};
+  for (std::uint16_t a = 0; a < team_.agent_count; ++a)
+    if (a != team_.self && e.candidates.test(a)) {
+      send(a, bid);
+      ++stats_.sent_bid;
+    }
+  trace(wire::TraceEvent::kBidSent, e.requester, true, e.request_id, true, PropSet{1} << e.prop,
+        cost);
+  on_bid(bid);
 }
 
 std::int32_t AgentCore::my_bid(Election& e, bool& serving) {

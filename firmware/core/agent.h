@@ -9,6 +9,7 @@
 #include <array>
 #include <bitset>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <variant>
 
@@ -307,6 +308,13 @@ class AgentCore {
   [[nodiscard]] std::uint8_t group_of(std::uint16_t agent) const {
     return team_.agent_group[agent];
   }
+
+  void send_bid(Election& e);
+  void warn(std::uint16_t failed, wire::FailureKind kind, std::uint32_t failure_id,
+            std::uint16_t task, std::uint32_t state, std::uint16_t region);
+  // A bid that declines (Eq. 1 and the inheritance cost are fixed point; this is the worst).
+  static constexpr std::int32_t kDecline = std::numeric_limits<std::int32_t>::max();
+  static constexpr double kEps = 1e-9;
 
   void send(std::uint16_t to, const PeerMessage& m);
   void trace(wire::TraceEvent ev, std::uint16_t other = 0, bool has_other = false,

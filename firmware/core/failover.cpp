@@ -16,8 +16,6 @@ namespace couplet::firmware {
 
 namespace {
 
-constexpr std::int32_t kDecline = std::numeric_limits<std::int32_t>::max();
-constexpr double kEps = 1e-9;
 constexpr double kFailoverTimeoutTicks = 4.0;
 
 std::uint32_t failure_id_of(std::uint32_t tick, std::uint16_t agent) {
@@ -29,6 +27,22 @@ std::uint8_t requirement_index(const ModelView& m, PropSet props) {
   for (std::size_t i = 0; i < m.requirements.size(); ++i)
     if (m.requirements[i] == props) return static_cast<std::uint8_t>(i);
   return planner::kNoRequirement;
+}
+
+// Marks the states at[0..n) (all at local region r of `m`, the product of `img`) that enter the
+// task afresh there: their Büchi state is one automaton step from the initial one on r's label,
+// as a bridge enters a task. Returns whether any is.
+bool mark_entries(const image::ImageView& img, const ModelView& m, std::uint32_t r,
+                  const planner::StateId* at, std::uint32_t n, bool* out) {
+  bool any = false;
+  const PropSet label = img.region_labels(r);
+  const std::uint32_t q0 = img.buchi_initial();
+  for (std::uint32_t e = img.buchi_begin(q0); e < img.buchi_end(q0); ++e)
+    for (std::uint32_t c = img.guard_begin(e); c < img.guard_end(e); ++c)
+      if (img.cube(c).holds(label))
+        for (std::uint32_t i = 0; i < n; ++i)
+          if (m.state_q[at[i]] == img.buchi_target(e)) out[i] = any = true;
+  return any;
 }
 
 wire::Mode wire_mode_of(AgentMode m) {
@@ -142,21 +156,30 @@ void AgentCore::check_liveness() {
       if (reporter == kNoAgent) peers_[a].last_heard = tick_;
       continue;
     }
-    wire::Warning w;
-    w.failure_id = failure_id_of(tick_, a);
-    w.failed_agent = a;
-    w.reporter = team_.self;
-    w.kind = wire::FailureKind::kCrash;
-    w.task = peers_[a].task;
-    w.group = group_of(w.task);
-    w.product_state = peers_[a].last_state;
-    w.region = peers_[a].last_region;
-    for (std::size_t h = 0; h < team_.groups.size(); ++h)
-      if ((team_.groups[h].inherits >> w.group) & 1u) w.capacity_mask |= 1u << h;
-    broadcast(w);
-    trace(wire::TraceEvent::kWarningSent, a, true, w.failure_id, true, 0, 1);
-    on_warning(w);
+    warn(a, wire::FailureKind::kCrash, failure_id_of(tick_, a), peers_[a].task,
+         peers_[a].last_state, peers_[a].last_region);
   }
+}
+
+// Broadcasts the Warning for `failed` (which ran `task`'s task, last seen at `state`) and acts
+// on it here too.
+void AgentCore::warn(std::uint16_t failed, wire::FailureKind kind, std::uint32_t failure_id,
+                     std::uint16_t task, std::uint32_t state, std::uint16_t region) {
+  wire::Warning w;
+  w.failure_id = failure_id;
+  w.failed_agent = failed;
+  w.reporter = team_.self;
+  w.kind = kind;
+  w.task = task;
+  w.group = group_of(task);
+  w.product_state = state;
+  w.region = region;
+  for (std::size_t h = 0; h < team_.groups.size(); ++h)
+    if ((team_.groups[h].inherits >> w.group) & 1u) w.capacity_mask |= 1u << h;
+  broadcast(w);
+  trace(wire::TraceEvent::kWarningSent, failed, true, failure_id, true, 0,
+        kind == wire::FailureKind::kCrash ? 1 : 0);
+  on_warning(w);
 }
 
 // --- host control --------------------------------------------------------------------------
@@ -194,20 +217,8 @@ void AgentCore::apply_control() {
       served_.clear();
       at_provider_ = false;
       inherit_pending_ = return_pending_ = false;
-      wire::Warning w;
-      w.failure_id = my_failure_id_;
-      w.failed_agent = team_.self;
-      w.reporter = team_.self;
-      w.kind = wire::FailureKind::kBreak;
-      w.task = task_;
-      w.group = group_of(task_);
-      w.product_state = current_state();
-      w.region = static_cast<std::uint16_t>(region_global(w.product_state));
-      for (std::size_t h = 0; h < team_.groups.size(); ++h)
-        if ((team_.groups[h].inherits >> w.group) & 1u) w.capacity_mask |= 1u << h;
-      broadcast(w);
-      trace(wire::TraceEvent::kWarningSent, team_.self, true, w.failure_id, true, 0, 0);
-      on_warning(w);
+      warn(team_.self, wire::FailureKind::kBreak, my_failure_id_, task_, current_state(),
+           static_cast<std::uint16_t>(region_global(current_state())));
       set_mode(AgentMode::kBroken);
     }
   }
@@ -294,19 +305,7 @@ void AgentCore::on_warning(const wire::Warning& w) {
       e.bids_from.reset();
       e.any_bid = false;
       e.opened_at = now_;
-      if (e.bid_sent && e.candidates.test(team_.self)) {
-        bool serving = false;
-        const std::int32_t cost = my_bid(e, serving);
-        e.my_real_bid = !serving && cost != kDecline;
-        e.my_serving = serving;
-        const wire::Bid bid{
-            e.request_id, e.requester,
-            e.prop,       cost,
-            team_.self,   static_cast<std::uint8_t>(serving ? wire::kBidAlreadyServing : 0)};
-        for (std::uint16_t x = 0; x < team_.agent_count; ++x)
-          if (x != team_.self && e.candidates.test(x)) send(x, bid);
-        on_bid(bid);
-      }
+      if (e.bid_sent && e.candidates.test(team_.self)) send_bid(e);
     }
     ++i;
   }
@@ -725,16 +724,9 @@ Status AgentCore::boot_restart(const TeamView& team, const ModelView& model,
     if (own < team.groups.size() && !team.groups[own].image.empty()) {
       const Result<image::ImageView> img = image::ImageView::from_bytes(team.groups[own].image);
       if (img.ok()) {
-        const PropSet label = img->region_labels(local);
-        const std::uint32_t q0 = img->buchi_initial();
         for (std::uint32_t i = 0; i < n; ++i)
-          if (model.state_q[at[i]] == q0) fresh[i] = any_fresh = true;
-        if (!any_fresh)
-          for (std::uint32_t e = img->buchi_begin(q0); e < img->buchi_end(q0); ++e)
-            for (std::uint32_t c = img->guard_begin(e); c < img->guard_end(e); ++c)
-              if (img->cube(c).holds(label))
-                for (std::uint32_t i = 0; i < n; ++i)
-                  if (model.state_q[at[i]] == img->buchi_target(e)) fresh[i] = any_fresh = true;
+          if (model.state_q[at[i]] == img->buchi_initial()) fresh[i] = any_fresh = true;
+        if (!any_fresh) any_fresh = mark_entries(*img, model, local, at, n, fresh);
       }
     }
     Status best_status = Status::kNotFound;
@@ -769,12 +761,7 @@ Status AgentCore::boot_restart(const TeamView& team, const ModelView& model,
     const Result<image::ImageView> img = image::ImageView::from_bytes(team.groups[found].image);
     if (!img.ok()) return img.status();
     // The own task's lasso from its usual start keeps boot()'s checks; it is replaced below.
-    planner::StateId any_own = 0;
-    for (std::uint32_t s = 0; s < model.state_region.size(); ++s)
-      if (!model.accepting_states.empty()) {
-        any_own = model.accepting_states[0];
-        break;
-      }
+    const planner::StateId any_own = model.accepting_states.empty() ? 0 : model.accepting_states[0];
     COUPLET_TRY(boot(team, model, any_own, workspace, failover));
     COUPLET_TRY(failover.inherited->load(*img, found));
     model_ = failover.inherited->view();
@@ -783,18 +770,10 @@ Status AgentCore::boot_restart(const TeamView& team, const ModelView& model,
     if (n == 0) return Status::kNotFound;
     // Stands in that task's product as if it had just entered it (a bridge's entry: one step of
     // the automaton from its initial state on this region's label), else in its first state.
+    bool entry[kMaxBuchiStates] = {};
     std::uint32_t pick = 0;
-    const PropSet label = img->region_labels(r);
-    const std::uint32_t q0 = img->buchi_initial();
-    bool picked = false;
-    for (std::uint32_t e = img->buchi_begin(q0); e < img->buchi_end(q0) && !picked; ++e)
-      for (std::uint32_t c = img->guard_begin(e); c < img->guard_end(e) && !picked; ++c)
-        if (img->cube(c).holds(label))
-          for (std::uint32_t i = 0; i < n && !picked; ++i)
-            if (model_.state_q[at[i]] == img->buchi_target(e)) {
-              pick = i;
-              picked = true;
-            }
+    if (mark_entries(*img, model_, r, at, n, entry))
+      while (!entry[pick]) ++pick;
     COUPLET_TRY(stand_at(at[pick]));
     COUPLET_TRY(resume_own_task());
     traces_.clear();
