@@ -6,18 +6,17 @@ configs/warehouse-grid.json (the three depot groups on that map, 2 agents each).
   gen_depot_grid.py config       print the scenario JSON
   gen_depot_grid.py ... --stats  also print counts, bordering pairs and tour figures to stderr
 
-Both outputs are checked together (the scenario is linted against the map) on every run.
+Both outputs are checked together (`couplet check` loads the scenario with the map) on every run.
 Standard library only.
 """
 
 import json
 import os
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import depot_checks  # noqa: E402
-import scenario_lint  # noqa: E402
+import scenario_facts  # noqa: E402
 
 CELL = 1.0  # metres per cell
 
@@ -144,29 +143,27 @@ def scenario():
 
 
 def check(scn):
-    """Lints the scenario against the map and asserts the depot constraints."""
+    """Checks the scenario and its map with `couplet check` and asserts the depot constraints."""
     def fail(msg):
         raise SystemExit(f"gen_depot_grid: {msg}")
 
-    with tempfile.TemporaryDirectory() as tmp:
-        os.makedirs(os.path.join(tmp, "maps"))
-        with open(os.path.join(tmp, MAP_NAME), "w", encoding="ascii") as f:
-            f.write(map_text())
-        try:
-            model = scenario_lint.lint(scn, tmp, warn=fail)
-            facts = depot_checks.check_depot(model, CELL, agents=6)
-        except (scenario_lint.LintError, depot_checks.ConstraintError) as e:
-            fail(f"constraint violated: {e}")
+    try:
+        model = scenario_facts.check(scn, {MAP_NAME: map_text()})
+        for w in model.warnings:
+            fail(w)
+        facts = depot_checks.check_depot(model, CELL, agents=6)
+    except (scenario_facts.CheckError, depot_checks.ConstraintError) as e:
+        fail(f"constraint violated: {e}")
     return model, facts
 
 
 def stats(model, facts):
     err = sys.stderr
-    print(f"regions {len(model.regions)}, edges {len(model.edges)}", file=err)
+    print(f"regions {len(model.regions)}, edges {model.edge_count}", file=err)
     for g in model.groups:
-        ws = g["ws"]
-        print(f"{g['name']}: {len(ws)} regions ({len(model.regions_with('b', ws))} belt), "
-              f"{len(model.induced_edges(ws))} edges, {len(g['agents'])} agents", file=err)
+        ws = g.members
+        print(f"{g.name}: {len(ws)} regions ({len(model.regions_with('b', ws))} belt), "
+              f"{g.edges} edges, {len(g.agents)} agents", file=err)
     for name, pairs in facts["borders"].items():
         print(f"borders collectors/{name}: " + ", ".join(f"{u}-{v}" for u, v in pairs),
               file=err)
@@ -188,7 +185,7 @@ def main(argv):
     if argv[0] == "map":
         sys.stdout.write(map_text())
     else:
-        text = scenario_lint.dumps(scn) + "\n"
+        text = scenario_facts.dumps(scn) + "\n"
         assert json.loads(text) == scn
         sys.stdout.write(text)
     if "--stats" in argv:

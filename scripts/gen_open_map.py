@@ -12,10 +12,9 @@ Standard library only; the layout is fixed (no randomness), so the output never 
 import json
 import os
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import scenario_lint  # noqa: E402
+import scenario_facts  # noqa: E402
 
 SIZE = 100
 MAP_NAME = "maps/open-100.map"
@@ -82,23 +81,23 @@ def check(scn):
     def fail(msg):
         raise SystemExit(f"gen_open_map: {msg}")
 
-    with tempfile.TemporaryDirectory() as tmp:
-        os.makedirs(os.path.join(tmp, "maps"))
-        with open(os.path.join(tmp, MAP_NAME), "w", encoding="ascii") as f:
-            f.write(map_text())
-        try:
-            model = scenario_lint.lint(scn, tmp, warn=fail)
-        except scenario_lint.LintError as e:
-            fail(str(e))
+    try:
+        model = scenario_facts.check(scn, {MAP_NAME: map_text()})
+    except scenario_facts.CheckError as e:
+        fail(str(e))
+    for w in model.warnings:
+        fail(w)
     n = len(model.regions)
     if not 9500 <= n <= 10000:
         fail(f"{n} free cells, want about 10,000")
-    dry = {r for r in model.index if "w" not in model.labels_of(r)}
     a, b = model.regions_with("a"), model.regions_with("b")
     if len(a) != 1 or len(b) != 1:
         fail("want exactly one a and one b cell")
-    for agent in GROUP["agents"]:
-        reach = model.reachable(agent["start"], dry)
+    group = model.groups[0]
+    if "w" not in group.avoids:
+        fail("the task does not forbid w ([] !w)")
+    for agent in group.agents:
+        reach = group.distances[agent["start"]]  # off the w cells the task forbids
         if a[0] not in reach or b[0] not in reach:
             fail(f"{agent['id']} cannot reach a and b without crossing w")
     return model
@@ -113,15 +112,14 @@ def main(argv):
     if argv[0] == "map":
         sys.stdout.write(map_text())
     else:
-        text = scenario_lint.dumps(scn) + "\n"
+        text = scenario_facts.dumps(scn) + "\n"
         assert json.loads(text) == scn
         sys.stdout.write(text)
     if "--stats" in argv:
-        dry = {r for r in model.index if "w" not in model.labels_of(r)}
         a, b = model.regions_with("a")[0], model.regions_with("b")[0]
-        print(f"regions {len(model.regions)}, edges {len(model.edges)}, "
+        print(f"regions {len(model.regions)}, edges {model.edge_count}, "
               f"w cells {len(model.regions_with('w'))}, "
-              f"a-b distance off w {model.distances(a, dry)[b]:g} m", file=sys.stderr)
+              f"a-b distance off w {model.groups[0].distances[a][b]:g} m", file=sys.stderr)
     return 0
 
 

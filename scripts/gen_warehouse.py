@@ -6,8 +6,8 @@
   gen_warehouse.py --ascii    print the ASCII picture of the layout instead of the JSON
   gen_warehouse.py --doc      print docs/depot.md (description, picture, figures, parameters)
 
-Every run checks the layout against the constraints the planner relies on and fails loudly.
-Standard library only.
+Every run checks the layout with `couplet check` (build/bin/couplet, or $COUPLET) and against the
+constraints the planner relies on, and fails loudly. Standard library only.
 """
 
 import json
@@ -16,7 +16,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import depot_checks  # noqa: E402
-import scenario_lint  # noqa: E402
+import scenario_facts  # noqa: E402
 
 PITCH = 1.0  # metres between neighbouring cell centres
 PAPER_SIZES = {"collectors": 38, "belt_t": 17, "belt_m": 30}  # Sec. VIII-E
@@ -219,32 +219,32 @@ def dumps(scn):
 
 
 def check_layout(scn):
-    """Lints the scenario and asserts the depot's design constraints."""
+    """Checks the scenario with `couplet check` and asserts the depot's design constraints."""
     def fail(msg):
         raise SystemExit(f"gen_warehouse: {msg}")
 
     try:
-        model = scenario_lint.lint(scn, os.path.dirname(os.path.abspath(__file__)), warn=fail)
+        model = scenario_facts.check(scn)
+        for w in model.warnings:
+            fail(w)
         facts = depot_checks.check_depot(model, PITCH, sizes=PAPER_SIZES, total_regions=108,
                                          agents=14)
-    except (scenario_lint.LintError, depot_checks.ConstraintError) as e:
+    except (scenario_facts.CheckError, depot_checks.ConstraintError) as e:
         fail(f"constraint violated: {e}")
     return model, facts
 
 
 def stats(model, facts):
     err = sys.stderr
-    print(f"regions {len(model.regions)}, edges {len(model.edges)}", file=err)
-    in_ws = set().union(*(g["ws"] for g in model.groups))
-    print(f"regions in no partial workspace: {len(model.index) - len(in_ws)} (the dock)",
+    print(f"regions {len(model.regions)}, edges {model.edge_count}", file=err)
+    in_ws = set().union(*(g.members for g in model.groups))
+    print(f"regions in no partial workspace: {len(model.regions) - len(in_ws)} (the dock)",
           file=err)
     for g in model.groups:
-        ws = g["ws"]
-        belts = len(model.regions_with("b", ws))
-        print(f"{g['name']}: {len(ws)} regions ({belts} belt), "
-              f"{len(model.induced_edges(ws))} edges, {len(g['agents'])} agents, "
-              f"local {' '.join(sorted(g['local']))}, remote {' '.join(sorted(g['remote']))}",
-              file=err)
+        belts = len(model.regions_with("b", g.members))
+        print(f"{g.name}: {len(g.members)} regions ({belts} belt), {g.edges} edges, "
+              f"{len(g.agents)} agents, local {' '.join(sorted(g.local))}, "
+              f"remote {' '.join(sorted(g.remote))}", file=err)
     for name, pairs in facts["borders"].items():
         print(f"borders collectors/{name}: " + ", ".join(f"{u}-{v}" for u, v in pairs),
               file=err)
@@ -345,15 +345,14 @@ config differs from what its generator prints.
 
 
 def doc_text(model, facts):
-    groups = {g["name"]: g for g in model.groups}
-    in_ws = set().union(*(g["ws"] for g in model.groups))
+    in_ws = set().union(*(g.members for g in model.groups))
     fields = {"picture": ascii_picture(), "n_regions": len(model.regions),
-              "n_edges": len(model.edges), "n_dock": len(model.index) - len(in_ws),
+              "n_edges": model.edge_count, "n_dock": len(model.regions) - len(in_ws),
               "cycle": facts["delivery_cycle"]}
-    for name, g in groups.items():
-        fields[f"n_{name}"] = len(g["ws"])
-        fields[f"b_{name}"] = len(model.regions_with("b", g["ws"]))
-        fields[f"e_{name}"] = len(model.induced_edges(g["ws"]))
+    for g in model.groups:
+        fields[f"n_{g.name}"] = len(g.members)
+        fields[f"b_{g.name}"] = len(model.regions_with("b", g.members))
+        fields[f"e_{g.name}"] = g.edges
     for key, name in (("t", "belt_t"), ("m", "belt_m")):
         f = facts["groups"][name]
         fields[f"tour_{key}"] = f["tour"]

@@ -1,3 +1,34 @@
 # Extra CTest entries that are not doctest folders.
 include(${CMAKE_CURRENT_LIST_DIR}/fuzz/fuzz.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/browser/browser.cmake)
+
+# The scenarios in configs/ (label `scripts`): each one loads and checks with `couplet check`
+# (exit 0, no warnings; none of them is meant to be refused), each one matches configs/schema.json
+# by an independent validator (scripts/scenario_lint.py, python3-jsonschema), and the generated
+# ones are what their generators print today (scripts/gen_configs.sh --check, which also checks
+# every generated scenario with `couplet check`).
+file(GLOB COUPLET_CONFIGS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/*.json)
+list(REMOVE_ITEM COUPLET_CONFIGS ${PROJECT_SOURCE_DIR}/configs/schema.json)
+foreach(cfg ${COUPLET_CONFIGS})
+  get_filename_component(cfg_name ${cfg} NAME_WE)
+  add_test(NAME config_check_${cfg_name} COMMAND $<TARGET_FILE:couplet> check ${cfg}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(config_check_${cfg_name} PROPERTIES LABELS scripts TIMEOUT 120
+                       FAIL_REGULAR_EXPRESSION "warning:")
+endforeach()
+add_test(NAME config_schema COMMAND ${PROJECT_SOURCE_DIR}/scripts/scenario_lint.py --quiet
+                                    ${COUPLET_CONFIGS}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(config_schema PROPERTIES LABELS scripts TIMEOUT 120 SKIP_RETURN_CODE 77)
+# The validator is not vacuous: a misspelt key is refused at its JSON path.
+add_test(NAME config_schema_refuses
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/scenario_lint.py
+                 ${PROJECT_SOURCE_DIR}/tests/data/scenario/unknown_key.json
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(config_schema_refuses PROPERTIES LABELS scripts TIMEOUT 120
+                     SKIP_RETURN_CODE 77
+                     PASS_REGULAR_EXPRESSION "unknown_key.json: /groups/0: .*'sped' was unexpected")
+add_test(NAME configs_generated COMMAND ${PROJECT_SOURCE_DIR}/scripts/gen_configs.sh --check
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(configs_generated PROPERTIES LABELS scripts TIMEOUT 300
+                     ENVIRONMENT "COUPLET=$<TARGET_FILE:couplet>")

@@ -298,3 +298,90 @@ TEST_CASE("check --json classifies every task proposition as local or remote") {
   CHECK(j["groups"][0]["remote"] == nlohmann::json::array({"o", "o2"}));
   CHECK(j["groups"][1]["remote"].empty());
 }
+
+namespace {
+
+// small.json with the helpers' task replaced.
+std::string small_with_helpers_task(const std::string& task) {
+  auto text = couplet::testing::read_file(std::string(COUPLET_SOURCE_DIR) +
+                                          "/tests/data/scenario/small.json");
+  const std::string from = "\"task\": \"[]<> t1 && []<> o\"";
+  REQUIRE(text.find(from) != std::string::npos);
+  text.replace(text.find(from), from.size(), "\"task\": \"" + task + "\"");
+  return couplet::testing::temp_file(text);
+}
+
+}  // namespace
+
+TEST_CASE("check --json --graph lists every region and edge as loaded") {
+  const auto r = check("small.json", " --json --graph");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& regions = j["graph"]["regions"];
+  REQUIRE(regions.size() == 6);
+  CHECK(regions[2]["id"] == "c");
+  CHECK(regions[2]["pos"] == nlohmann::json::array({3.0, 4.0}));
+  CHECK(regions[2]["labels"] == nlohmann::json::array({"r"}));
+  CHECK(regions[4]["tags"] == nlohmann::json::array({"dock"}));
+  const auto& edges = j["graph"]["edges"];
+  REQUIRE(edges.size() == 7);
+  CHECK(edges[0]["from"] == "a");
+  CHECK(edges[0]["weight"] == 3.0);  // from the positions
+  CHECK(edges[3]["weight"] == 2.5);
+  CHECK(edges[6]["directed"] == true);
+  CHECK(edges[0]["directed"] == false);
+  CHECK(j["groups"][1]["members"] == nlohmann::json::array({"c", "d", "e", "f"}));
+  CHECK(j["groups"][1]["avoids"].empty());
+  // Without --graph none of it.
+  const auto plain = nlohmann::json::parse(check("small.json", " --json").out);
+  CHECK(!plain.contains("graph"));
+  CHECK(!plain["groups"][0].contains("distances"));
+}
+
+TEST_CASE("check --graph gives distances from labelled regions and starts, edges as directed") {
+  const auto j = nlohmann::json::parse(check("small.json", " --json --graph").out);
+  const auto& d = j["groups"][1]["distances"];
+  // Every region of the helpers' workspace is labelled: all four are sources.
+  CHECK(d.size() == 4);
+  CHECK(d["d"]["c"] == 2.5);
+  CHECK(d["f"]["d"] == 5.0);
+  CHECK(!d["d"].contains("f"));  // f -> d is directed, and b (the way round) is not the helpers'
+  CHECK(d["e"]["e"] == 0.0);
+  // The collectors: a (g, start), b (start), c (r); b-c is 4 m, a-c 5 m.
+  const auto& c = j["groups"][0]["distances"];
+  CHECK(c["b"]["c"] == 4.0);
+  CHECK(c["a"]["c"] == 5.0);
+}
+
+TEST_CASE("check --graph keeps distances off the regions a task forbids for good") {
+  const auto path = small_with_helpers_task("[]<> t1 && []<> o && [] !r");
+  const auto r = couplet::testing::couplet("check " + path + " --json --graph");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& h = j["groups"][1];
+  CHECK(h["avoids"] == nlohmann::json::array({"r"}));
+  CHECK(h["members"].size() == 4);  // c stays in the partial workspace ...
+  const auto& d = h["distances"];
+  CHECK(!d.contains("c"));                                  // ... but is no source and no target
+  CHECK(d["d"] == nlohmann::json::parse(R"({"d": 0.0})"));  // d's only way out was through c
+  CHECK(d["e"]["d"] == 8.0);
+  CHECK(d["f"]["e"] == 3.0);
+}
+
+TEST_CASE("check --graph reads forbidden propositions inside G of a conjunction") {
+  const auto path = small_with_helpers_task("[](!r && !d) && []<> t1 && []<> o");
+  const auto j =
+      nlohmann::json::parse(couplet::testing::couplet("check " + path + " --json --graph").out);
+  CHECK(j["groups"][1]["avoids"] == nlohmann::json::array({"d", "r"}));
+  // Only forever: F !r or G(r -> !o) forbid nothing.
+  const auto weaker = small_with_helpers_task("[]<> t1 && []<> o && <> !r && [](r -> !o)");
+  const auto k =
+      nlohmann::json::parse(couplet::testing::couplet("check " + weaker + " --json --graph").out);
+  CHECK(k["groups"][1]["avoids"].empty());
+}
+
+TEST_CASE("check --graph without --json is an error") {
+  const auto r = check("small.json", " --graph");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--graph needs --json") != std::string::npos);
+}
