@@ -14,6 +14,7 @@
 #include "shared/core/status.h"
 #include "shared/logic/guard.h"
 #include "shared/planner/capacity.h"
+#include "shared/wire/trace_kinds.h"
 
 namespace couplet::wire {
 
@@ -68,7 +69,7 @@ enum class Mode : std::uint8_t {
   kBroken = 3,
   kInheriting = 4
 };
-enum class FailureKind : std::uint8_t { kBreak = 0, kCrash = 1 };
+// FailureKind: shared/wire/trace_kinds.h.
 enum class ClockMode : std::uint8_t { kLockstep = 0, kRealtime = 1 };
 
 inline constexpr std::uint8_t kHelloRestarted = 0x01;  // sender rebooted (repair, Sec. VI)
@@ -275,12 +276,15 @@ enum class TraceEvent : std::uint8_t {
   kPeerLost,
   kFrameDropped,
   kStop,
-  kMode,        // the agent's mode changed; value = new mode (firmware AgentMode)
+  kMode,        // the agent's mode changed; value = new mode (AgentMode, trace_kinds.h)
   kStats,       // end-of-run counter: other = counter id, value = count
   kInheritBid,  // sent an Inherit bid: other = failed agent, request_id = failure, value = cost
   kModel,       // now executes group `props`'s model as the task of `other` (before the kArrive)
   kCount,       // not an event: the number of kinds
 };
+// The wire kind's own name (one per enumerator, e.g. "request_sent"). trace.jsonl names its
+// events differently and folds some kinds together (kRequestSent and kRequestResent are both
+// `request`): those names are host/trace's, listed in docs/trace-format.md.
 [[nodiscard]] const char* to_string(TraceEvent event);
 
 // 32 bytes. Agent to host: one event of the run, recorded in trace.jsonl. A presence byte on the
