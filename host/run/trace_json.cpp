@@ -2,23 +2,18 @@
 
 #include <limits>
 
-#include "firmware/core/agent.h"
+#include "host/trace/write.h"
 #include "shared/wire/run_stats.h"
+#include "shared/wire/trace_kinds.h"
 
 namespace couplet::run {
 namespace {
-
-const char* const kModeNames[] = {"normal", "requesting", "locked", "broken", "inheriting"};
 
 // "p" + std::to_string(n) trips a GCC 12 -Wrestrict false positive; appending does not.
 std::string numbered(const char* prefix, std::size_t n) {
   std::string s = prefix;
   s += std::to_string(n);
   return s;
-}
-
-const char* mode_name(std::int32_t v) {
-  return v >= 0 && v < 5 ? kModeNames[v] : "unknown";
 }
 
 }  // namespace
@@ -37,7 +32,7 @@ std::vector<std::string> global_prop_names(const std::vector<image::ModelData>& 
 }
 
 TraceConverter::TraceConverter(TraceContext context) : ctx_(std::move(context)) {
-  modes_.assign(ctx_.agents.size(), "normal");
+  modes_.assign(ctx_.agents.size(), trace::Mode::kNormal);
   counters_.resize(ctx_.agents.size());
   for (const auto& a : ctx_.agents) {
     models_.push_back(a.model);
@@ -72,8 +67,8 @@ std::optional<std::uint32_t> TraceConverter::q_of(std::uint16_t agent, std::uint
   return m->states[state].buchi;
 }
 
-OrderedJson TraceConverter::props(PropSet set) const {
-  OrderedJson out = OrderedJson::array();
+std::vector<std::string> TraceConverter::props(PropSet set) const {
+  std::vector<std::string> out;
   for (std::size_t b = 0; b < 64; ++b)
     if ((set >> b) & 1u)
       out.push_back(b < ctx_.prop_names.size() ? ctx_.prop_names[b] : numbered("p", b));
@@ -86,276 +81,320 @@ std::string TraceConverter::prop(PropSet set) const {
   return "";
 }
 
-OrderedJson TraceConverter::agent_id(const std::optional<std::uint16_t>& a) const {
-  if (!a) return nullptr;
-  if (*a < ctx_.agents.size()) return ctx_.agents[*a].id;
-  return numbered("agent", *a);
+std::string TraceConverter::agent_name(std::uint16_t a) const {
+  return a < ctx_.agents.size() ? ctx_.agents[a].id : numbered("agent", a);
 }
 
-OrderedJson TraceConverter::common(std::uint32_t stamp, const wire::Trace& t,
-                                   const char* event) const {
-  OrderedJson j;
+std::optional<std::string> TraceConverter::agent_id(const std::optional<std::uint16_t>& a) const {
+  if (!a) return std::nullopt;
+  return agent_name(*a);
+}
+
+trace::Event TraceConverter::stamped(std::uint32_t stamp, std::uint32_t time_ms,
+                                     std::uint16_t agent, trace::Body body) const {
   const std::uint32_t tick = tick_of(stamp);
-  j["tick"] = tick;
-  j["t"] = ctx_.realtime ? t.time_ms / 1000.0 : tick * ctx_.tick_seconds;
-  j["agent"] = t.agent < ctx_.agents.size() ? ctx_.agents[t.agent].id : numbered("agent", t.agent);
-  j["event"] = event;
-  return j;
+  return {tick, ctx_.realtime ? time_ms / 1000.0 : tick * ctx_.tick_seconds, agent_name(agent),
+          std::move(body)};
 }
 
-std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wire::Trace& t) {
-  using E = wire::TraceEvent;
-  if (t.agent >= ctx_.agents.size()) return std::nullopt;
-  if (t.event == E::kStats) {
-    absorb_stats(stamp, t);
-    return std::nullopt;
-  }
+namespace {
+
+using E = wire::TraceEvent;
+
+// A cost in fixed point; the largest value means none (infinite).
+std::optional<double> cost_of(const wire::Trace& t) {
+  if (t.value == std::numeric_limits<std::int32_t>::max()) return std::nullopt;
+  return t.value / 1000.0;
+}
+
+// A failure id; 0 is none (a restarted agent does not know its failure's id; no id is 0,
+// (tick << 8) | agent).
+std::optional<std::uint32_t> failure_of(const wire::Trace& t) {
+  if (t.request_id && *t.request_id != 0) return t.request_id;
+  return std::nullopt;
+}
+
+wire::FailureKind failure_kind(const wire::Trace& t) {
+  return t.value == 1 ? wire::FailureKind::kCrash : wire::FailureKind::kBreak;
+}
+
+std::optional<trace::Mode> mode_of(std::int32_t v) {
+  if (v < 0 || v >= static_cast<std::int32_t>(wire::AgentMode::kCount)) return std::nullopt;
+  return static_cast<trace::Mode>(v);
+}
+
+wire::WaitReason wait_reason(std::int32_t v) {
+  if (v == static_cast<std::int32_t>(wire::WaitReason::kLocked)) return wire::WaitReason::kLocked;
+  if (v == static_cast<std::int32_t>(wire::WaitReason::kElection))
+    return wire::WaitReason::kElection;
+  return wire::WaitReason::kReplies;
+}
+
+}  // namespace
+
+template <class B>
+B TraceConverter::placed(const wire::Trace& t) const {
+  B b;
+  b.region = region_of(t.agent, t.product_state, t.region);
+  b.state = t.product_state;
+  return b;
+}
+
+std::optional<trace::Body> TraceConverter::motion(const wire::Trace& t) {
   const std::uint16_t a = t.agent;
-  const auto where = [&](OrderedJson& j) {
-    j["region"] = region_of(a, t.product_state, t.region);
-    j["state"] = t.product_state;
-  };
-  const auto with_q = [&](OrderedJson& j) {
-    if (auto q = q_of(a, t.product_state)) j["q"] = *q;
-  };
-  const auto request = [&]() -> OrderedJson {
-    return t.request_id ? OrderedJson(*t.request_id) : OrderedJson(nullptr);
-  };
-  const auto cost = [&]() -> OrderedJson {
-    if (t.value == std::numeric_limits<std::int32_t>::max()) return nullptr;
-    return t.value / 1000.0;
-  };
-  OrderedJson j;
   switch (t.event) {
-    case E::kBoot:
+    case E::kBoot: {
       // Whatever it ran before a crash, a booted agent runs its own task in its own model —
-      // unless it restarted in another group's workspace (value 2, props = that group), where it
-      // stands in that group's product until it has walked back.
+      // unless it restarted in another group's workspace, where it stands in that group's
+      // product (props = the group) until it has walked back.
+      const auto kind = static_cast<wire::BootKind>(t.value);
       models_[a] = ctx_.agents[a].model;
       model_names_[a] = ctx_.agents[a].group;
-      if (t.value == 2 && t.props < ctx_.groups.size()) {
+      if (kind == wire::BootKind::kRestartForeign && t.props < ctx_.groups.size()) {
         models_[a] = ctx_.groups[t.props].model;
         model_names_[a] = group_name(t.props);
       }
-      j = common(stamp, t, "boot");
-      where(j);
-      with_q(j);
-      j["mode"] = "normal";
-      j["model"] = model_names_[a];
-      j["restart"] = t.value == 1 || t.value == 2;
-      modes_[a] = "normal";
-      break;
+      auto b = placed<trace::Boot>(t);
+      b.q = q_of(a, t.product_state);
+      b.model = model_names_[a];
+      b.restart = kind == wire::BootKind::kRestart || kind == wire::BootKind::kRestartForeign;
+      modes_[a] = trace::Mode::kNormal;
+      return b;
+    }
     case E::kPlan:
-      j = common(stamp, t, "plan");
-      j["gamma"] = request();
-      j["length"] = t.value;
-      break;
-    case E::kArrive:
-      j = common(stamp, t, "arrive");
-      where(j);
-      with_q(j);
-      j["accepting"] = t.value == 1;
-      break;
+      return trace::Plan{t.request_id, t.value};
+    case E::kArrive: {
+      auto b = placed<trace::Arrive>(t);
+      b.q = q_of(a, t.product_state);
+      b.accepting = t.value == static_cast<std::int32_t>(wire::Arrival::kAccepting);
+      return b;
+    }
     case E::kDepart: {
-      j = common(stamp, t, "depart");
-      j["region"] = region_of(a, t.product_state, t.region);
+      auto b = placed<trace::Depart>(t);
       // `other` is the global region, right even when `next` is a state of the model this
       // agent is about to switch to (a bridge, failures-contract.md).
       if (t.other)
-        j["to"] = region_of(a, std::numeric_limits<std::uint32_t>::max(), *t.other);
+        b.to = region_of(a, std::numeric_limits<std::uint32_t>::max(), *t.other);
       else if (t.request_id)
-        j["to"] = region_of(a, *t.request_id, t.region);
-      j["state"] = t.product_state;
-      j["next"] = request();
-      break;
+        b.to = region_of(a, *t.request_id, t.region);
+      b.next = t.request_id;
+      return b;
     }
     case E::kAccept:
-      j = common(stamp, t, "accept");
-      where(j);
-      break;
-    case E::kRequestSent:
-    case E::kRequestResent:
-      j = common(stamp, t, "request");
-      // trace-format's `region` of a request is the coupled region, which the event does not
-      // carry; the requester's own state is still useful.
-      j["state"] = t.product_state;
-      j["request"] = request();
-      j["props"] = props(t.props);
-      j["te"] = t.value / 1000.0;
-      j["resend"] = t.event == E::kRequestResent ? 1 : 0;
-      break;
-    case E::kBidSent:
-      j = common(stamp, t, "bid");
-      j["requester"] = agent_id(t.other);
-      j["request"] = request();
-      j["prop"] = prop(t.props);
-      j["cost"] = cost();
-      break;
-    case E::kElected:
-      j = common(stamp, t, "elected");
-      where(j);
-      j["requester"] = agent_id(t.other);
-      j["request"] = request();
-      j["prop"] = prop(t.props);
-      j["cost"] = cost();
-      break;
-    case E::kReplySent:
-      j = common(stamp, t, "reply");
-      where(j);
-      j["requester"] = agent_id(t.other);
-      j["request"] = request();
-      j["prop"] = prop(t.props);
-      break;
-    case E::kReplyReceived:
-      j = common(stamp, t, "replied");
-      where(j);
-      j["helper"] = agent_id(t.other);
-      j["request"] = request();
-      j["prop"] = prop(t.props);
-      break;
-    case E::kWaitBegin:
-      j = common(stamp, t, "wait");
-      where(j);
-      j["reason"] = t.value == firmware::kWaitLocked     ? "locked"
-                    : t.value == firmware::kWaitElection ? "election"
-                                                         : "replies";
-      break;
-    case E::kWaitEnd:
-      j = common(stamp, t, "wait_end");
-      where(j);
-      break;
-    case E::kConfirmSent:
-      j = common(stamp, t, "confirm");
-      where(j);
-      j["request"] = request();
-      j["props"] = props(t.props);
-      break;
-    case E::kConfirmReceived:
-      j = common(stamp, t, "confirmed");
-      where(j);
-      j["requester"] = agent_id(t.other);
-      j["request"] = request();
-      break;
-    case E::kUnlock:
-      j = common(stamp, t, "unlock");
-      where(j);
-      if (t.value == 1) {
-        j["reason"] = "requester_failed";
-        j["requester"] = agent_id(t.other);
-      } else {
-        j["reason"] = "confirmed";
-      }
-      break;
-    case E::kUnlockTimeout:
-      j = common(stamp, t, "unlock");
-      where(j);
-      j["reason"] = "timeout";
-      break;
-    case E::kMode:
-      j = common(stamp, t, "mode");
-      where(j);
-      j["mode"] = mode_name(t.value);
-      j["previous"] = modes_[a];
-      modes_[a] = mode_name(t.value);
-      break;
-    case E::kBreak:
-      j = common(stamp, t, "break");
-      where(j);
-      j["kind"] = "break";
-      j["failure"] = request();
-      break;
-    case E::kRepair:
-      j = common(stamp, t, "repair");
-      where(j);
-      j["kind"] = t.value == 1 ? "crash" : "break";
-      // A restarted agent does not know its failure's id (0): no id is 0, (tick << 8) | agent.
-      j["failure"] =
-          t.request_id && *t.request_id != 0 ? OrderedJson(*t.request_id) : OrderedJson(nullptr);
-      break;
-    case E::kWarningSent:
-    case E::kWarningReceived:
-      j = common(stamp, t, "warning");
-      where(j);
-      j["failed"] = agent_id(t.other);
-      j["failure"] = request();
-      j["kind"] = t.value == 1 ? "crash" : "break";
-      j["sent"] = t.event == E::kWarningSent;
-      break;
-    case E::kInheritBid:
-      j = common(stamp, t, "inherit_bid");
-      where(j);
-      j["failed"] = agent_id(t.other);
-      j["failure"] = request();
-      j["cost"] = cost();
-      break;
-    case E::kInherit:
-      j = common(stamp, t, "inherit");
-      where(j);
-      j["failed"] = agent_id(t.other);
-      j["task"] = agent_id(t.other);
-      j["failure"] = request();
-      j["cost"] = cost();
-      j["model"] = group_name(t.props);
-      break;
+      return placed<trace::Accept>(t);
+    case E::kMode: {
+      const auto mode = mode_of(t.value);
+      if (!mode) return std::nullopt;  // not a mode: nothing a reader could take
+      auto b = placed<trace::ModeChange>(t);
+      b.mode = *mode;
+      b.previous = modes_[a];
+      modes_[a] = *mode;
+      return b;
+    }
     case E::kModel: {
       // From here on this agent's states are states of that group's product.
       const std::uint64_t g = t.props;
       models_[a] = g < ctx_.groups.size() ? ctx_.groups[g].model : nullptr;
       model_names_[a] = group_name(g);
-      j = common(stamp, t, "model");
-      where(j);
-      with_q(j);
-      j["model"] = model_names_[a];
-      j["task"] = agent_id(t.other);
-      break;
+      auto b = placed<trace::ModelSwitch>(t);
+      b.q = q_of(a, t.product_state);
+      b.model = model_names_[a];
+      b.task = agent_id(t.other);
+      return b;
     }
-    case E::kReturn:
-      j = common(stamp, t, "return");
-      where(j);
-      j["failure"] =
-          t.request_id && *t.request_id != 0 ? OrderedJson(*t.request_id) : OrderedJson(nullptr);
-      j["role"] = t.value == 1 ? "inheritor" : "repaired";
-      j["repaired"] = t.value == 1 ? agent_id(t.other) : agent_id(t.other.value_or(a));
-      j["model"] = ctx_.agents[a].group;
-      break;
-    case E::kPeerUp:
-    case E::kPeerLost:
-      j = common(stamp, t, t.event == E::kPeerUp ? "peer_up" : "peer_lost");
-      j["peer"] = agent_id(t.other);
-      j["reason"] = t.event == E::kPeerUp ? "connected" : "closed";
-      break;
-    case E::kFrameDropped:
-      j = common(stamp, t, "dropped");
-      j["peer"] = agent_id(t.other);
-      j["reason"] = t.value >= 0 && t.value < static_cast<std::int32_t>(wire::DropReason::kCount)
-                        ? wire::to_string(static_cast<wire::DropReason>(t.value))
-                        : "unknown";
-      j["count"] = t.request_id.value_or(1);
-      break;
     default:
-      j = common(stamp, t, wire::to_string(t.event));
-      where(j);
-      if (t.other) j["other"] = *t.other;
-      if (t.request_id) j["request"] = *t.request_id;
-      if (t.props != 0) j["props"] = props(t.props);
-      j["value"] = t.value;
-      break;
+      return std::nullopt;
   }
-  return j;
+}
+
+std::optional<trace::Body> TraceConverter::requesting(const wire::Trace& t) const {
+  switch (t.event) {
+    case E::kRequestSent:
+    case E::kRequestResent:
+      // trace-format's `region` of a request is the coupled region, which the event does not
+      // carry; the requester's own state is still useful.
+      return trace::Request{t.product_state, t.request_id, props(t.props), t.value / 1000.0,
+                            t.event == E::kRequestResent ? 1 : 0};
+    case E::kReplyReceived: {
+      auto b = placed<trace::Replied>(t);
+      b.helper = agent_id(t.other);
+      b.request = t.request_id;
+      b.prop = prop(t.props);
+      return b;
+    }
+    case E::kWaitBegin: {
+      auto b = placed<trace::Wait>(t);
+      b.reason = wait_reason(t.value);
+      return b;
+    }
+    case E::kWaitEnd:
+      return placed<trace::WaitEnd>(t);
+    case E::kConfirmSent: {
+      auto b = placed<trace::Confirm>(t);
+      b.request = t.request_id;
+      b.props = props(t.props);
+      return b;
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
+std::optional<trace::Body> TraceConverter::helping(const wire::Trace& t) const {
+  switch (t.event) {
+    case E::kBidSent:
+      return trace::Bid{agent_id(t.other), t.request_id, prop(t.props), cost_of(t)};
+    case E::kElected: {
+      auto b = placed<trace::Elected>(t);
+      b.requester = agent_id(t.other);
+      b.request = t.request_id;
+      b.prop = prop(t.props);
+      b.cost = cost_of(t);
+      return b;
+    }
+    case E::kReplySent: {
+      auto b = placed<trace::Reply>(t);
+      b.requester = agent_id(t.other);
+      b.request = t.request_id;
+      b.prop = prop(t.props);
+      return b;
+    }
+    case E::kConfirmReceived: {
+      auto b = placed<trace::Confirmed>(t);
+      b.requester = agent_id(t.other);
+      b.request = t.request_id;
+      return b;
+    }
+    case E::kUnlock:
+    case E::kUnlockTimeout: {
+      auto b = placed<trace::Unlock>(t);
+      b.reason = wire::UnlockReason::kConfirmed;
+      if (t.event == E::kUnlockTimeout) {
+        b.reason = wire::UnlockReason::kTimeout;
+      } else if (t.value == static_cast<std::int32_t>(wire::UnlockReason::kRequesterFailed)) {
+        b.reason = wire::UnlockReason::kRequesterFailed;
+        b.requester = agent_id(t.other);
+      }
+      return b;
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
+std::optional<trace::Body> TraceConverter::failing(const wire::Trace& t) const {
+  switch (t.event) {
+    case E::kBreak: {
+      auto b = placed<trace::Break>(t);
+      b.kind = wire::FailureKind::kBreak;
+      b.failure = t.request_id;
+      return b;
+    }
+    case E::kRepair: {
+      auto b = placed<trace::Repair>(t);
+      b.kind = failure_kind(t);
+      b.failure = failure_of(t);
+      return b;
+    }
+    case E::kWarningSent:
+    case E::kWarningReceived: {
+      auto b = placed<trace::Warning>(t);
+      b.failed = agent_id(t.other);
+      b.failure = t.request_id;
+      b.kind = failure_kind(t);
+      b.sent = t.event == E::kWarningSent;
+      return b;
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
+std::optional<trace::Body> TraceConverter::inheriting(const wire::Trace& t) const {
+  const std::uint16_t a = t.agent;
+  switch (t.event) {
+    case E::kInheritBid: {
+      auto b = placed<trace::InheritBid>(t);
+      b.failed = agent_id(t.other);
+      b.failure = t.request_id;
+      b.cost = cost_of(t);
+      return b;
+    }
+    case E::kInherit: {
+      auto b = placed<trace::Inherit>(t);
+      b.failed = agent_id(t.other);
+      b.task = agent_id(t.other);
+      b.failure = t.request_id;
+      b.cost = cost_of(t);
+      b.model = group_name(t.props);
+      return b;
+    }
+    case E::kReturn: {
+      auto b = placed<trace::Return>(t);
+      const bool inheritor = t.value == static_cast<std::int32_t>(wire::ReturnRole::kInheritor);
+      b.failure = failure_of(t);
+      b.role = inheritor ? wire::ReturnRole::kInheritor : wire::ReturnRole::kRepaired;
+      b.repaired = inheritor ? agent_id(t.other) : agent_id(t.other.value_or(a));
+      b.model = ctx_.agents[a].group;
+      return b;
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
+std::optional<trace::Body> TraceConverter::linking(const wire::Trace& t) const {
+  switch (t.event) {
+    case E::kPeerUp:
+      return trace::PeerUp{agent_id(t.other), trace::PeerReason::kConnected};
+    case E::kPeerLost:
+      return trace::PeerLost{agent_id(t.other), trace::PeerReason::kClosed};
+    case E::kFrameDropped:
+      if (t.value < 0 || t.value >= static_cast<std::int32_t>(wire::DropReason::kCount))
+        return std::nullopt;  // not a reason: nothing a reader could take
+      return trace::Dropped{agent_id(t.other), static_cast<wire::DropReason>(t.value),
+                            t.request_id.value_or(1)};
+    default:
+      return std::nullopt;
+  }
+}
+
+std::optional<trace::Event> TraceConverter::convert_event(std::uint32_t stamp,
+                                                          const wire::Trace& t) {
+  if (t.agent >= ctx_.agents.size()) return std::nullopt;
+  if (t.event == E::kStats) {
+    absorb_stats(stamp, t);
+    return std::nullopt;
+  }
+  std::optional<trace::Body> body = motion(t);
+  if (!body) body = requesting(t);
+  if (!body) body = helping(t);
+  if (!body) body = failing(t);
+  if (!body) body = inheriting(t);
+  if (!body) body = linking(t);
+  if (!body) return std::nullopt;
+  return stamped(stamp, t.time_ms, t.agent, std::move(*body));
+}
+
+std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wire::Trace& t) {
+  auto e = convert_event(stamp, t);
+  if (!e) return std::nullopt;
+  return trace::to_json(*e);
+}
+
+trace::Event TraceConverter::crash(std::uint32_t stamp, std::uint16_t agent, std::uint16_t region,
+                                   std::uint32_t time_ms) {
+  const auto& regions = ctx_.scenario->workspace.regions;
+  trace::Crash b;
+  b.kind = wire::FailureKind::kCrash;
+  b.region = region < regions.size() ? regions[region].id : numbered("r", region);
+  if (agent < modes_.size()) modes_[agent] = trace::Mode::kCrashed;
+  return stamped(stamp, time_ms, agent, std::move(b));
 }
 
 OrderedJson TraceConverter::crash_event(std::uint32_t stamp, std::uint16_t agent,
                                         std::uint16_t region, std::uint32_t time_ms) {
-  wire::Trace t;
-  t.agent = agent;
-  t.time_ms = time_ms;
-  OrderedJson j = common(stamp, t, "crash");
-  j["kind"] = "crash";
-  j["failure"] = nullptr;
-  const auto& regions = ctx_.scenario->workspace.regions;
-  j["region"] = region < regions.size() ? regions[region].id : numbered("r", region);
-  if (agent < modes_.size()) modes_[agent] = "crashed";
-  return j;
+  return trace::to_json(crash(stamp, agent, region, time_ms));
 }
 
 void TraceConverter::absorb_stats(std::uint32_t stamp, const wire::Trace& t) {
@@ -415,19 +454,16 @@ void TraceConverter::absorb_stats(std::uint32_t stamp, const wire::Trace& t) {
   }
 }
 
-OrderedJson TraceConverter::stats_event(std::uint16_t agent) const {
+trace::Event TraceConverter::stats(std::uint16_t agent) const {
   const AgentCounters& c = counters_.at(agent);
-  wire::Trace t;
-  t.agent = agent;
-  t.time_ms = ctx_.realtime ? c.stamp : static_cast<std::uint32_t>(c.stamp * ctx_.tick_ms);
-  OrderedJson j = common(c.stamp, t, "stats");
+  const auto time_ms = ctx_.realtime ? c.stamp : static_cast<std::uint32_t>(c.stamp * ctx_.tick_ms);
   // Only counters that repeat exactly between identical lockstep runs: timings, connection
   // attempts and allocation counts go to summary.json.
-  j["sent"] = c.sent;
-  j["received"] = c.received;
-  j["dropped"] = c.dropped;
-  j["resent"] = c.resent;
-  return j;
+  return stamped(c.stamp, time_ms, agent, trace::Stats{c.sent, c.received, c.dropped, c.resent});
+}
+
+OrderedJson TraceConverter::stats_event(std::uint16_t agent) const {
+  return trace::to_json(stats(agent));
 }
 
 }  // namespace couplet::run

@@ -50,7 +50,8 @@ struct Fixture {
   }
 };
 
-wire::Trace trace(std::uint16_t agent, E event, std::uint32_t state = 0, std::int32_t value = 0) {
+wire::Trace wire_trace(std::uint16_t agent, E event, std::uint32_t state = 0,
+                       std::int32_t value = 0) {
   wire::Trace t;
   t.agent = agent;
   t.event = event;
@@ -80,112 +81,112 @@ constexpr std::uint32_t kFailure = (40u << 8) | 1u;  // c2 failed, warned at tic
 TEST_CASE("an inheritor's states are read in the inherited model from its model event on") {
   const Fixture f;
   TraceConverter c(f.context());
-  CHECK(convert(c, 0, trace(2, E::kBoot, 0)) ==
+  CHECK(convert(c, 0, wire_trace(2, E::kBoot, 0)) ==
         R"({"tick":0,"t":0.0,"agent":"bt1","event":"boot","region":"c","state":0,"q":0,)"
         R"("mode":"normal","model":"belt","restart":false})");
-  CHECK(convert(c, 40, with(trace(2, E::kWarningReceived, 0, 1), 1, kFailure)) ==
+  CHECK(convert(c, 40, with(wire_trace(2, E::kWarningReceived, 0, 1), 1, kFailure)) ==
         R"({"tick":40,"t":20.0,"agent":"bt1","event":"warning","region":"c","state":0,)"
         R"("failed":"c2","failure":10241,"kind":"crash","sent":false})");
-  CHECK(convert(c, 40, with(trace(2, E::kInheritBid, 0, 2500), 1, kFailure)) ==
+  CHECK(convert(c, 40, with(wire_trace(2, E::kInheritBid, 0, 2500), 1, kFailure)) ==
         R"({"tick":40,"t":20.0,"agent":"bt1","event":"inherit_bid","region":"c","state":0,)"
         R"("failed":"c2","failure":10241,"cost":2.5})");
   CHECK(convert(c, 40,
-                with(trace(2, E::kInheritBid, 0, std::numeric_limits<std::int32_t>::max()), 1,
+                with(wire_trace(2, E::kInheritBid, 0, std::numeric_limits<std::int32_t>::max()), 1,
                      kFailure))
             .find(R"("cost":null)") != std::string::npos);
-  CHECK(convert(c, 41, with(trace(2, E::kInherit, 0, 3000), 1, kFailure, 0)) ==
+  CHECK(convert(c, 41, with(wire_trace(2, E::kInherit, 0, 3000), 1, kFailure, 0)) ==
         R"({"tick":41,"t":20.5,"agent":"bt1","event":"inherit","region":"c","state":0,)"
         R"("failed":"c2","task":"c2","failure":10241,"cost":3.0,"model":"collectors"})");
-  CHECK(convert(c, 41, trace(2, E::kMode, 0, 4)) ==
+  CHECK(convert(c, 41, wire_trace(2, E::kMode, 0, 4)) ==
         R"({"tick":41,"t":20.5,"agent":"bt1","event":"mode","region":"c","state":0,)"
         R"("mode":"inheriting","previous":"normal"})");
   // Before the switch, state 1 is belt's <d, q2>.
-  CHECK(convert(c, 42, trace(2, E::kArrive, 1)).find(R"("region":"d","state":1,"q":2)") !=
+  CHECK(convert(c, 42, wire_trace(2, E::kArrive, 1)).find(R"("region":"d","state":1,"q":2)") !=
         std::string::npos);
   // The bridge: from here, state 1 is collectors' <b, q1>.
-  CHECK(convert(c, 45, with(trace(2, E::kModel, 1), 1, std::nullopt, 0)) ==
+  CHECK(convert(c, 45, with(wire_trace(2, E::kModel, 1), 1, std::nullopt, 0)) ==
         R"({"tick":45,"t":22.5,"agent":"bt1","event":"model","region":"b","state":1,"q":1,)"
         R"("model":"collectors","task":"c2"})");
-  CHECK(convert(c, 45, trace(2, E::kArrive, 1, 1)) ==
+  CHECK(convert(c, 45, wire_trace(2, E::kArrive, 1, 1)) ==
         R"({"tick":45,"t":22.5,"agent":"bt1","event":"arrive","region":"b","state":1,"q":1,)"
         R"("accepting":true})");
-  CHECK(convert(c, 46, trace(2, E::kArrive, 0)).find(R"("region":"a","state":0,"q":0)") !=
+  CHECK(convert(c, 46, wire_trace(2, E::kArrive, 0)).find(R"("region":"a","state":0,"q":0)") !=
         std::string::npos);
   // A depart names its destination by the global region, right across a bridge as well.
-  auto depart = with(trace(2, E::kDepart, 0), 3, 2);
+  auto depart = with(wire_trace(2, E::kDepart, 0), 3, 2);
   depart.region = 0;
   CHECK(convert(c, 47, depart).find(R"("region":"a","to":"d","state":0,"next":2)") !=
         std::string::npos);
   // Only this agent switched: c1 still reads collectors, and belt's agents are unaffected.
-  CHECK(convert(c, 47, trace(0, E::kArrive, 1)).find(R"("region":"b")") != std::string::npos);
+  CHECK(convert(c, 47, wire_trace(0, E::kArrive, 1)).find(R"("region":"b")") != std::string::npos);
 
   // The return: the inheritor announces it and bridges back to its own model.
-  CHECK(convert(c, 80, with(trace(2, E::kReturn, 0, 1), 1, kFailure)) ==
+  CHECK(convert(c, 80, with(wire_trace(2, E::kReturn, 0, 1), 1, kFailure)) ==
         R"({"tick":80,"t":40.0,"agent":"bt1","event":"return","region":"a","state":0,)"
         R"("failure":10241,"role":"inheritor","repaired":"c2","model":"belt"})");
-  CHECK(convert(c, 84, with(trace(2, E::kModel, 2), 2, std::nullopt, 1)) ==
+  CHECK(convert(c, 84, with(wire_trace(2, E::kModel, 2), 2, std::nullopt, 1)) ==
         R"({"tick":84,"t":42.0,"agent":"bt1","event":"model","region":"b","state":2,"q":1,)"
         R"("model":"belt","task":"bt1"})");
-  CHECK(convert(c, 85, trace(2, E::kArrive, 1)).find(R"("region":"d","state":1,"q":2)") !=
+  CHECK(convert(c, 85, wire_trace(2, E::kArrive, 1)).find(R"("region":"d","state":1,"q":2)") !=
         std::string::npos);
 }
 
 TEST_CASE("a crash, the host's crash line and a restart boot reset the agent's model") {
   const Fixture f;
   TraceConverter c(f.context());
-  (void)convert(c, 0, trace(1, E::kBoot, 0));
+  (void)convert(c, 0, wire_trace(1, E::kBoot, 0));
   // c2 had switched to belt's model (say it was inheriting) when it crashed.
-  (void)convert(c, 10, with(trace(1, E::kModel, 1), 2, std::nullopt, 1));
-  CHECK(convert(c, 11, trace(1, E::kArrive, 1)).find(R"("region":"d")") != std::string::npos);
+  (void)convert(c, 10, with(wire_trace(1, E::kModel, 1), 2, std::nullopt, 1));
+  CHECK(convert(c, 11, wire_trace(1, E::kArrive, 1)).find(R"("region":"d")") != std::string::npos);
   CHECK(c.crash_event(20, 1, 3, 10000).dump() ==
         R"({"tick":20,"t":10.0,"agent":"c2","event":"crash","kind":"crash","failure":null,)"
         R"("region":"d"})");
-  CHECK(convert(c, 60, trace(1, E::kBoot, 1, 1)) ==
+  CHECK(convert(c, 60, wire_trace(1, E::kBoot, 1, 1)) ==
         R"({"tick":60,"t":30.0,"agent":"c2","event":"boot","region":"b","state":1,"q":1,)"
         R"("mode":"normal","model":"collectors","restart":true})");
-  CHECK(convert(c, 60, with(trace(1, E::kRepair, 1, 1), std::nullopt, 0)) ==
+  CHECK(convert(c, 60, with(wire_trace(1, E::kRepair, 1, 1), std::nullopt, 0)) ==
         R"({"tick":60,"t":30.0,"agent":"c2","event":"repair","region":"b","state":1,)"
         R"("kind":"crash","failure":null})");
-  CHECK(convert(c, 60, with(trace(1, E::kReturn, 1, 0), 1, 0)) ==
+  CHECK(convert(c, 60, with(wire_trace(1, E::kReturn, 1, 0), 1, 0)) ==
         R"({"tick":60,"t":30.0,"agent":"c2","event":"return","region":"b","state":1,)"
         R"("failure":null,"role":"repaired","repaired":"c2","model":"collectors"})");
   // Its state 0 is collectors' <a, q0> again.
-  CHECK(convert(c, 61, trace(1, E::kArrive, 0)).find(R"("region":"a","state":0,"q":0)") !=
+  CHECK(convert(c, 61, wire_trace(1, E::kArrive, 0)).find(R"("region":"a","state":0,"q":0)") !=
         std::string::npos);
 }
 
 TEST_CASE("break, repair, warnings sent, unlock reasons and modes") {
   const Fixture f;
   TraceConverter c(f.context());
-  (void)convert(c, 0, trace(0, E::kBoot, 1));
+  (void)convert(c, 0, wire_trace(0, E::kBoot, 1));
   const std::uint32_t id = (12u << 8) | 0u;
-  CHECK(convert(c, 12, with(trace(0, E::kBreak, 1), std::nullopt, id)) ==
+  CHECK(convert(c, 12, with(wire_trace(0, E::kBreak, 1), std::nullopt, id)) ==
         R"({"tick":12,"t":6.0,"agent":"c1","event":"break","region":"b","state":1,)"
         R"("kind":"break","failure":3072})");
-  CHECK(convert(c, 12, trace(0, E::kMode, 1, 3)).find(R"("mode":"broken","previous":"normal")") !=
-        std::string::npos);
-  CHECK(convert(c, 12, with(trace(0, E::kWarningSent, 1, 0), 0, id)) ==
+  CHECK(convert(c, 12, wire_trace(0, E::kMode, 1, 3))
+            .find(R"("mode":"broken","previous":"normal")") != std::string::npos);
+  CHECK(convert(c, 12, with(wire_trace(0, E::kWarningSent, 1, 0), 0, id)) ==
         R"({"tick":12,"t":6.0,"agent":"c1","event":"warning","region":"b","state":1,)"
         R"("failed":"c1","failure":3072,"kind":"break","sent":true})");
-  CHECK(convert(c, 30, with(trace(0, E::kRepair, 1, 0), std::nullopt, id)) ==
+  CHECK(convert(c, 30, with(wire_trace(0, E::kRepair, 1, 0), std::nullopt, id)) ==
         R"({"tick":30,"t":15.0,"agent":"c1","event":"repair","region":"b","state":1,)"
         R"("kind":"break","failure":3072})");
-  CHECK(convert(c, 30, trace(0, E::kMode, 1, 0)).find(R"("mode":"normal","previous":"broken")") !=
-        std::string::npos);
+  CHECK(convert(c, 30, wire_trace(0, E::kMode, 1, 0))
+            .find(R"("mode":"normal","previous":"broken")") != std::string::npos);
 
-  CHECK(convert(c, 31, with(trace(2, E::kUnlock, 0, 1), 1)) ==
+  CHECK(convert(c, 31, with(wire_trace(2, E::kUnlock, 0, 1), 1)) ==
         R"({"tick":31,"t":15.5,"agent":"bt1","event":"unlock","region":"c","state":0,)"
         R"("reason":"requester_failed","requester":"c2"})");
-  CHECK(convert(c, 32, trace(2, E::kUnlock, 0, 0)) ==
+  CHECK(convert(c, 32, wire_trace(2, E::kUnlock, 0, 0)) ==
         R"({"tick":32,"t":16.0,"agent":"bt1","event":"unlock","region":"c","state":0,)"
         R"("reason":"confirmed"})");
-  CHECK(convert(c, 33, trace(2, E::kUnlockTimeout, 0)).find(R"("reason":"timeout")") !=
+  CHECK(convert(c, 33, wire_trace(2, E::kUnlockTimeout, 0)).find(R"("reason":"timeout")") !=
         std::string::npos);
   // The host's crash line makes `crashed` the previous mode of whatever comes next.
   (void)c.crash_event(40, 2, 2, 20000);
-  CHECK(convert(c, 40, trace(2, E::kMode, 0, 0)).find(R"("previous":"crashed")") !=
+  CHECK(convert(c, 40, wire_trace(2, E::kMode, 0, 0)).find(R"("previous":"crashed")") !=
         std::string::npos);
-  (void)convert(c, 50, trace(2, E::kBoot, 0, 1));
-  CHECK(convert(c, 51, trace(2, E::kMode, 0, 4)).find(R"("previous":"normal")") !=
+  (void)convert(c, 50, wire_trace(2, E::kBoot, 0, 1));
+  CHECK(convert(c, 51, wire_trace(2, E::kMode, 0, 4)).find(R"("previous":"normal")") !=
         std::string::npos);
 }
