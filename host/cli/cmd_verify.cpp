@@ -13,6 +13,8 @@
 #include "host/automata/translate.h"
 #include "host/cli/command.h"
 #include "host/scenario/loader.h"
+#include "host/trace/parse.h"
+#include "host/trace/write.h"
 #include "host/util/error.h"
 #include "host/util/text.h"
 #include "host/verify/verifier.h"
@@ -22,23 +24,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<nlohmann::json> read_trace(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UserError(path + ": cannot read the trace (is this a run directory?)");
+// The trace, validated by host/trace, as the JSON lines the verifier reads.
+std::vector<nlohmann::json> read_events(const std::string& path) {
+  if (!fs::exists(path))
+    throw UserError(path + ": cannot read the trace (is this a run directory?)");
   std::vector<nlohmann::json> events;
-  std::string line;
-  std::size_t n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty()) continue;
-    try {
-      events.push_back(nlohmann::json::parse(line));
-    } catch (const nlohmann::json::parse_error& e) {
-      throw UserError(path + ":" + std::to_string(n) + ": not a JSON object: " + e.what());
-    }
-    if (!events.back().is_object())
-      throw UserError(path + ":" + std::to_string(n) + ": expected a JSON object per line");
-  }
+  for (const auto& e : trace::read_trace(path))
+    events.push_back(nlohmann::json::parse(trace::to_line(e)));
   return events;
 }
 
@@ -80,7 +72,7 @@ int run_verify(const Args& args) {
   const auto s = scenario::load_scenario(scenario_path);
   std::vector<automata::Buchi> nbas;
   for (const auto& g : s.groups) nbas.push_back(automata::translate(g.task));
-  const auto events = read_trace((rundir / "trace.jsonl").string());
+  const auto events = read_events((rundir / "trace.jsonl").string());
   const verify::Report report = verify::verify_trace(s, nbas, events, opts);
   std::ofstream(rundir / "verify.json") << verify::to_json(report).dump(2) << "\n";
   if (vm->count("json"))

@@ -51,14 +51,14 @@ int run_program(const std::vector<std::string>& argv) {
 
 void write_report(const std::string& rundir, const std::string& out_html) {
   const RunData run = load_run(rundir);
-  const Timeline tl = build_timeline(run.scenario, run.events);
+  const Timeline tl = build_timeline(run.scenario, run.trace);
   const Summary sum = summarize(run);
   write_text(out_html, report_html(run, tl, sum));
 }
 
 std::vector<std::string> write_svgs(const std::string& rundir, const std::string& dir) {
   const RunData run = load_run(rundir);
-  const Timeline tl = build_timeline(run.scenario, run.events);
+  const Timeline tl = build_timeline(run.scenario, run.trace);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir, ec)) throw UserError(dir + ": cannot create the directory");

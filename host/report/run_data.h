@@ -9,24 +9,27 @@
 #include <nlohmann/json.hpp>
 
 #include "host/scenario/scenario.h"
+#include "host/trace/events.h"
 
 namespace couplet::report {
 
 struct RunData {
   std::string dir;
   scenario::Scenario scenario;
-  std::vector<nlohmann::json> events;     // trace.jsonl, one object per line, in file order
+  std::vector<trace::Event> trace;        // trace.jsonl, in file order
+  std::vector<nlohmann::json> events;     // the same lines as JSON, for the verifier
   std::optional<nlohmann::json> verify;   // verify.json
   std::optional<nlohmann::json> summary;  // summary.json
 };
 
-// Reads RUNDIR/scenario.json and RUNDIR/trace.jsonl (both required) and the optional files.
-// Checks what the report relies on: every line an object with a numeric `t` >= 0 and a string
-// `event`; an `agent` (when given) of the scenario; a `region`/`to` (when given) of its workspace.
+// Reads RUNDIR/scenario.json and RUNDIR/trace.jsonl (both required; the trace through
+// host/trace, which refuses any line that is not an event of the format) and the optional files.
+// Then checks what the format cannot: check_events.
 [[nodiscard]] RunData load_run(const std::string& rundir);
 
-// The same checks on events already in memory (`where` names the trace in messages).
-void check_events(const scenario::Scenario& scenario, const std::vector<nlohmann::json>& events,
+// Every event's time >= 0 and not before its agent's previous one, its agent one of the
+// scenario's, its `region` and `to` regions of the workspace (`where` names the trace).
+void check_events(const scenario::Scenario& scenario, const std::vector<trace::Event>& events,
                   const std::string& where);
 
 }  // namespace couplet::report

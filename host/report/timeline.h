@@ -8,9 +8,8 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
-
 #include "host/scenario/scenario.h"
+#include "host/trace/events.h"
 
 namespace couplet::report {
 
@@ -87,10 +86,10 @@ struct Timeline {
   std::vector<Engagement> engagements;
 };
 
-// Events are read in order; unknown events and fields are ignored, so traces with more detail
-// still draw. The scenario gives agent order, start regions and tick.
+// Events are read in order (events of agents the scenario does not know are skipped). The
+// scenario gives agent order, start regions and tick.
 [[nodiscard]] Timeline build_timeline(const scenario::Scenario& scenario,
-                                      const std::vector<nlohmann::json>& events);
+                                      const std::vector<trace::Event>& events);
 
 // Position in metres at time t (linear along the current leg).
 [[nodiscard]] Eigen::Vector2d position_at(const AgentTimeline& agent,

@@ -10,6 +10,7 @@
 #include "host/report/map_svg.h"
 #include "host/report/report.h"
 #include "host/report/timeline.h"
+#include "tests/host/report/complete.h"
 #include "tests/host/verify/trace_builder.h"
 #include "tests/support/process.h"
 
@@ -36,7 +37,7 @@ const report::AgentTimeline& agent(const report::Timeline& tl, const std::string
 TEST_CASE("failure marks carry the trace's event names and inherited legs their model") {
   testing::TraceBuilder b(testing::door_team_json());
   testing::correct_inheritance(b);
-  const auto tl = report::build_timeline(b.scenario(), b.events());
+  const auto tl = report::build_timeline(b.scenario(), testing::complete(b.scenario(), b.events()));
   const auto& c1 = agent(tl, "c1");
   const auto& h1 = agent(tl, "h1");
   // c1 broadcast its own Warning; the others only received it, which draws nothing.
@@ -80,7 +81,7 @@ TEST_CASE("a restart boot returns the agent to its own model and keeps its start
   b.bridge(3, "h1", "collectors", "c1", "a12");
   b.add(4, "h1", "crash", {{"kind", "crash"}, {"failure", nullptr}, {"region", "a12"}});
   b.boot(9, "h1", "a12", true);
-  const auto tl = report::build_timeline(b.scenario(), b.events());
+  const auto tl = report::build_timeline(b.scenario(), testing::complete(b.scenario(), b.events()));
   const auto& h1 = agent(tl, "h1");
   CHECK(h1.start == *b.scenario().workspace.find("n0"));
   CHECK(report::model_at(h1, 5.0).group == 0);
@@ -97,7 +98,7 @@ TEST_CASE("the report's summary lists each failure with its inheritance and retu
   std::ofstream(dir / "scenario.json", std::ios::trunc) << testing::door_team_json().dump(2);
   {
     std::ofstream out(dir / "trace.jsonl", std::ios::trunc);
-    for (const auto& e : b.events()) out << e.dump() << "\n";
+    for (const auto& e : testing::complete_json(b.scenario(), b.events())) out << e.dump() << "\n";
   }
   fs::remove(dir / "verify.json");
   report::write_report(dir.string(), (dir / "report.html").string());

@@ -14,6 +14,7 @@
 #include "host/report/timeline.h"
 #include "host/util/error.h"
 #include "host/util/text.h"
+#include "tests/host/report/complete.h"
 #include "tests/host/report/rundir.h"
 #include "tests/support/process.h"
 
@@ -314,11 +315,11 @@ TEST_CASE("positions interpolate linearly between depart and arrive") {
   for (const auto& e : s.workspace.edges)
     if (e.from == start || e.to == start) next = e.from == start ? e.to : e.from;
   const std::string a_id = s.workspace.regions[start].id, b_id = s.workspace.regions[next].id;
-  std::vector<json> ev{
-      {{"t", 0.0}, {"agent", agent}, {"event", "boot"}, {"region", a_id}, {"q", 0}},
-      {{"t", 1.0}, {"agent", agent}, {"event", "depart"}, {"region", a_id}, {"to", b_id}},
-      {{"t", 3.0}, {"agent", agent}, {"event", "arrive"}, {"region", b_id}, {"q", 0}},
-      {{"t", 5.0}, {"agent", agent}, {"event", "wait"}, {"region", b_id}}};
+  const std::vector<trace::Event> ev{
+      {0, 0.0, agent, trace::Boot{a_id, 0, 0u, trace::Mode::kNormal, s.groups[0].name, false}},
+      {2, 1.0, agent, trace::Depart{a_id, b_id, 0, 1u}},
+      {6, 3.0, agent, trace::Arrive{b_id, 1, 0u, false}},
+      {10, 5.0, agent, trace::Wait{b_id, 1, wire::WaitReason::kReplies}}};
   const auto tl = report::build_timeline(s, ev);
   const auto& a = tl.agents[0];
   REQUIRE(a.legs.size() == 1);
@@ -361,7 +362,7 @@ TEST_CASE("links and Fig. 3 labels follow elected, reply, replied and confirm") 
   ev[10]["request"] = 7;
   ev[11]["mode"] = ev[14]["mode"] = ev[16]["mode"] = "normal";
   ev[12]["requester"] = r;
-  const auto tl = report::build_timeline(s, ev);
+  const auto tl = report::build_timeline(s, testing::complete(s, ev));
   REQUIRE(tl.engagements.size() == 2);
   for (const auto& g : tl.engagements) {
     INFO(g.helper);
@@ -401,10 +402,14 @@ TEST_CASE("failures, repairs, inheritance and returns are marked and coloured") 
       {{"t", 4}, {"agent", k}, {"event", "inherit"}, {"failed", c}, {"model", "collectors"}},
       {{"t", 9}, {"agent", c}, {"event", "repair"}},
       {{"t", 9}, {"agent", c}, {"event", "mode"}, {"mode", "normal"}},
-      {{"t", 10}, {"agent", k}, {"event", "return"}, {"model", "north_holders"}},
+      {{"t", 10},
+       {"agent", k},
+       {"event", "return"},
+       {"role", "inheritor"},
+       {"model", "north_holders"}},
       {{"t", 12}, {"agent", c}, {"event", "crash"}},
   };
-  const auto tl = report::build_timeline(s, ev);
+  const auto tl = report::build_timeline(s, testing::complete(s, ev));
   const auto& ca = tl.agents[0];
   REQUIRE(ca.segments.size() == 4);
   CHECK(ca.segments[1].state == report::AgentState::kBroken);
@@ -455,24 +460,37 @@ TEST_CASE("couplet report: bad run directories exit 2 with one clear message") {
     std::vector<std::string> lines;
     std::string message;
   };
+  // A line the format accepts, and the same with one field replaced.
+  const std::string accept =
+      R"({"tick":0,"t":0.0,"agent":"c1","event":"accept","region":"a10","state":0})";
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string l = accept;
+    l.replace(l.find(from), from.size(), to);
+    return l;
+  };
   const std::vector<Case> cases{
       {{}, "trace.jsonl: no events"},
-      {{R"({"t":0,"agent":"c1","event":"boot"})", "{not json"}, "trace.jsonl:2: not valid JSON"},
+      {{accept, "{not json"}, "trace.jsonl:2: not valid JSON"},
       {{R"([1,2])"}, "trace.jsonl:1: expected a JSON object"},
-      {{R"({"agent":"c1","event":"boot"})"}, "trace.jsonl:1: /t: expected a time"},
-      {{R"({"t":-1,"agent":"c1","event":"boot"})"}, "trace.jsonl:1: /t: expected a time"},
-      {{R"({"t":0,"agent":"c1"})"}, "trace.jsonl:1: /event: expected a string"},
-      {{R"({"t":0,"agent":"zz","event":"boot"})"}, "trace.jsonl:1: /agent: 'zz' is not an agent"},
-      {{R"({"t":0,"agent":"c1","event":"arrive","region":"nowhere"})"},
+      {{with(R"("t":0.0,)", "")}, R"(trace.jsonl:1: no "t" field)"},
+      {{with(R"("t":0.0)", R"("t":-1)")}, "trace.jsonl:1: /t: expected a time"},
+      {{with(R"("event":"accept",)", "")}, R"(trace.jsonl:1: no "event" field)"},
+      {{with(R"("event":"accept")", R"("event":"teleport")")},
+       R"(trace.jsonl:1: unknown event "teleport")"},
+      {{with(R"("agent":"c1")", R"("agent":"zz")")}, "trace.jsonl:1: /agent: 'zz' is not an agent"},
+      {{with(R"("region":"a10")", R"("region":"nowhere")")},
        "trace.jsonl:1: /region: expected a region id"},
-      {{R"({"t":0,"agent":"c1","event":"replied","helper":"h1","request":"x"})"},
-       "trace.jsonl:1: /request: expected a request id"},
-      {{R"({"t":0,"agent":"c1","event":"arrive","accepting":"yes"})"},
-       "trace.jsonl:1: /accepting: expected true or false"},
-      {{R"({"t":2,"agent":"c1","event":"boot"})", R"({"t":1,"agent":"c1","event":"wait"})"},
+      {{R"({"tick":0,"t":0.0,"agent":"c1","event":"replied","region":"a10","state":0,)"
+        R"("helper":"h1","request":"x","prop":"o"})"},
+       "trace.jsonl:1: replied/request: expected an integer >= 0"},
+      {{R"({"tick":0,"t":0.0,"agent":"c1","event":"arrive","region":"a10","state":0,)"
+        R"("accepting":"yes"})"},
+       "trace.jsonl:1: arrive/accepting: expected true or false"},
+      {{with(R"("t":0.0)", R"("t":2.0)"), with(R"("t":0.0)", R"("t":1.0)")},
        "trace.jsonl:2: /t: 1.000000 is before this agent's previous event"},
-      {{R"({"t":0,"agent":"c1","event":"stats","sent":[1]})"},
-       "trace.jsonl:1: /sent: expected counts by message type"},
+      {{R"({"tick":0,"t":0.0,"agent":"c1","event":"stats","sent":[1],"received":{},)"
+        R"("dropped":{},"resent":0})"},
+       "trace.jsonl:1: stats/sent: expected an object of counts"},
   };
   int n = 0;
   for (const auto& c : cases) {
@@ -486,8 +504,7 @@ TEST_CASE("couplet report: bad run directories exit 2 with one clear message") {
   }
 
   // A verify.json that is not what couplet verify writes.
-  const std::string dir =
-      write_trace(scratch("bad-verify"), {R"({"t":0,"agent":"c1","event":"boot"})"});
+  const std::string dir = write_trace(scratch("bad-verify"), {accept});
   std::ofstream(dir + "/verify.json") << R"({"ok": "yes"})";
   r = testing::couplet("report " + dir);
   CHECK(r.exit_code == 2);
