@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "host/scenario/loader.h"
+#include "tests/host/report/complete.h"
 #include "tests/host/verify/trace_builder.h"
 #include "tests/support/process.h"
 #include "tests/support/sim.h"
@@ -74,7 +75,8 @@ TEST_CASE("verify shows an inheritance and its return with 0 protocol violations
   std::ofstream(dir / "scenario.json", std::ios::trunc) << testing::door_team_json().dump(2);
   {
     std::ofstream out(dir / "trace.jsonl", std::ios::trunc);
-    for (const auto& e : b.events()) out << e.dump() << "\n";
+    // couplet verify reads only complete events of the format.
+    for (const auto& e : testing::complete_json(b.scenario(), b.events())) out << e.dump() << "\n";
   }
   auto r = testing::couplet("verify " + dir.string());
   INFO(r.out << r.err);
