@@ -459,9 +459,9 @@ std::string summary_html(const scenario::Scenario& s, const Timeline& tl, const 
          "</th><th class=\"text\">kind</th><th class=\"text\">transition</th><th class=\"text\">"
          "needs</th><th class=\"text\">held</th><th class=\"text\">cause</th></tr>";
     for (const auto& x : v.violations)
-      o << "<tr>" << td(format_number(x.t, 2)) << td(x.agent, true) << td(x.kind, true)
-        << td(x.from + " → " + x.to, true) << td(x.required, true) << td(x.held, true)
-        << td(x.cause, true) << "</tr>";
+      o << "<tr>" << td(format_number(x.t, 2)) << td(x.agent, true)
+        << td(std::string(verify::to_string(x.kind)), true) << td(x.from + " → " + x.to, true)
+        << td(x.required, true) << td(x.held, true) << td(x.cause, true) << "</tr>";
     o << "</table>";
   }
   if (!v.notes.empty()) {

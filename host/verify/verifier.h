@@ -4,109 +4,27 @@
 // (Semantics 10) a run is split into segments by model switches and restarts, each checked in its
 // model's product; violations are attributed to injected failures or to the protocol, and the
 // progress of every task is counted across whoever ran it.
+//
+// The passes, in order: replay.h (stays, segments, locks, holds), labels.h (the global label),
+// product.h (start, step, bridge, guard), bounds.h (waits_forever, locked_forever, task_unheld);
+// report_io.h writes and reads what they found.
 #pragma once
 
-#include <map>
 #include <optional>
-#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "host/automata/buchi.h"
 #include "host/scenario/scenario.h"
+#include "host/verify/report.h"
+#include "host/verify/report_io.h"
 
 namespace couplet::verify {
-
-struct Violation {
-  double t = 0.0;  // when the transition's guard first failed (or the bad step happened)
-  std::string agent;
-  // "guard", "edge", "start", "unknown_state", "trace", "bridge", "teleport",
-  // "moved_while_broken", "waits_forever", "locked_forever", "task_unheld", "failure_missing"
-  std::string kind;
-  std::string from;  // region:q
-  std::string to;
-  std::string required;  // what the transition needed (guard or edge)
-  std::string held;      // what actually held
-  std::string cause;     // "protocol", "trace", or the failure: "crash of h1 at 120 s"
-  // True when `cause` names an injected failure: such a violation does not make the run wrong.
-  bool by_failure = false;
-};
-
-struct AgentReport {
-  std::string id;
-  std::string group;
-  std::size_t transitions = 0;
-  std::size_t accepting_visits = 0;  // in its own model (e.g. deliveries for the collectors)
-  std::size_t inherited_visits = 0;  // accepting visits while running another agent's task
-  std::size_t model_switches = 0;    // `model` events (inheritance and return bridges)
-  std::size_t restarts = 0;          // boots after a crash
-  double waiting_time = 0.0;         // seconds waiting for replies
-  double locked_time = 0.0;          // seconds locked as a helper
-  std::size_t requests_sent = 0;
-  std::size_t requests_resent = 0;
-  std::size_t requests_answered = 0;        // requests whose every proposition got a Reply
-  std::size_t requests_open = 0;            // still unanswered when the run ended
-  std::map<std::string, std::size_t> sent;  // messages by type, from the agent's stats
-};
-
-// One agent who ran a failed agent's task: from its `inherit` to its `return`.
-struct Inheritance {
-  std::string agent;
-  std::optional<double> cost;       // its winning bid
-  double t = 0.0;                   // `inherit`
-  std::optional<double> entered_t;  // its `model` event into the task's model
-  std::optional<double> return_t;   // its `return` (role inheritor): starts going back
-  std::optional<double> back_t;     // its `model` event back into its own model
-  std::size_t visits = 0;           // accepting visits of the task while it held it
-};
-
-// An injected failure as executed, with what the team did about it.
-struct FailureReport {
-  std::string agent;
-  std::string kind;  // "break" | "crash"
-  double t = 0.0;
-  std::optional<long long> id;  // the agents' failure id, once a Warning named it
-  std::string cause;            // "crash of c2 at 120 s": what attributed violations say
-  std::optional<double> warning_t;
-  std::string reporter;  // who broadcast the Warning (the agent itself for a break)
-  std::vector<Inheritance> inheritances;
-  std::optional<double> repair_t;
-  std::optional<double> return_t;  // the repaired agent announced Return
-  // Accepting visits of the failed agent's task: before the failure, from it to its repair (or the
-  // end), after the repair.
-  std::size_t before = 0;
-  std::size_t during = 0;
-  std::size_t after = 0;
-  std::size_t violations = 0;  // attributed to this failure
-};
-
-// Progress of one agent's task (by owner id) across every agent that ran it.
-struct TaskProgress {
-  std::string owner;
-  std::string group;
-  std::size_t visits = 0;
-  std::map<std::string, std::size_t> by;  // runner → accepting visits
-};
 
 struct Options {
   // The bound B of waits_forever, locked_forever and task_unheld (seconds); default: 2·T_u.
   std::optional<double> bound;
-};
-
-struct Report {
-  bool ok = true;  // no protocol (or trace) violation; failure-attributed ones are allowed
-  double duration = 0.0;
-  double bound = 0.0;
-  std::size_t protocol_violations = 0;
-  std::size_t failure_violations = 0;
-  std::vector<Violation> violations;
-  std::vector<AgentReport> agents;
-  std::vector<FailureReport> failures;
-  std::map<std::string, TaskProgress> tasks;    // by owner id
-  std::map<std::string, std::size_t> messages;  // by type, all agents
-  std::size_t locked_at_end = 0;                // helpers still locked when the run ended
-  std::vector<std::string> notes;
 };
 
 // `automata[g]` is the NBA of group g's task (the same translation the agents' images hold).
@@ -114,11 +32,5 @@ struct Report {
                                   const std::vector<automata::Buchi>& automata,
                                   const std::vector<nlohmann::json>& events,
                                   const Options& options = {});
-
-[[nodiscard]] nlohmann::json to_json(const Report& report);
-// to_json read back (verify.json); the protocol / failure counts are recounted from the
-// violations. Throws nlohmann::json::exception on a field of the wrong type.
-[[nodiscard]] Report from_json(const nlohmann::json& j);
-[[nodiscard]] std::string to_text(const Report& report);
 
 }  // namespace couplet::verify

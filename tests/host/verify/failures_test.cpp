@@ -6,6 +6,7 @@
 using namespace couplet;
 using nlohmann::json;
 using testing::TraceBuilder;
+using verify::ViolationKind;
 
 namespace {
 
@@ -23,7 +24,7 @@ void posts(TraceBuilder& b) {
   b.arrive(1, "h2", "sw_o2");
 }
 
-std::size_t count_kind(const verify::Report& r, const std::string& kind) {
+std::size_t count_kind(const verify::Report& r, ViolationKind kind) {
   return static_cast<std::size_t>(std::count_if(r.violations.begin(), r.violations.end(),
                                                 [&](const auto& v) { return v.kind == kind; }));
 }
@@ -131,7 +132,7 @@ TEST_CASE("a helper crash while the requester is in the door is attributed to th
   INFO(dump(r));
   REQUIRE(r.violations.size() == 1);
   const auto& v = r.violations[0];
-  CHECK(v.kind == "guard");
+  CHECK(v.kind == ViolationKind::kGuard);
   CHECK(v.agent == "c1");
   CHECK(v.t == doctest::Approx(4.5));
   CHECK(v.by_failure);
@@ -152,7 +153,7 @@ TEST_CASE("the same guard failure with no failure is the protocol's") {
   b.arrive(4.5, "h3", "n3");  // walks off the switch while c1 is in the door
   const auto r = b.verify();
   REQUIRE(r.violations.size() == 1);
-  CHECK(r.violations[0].kind == "guard");
+  CHECK(r.violations[0].kind == ViolationKind::kGuard);
   CHECK(r.violations[0].t == doctest::Approx(4.5));
   CHECK(r.violations[0].cause == "protocol");
   CHECK_FALSE(r.violations[0].by_failure);
@@ -222,7 +223,7 @@ TEST_CASE("a bridge between regions that do not border is a violation") {
   b.bridge(2, "h1", "collectors", "c1", "a12");  // n1 and a12 do not border (n2 does)
   const auto r = b.verify();
   INFO(dump(r));
-  REQUIRE(count_kind(r, "bridge") == 1);
+  REQUIRE(count_kind(r, ViolationKind::kBridge) == 1);
   CHECK(r.violations[0].agent == "h1");
   CHECK(r.violations[0].held == "not bordering");
   CHECK_FALSE(r.ok);
@@ -243,13 +244,13 @@ TEST_CASE(
     const auto r = b.verify();
     INFO(dump(r));
     REQUIRE(r.violations.size() == 1);
-    CHECK(r.violations[0].kind == "guard");
+    CHECK(r.violations[0].kind == ViolationKind::kGuard);
     CHECK(r.violations[0].from.find("n2:q") == 0);
   }
   SUBCASE("a region outside the entered model's workspace") {
     b.bridge(3, "h1", "south_holders", "h2", "n3");
     const auto r = b.verify();
-    REQUIRE(count_kind(r, "bridge") == 1);
+    REQUIRE(count_kind(r, ViolationKind::kBridge) == 1);
   }
 }
 
@@ -261,7 +262,7 @@ TEST_CASE("a restart must boot where the agent last arrived") {
   SUBCASE("elsewhere: teleport") {
     b.boot(10, "c1", "a11", true);
     const auto r = b.verify();
-    REQUIRE(count_kind(r, "teleport") == 1);
+    REQUIRE(count_kind(r, ViolationKind::kTeleport) == 1);
     CHECK(r.violations[0].agent == "c1");
     CHECK(r.violations[0].t == doctest::Approx(10));
     CHECK_FALSE(r.ok);
@@ -274,7 +275,7 @@ TEST_CASE("a restart must boot where the agent last arrived") {
   SUBCASE("in place, in a state the automaton cannot reach in one step there") {
     b.add(10, "c1", "boot", {{"region", "a12"}, {"q", 3}, {"restart", true}});
     const auto r = b.verify();
-    REQUIRE(count_kind(r, "start") == 1);
+    REQUIRE(count_kind(r, ViolationKind::kStart) == 1);
     CHECK(r.violations[0].t == doctest::Approx(10));
   }
   SUBCASE("in place: a new segment in its own model") {
@@ -296,13 +297,13 @@ TEST_CASE("a broken agent must not move until its repair") {
   SUBCASE("arrives elsewhere while broken") {
     b.arrive(2, "c1", "a12");
     const auto r = b.verify();
-    REQUIRE(count_kind(r, "moved_while_broken") == 1);
+    REQUIRE(count_kind(r, ViolationKind::kMovedWhileBroken) == 1);
     CHECK(r.violations[0].t == doctest::Approx(2));
     CHECK_FALSE(r.ok);
   }
   SUBCASE("departs while broken") {
     b.add(2, "c1", "depart", {{"region", "a11"}, {"to", "a12"}});
-    CHECK(count_kind(b.verify(), "moved_while_broken") == 1);
+    CHECK(count_kind(b.verify(), ViolationKind::kMovedWhileBroken) == 1);
   }
   SUBCASE("moves after the repair") {
     b.add(5, "c1", "repair", {{"kind", "break"}, {"failure", 3 << 8}});
@@ -323,7 +324,7 @@ TEST_CASE("waits_forever: a wait for replies longer than the bound") {
     b.add(200, "h2", "stats");
     const auto r = b.verify();
     INFO(dump(r));
-    REQUIRE(count_kind(r, "waits_forever") == 1);
+    REQUIRE(count_kind(r, ViolationKind::kWaitsForever) == 1);
     CHECK(r.violations[0].agent == "c1");
     CHECK(r.violations[0].t == doctest::Approx(3));
     CHECK(r.violations[0].held.find("still waiting at the end") != std::string::npos);
@@ -331,17 +332,17 @@ TEST_CASE("waits_forever: a wait for replies longer than the bound") {
   }
   SUBCASE("97 s is within the default bound, not within --bound 50") {
     b.add(100, "h2", "stats");
-    CHECK(count_kind(b.verify(), "waits_forever") == 0);
+    CHECK(count_kind(b.verify(), ViolationKind::kWaitsForever) == 0);
     verify::Options o;
     o.bound = 50.0;
     const auto r = b.verify(o);
-    CHECK(count_kind(r, "waits_forever") == 1);
+    CHECK(count_kind(r, ViolationKind::kWaitsForever) == 1);
     CHECK(r.bound == doctest::Approx(50));
   }
   SUBCASE("a wait that ends within the bound") {
     b.add(60, "c1", "wait_end", {{"region", "a02"}});
     b.add(200, "h2", "stats");
-    CHECK(count_kind(b.verify(), "waits_forever") == 0);
+    CHECK(count_kind(b.verify(), ViolationKind::kWaitsForever) == 0);
   }
   SUBCASE("long only because a serving helper crashed midway: the crash's") {
     b.add(3, "h3", "elected", {{"request", 1}, {"requester", "c1"}, {"prop", "o"}});
@@ -349,7 +350,7 @@ TEST_CASE("waits_forever: a wait for replies longer than the bound") {
     b.add(200, "h2", "stats");
     const auto r = b.verify();
     INFO(dump(r));
-    REQUIRE(count_kind(r, "waits_forever") == 1);
+    REQUIRE(count_kind(r, ViolationKind::kWaitsForever) == 1);
     CHECK(r.violations[0].by_failure);
     CHECK(r.violations[0].cause == "crash of h3 at 100 s");
     CHECK(r.ok);
@@ -368,7 +369,7 @@ TEST_CASE("locked_forever: a helper locked for a failed requester beyond the bou
     b.add(200, "h2", "stats");
     const auto r = b.verify();
     INFO(dump(r));
-    REQUIRE(count_kind(r, "locked_forever") == 1);
+    REQUIRE(count_kind(r, ViolationKind::kLockedForever) == 1);
     CHECK(r.violations[0].agent == "h3");
     CHECK(r.violations[0].t == doctest::Approx(5));
     CHECK(r.violations[0].held.find("still locked at the end") != std::string::npos);
@@ -387,7 +388,7 @@ TEST_CASE("locked_forever: a helper locked for a failed requester beyond the bou
   }
   SUBCASE("locked as long as the requester lives is no violation") {
     b.add(200, "h2", "stats");
-    CHECK(count_kind(b.verify(), "locked_forever") == 0);
+    CHECK(count_kind(b.verify(), ViolationKind::kLockedForever) == 0);
   }
 }
 
@@ -400,7 +401,7 @@ TEST_CASE("task_unheld: a failed agent's task held by nobody beyond the bound") 
     b.add(200, "h2", "stats");
     const auto r = b.verify();
     INFO(dump(r));
-    REQUIRE(count_kind(r, "task_unheld") == 1);
+    REQUIRE(count_kind(r, ViolationKind::kTaskUnheld) == 1);
     CHECK(r.violations[0].agent == "c1");
     CHECK(r.violations[0].t == doctest::Approx(5));
     CHECK_FALSE(r.ok);
@@ -408,12 +409,12 @@ TEST_CASE("task_unheld: a failed agent's task held by nobody beyond the bound") 
   SUBCASE("repaired within the bound") {
     b.add(100, "c1", "repair", {{"kind", "break"}, {"failure", 10 << 8}});
     b.add(200, "h2", "stats");
-    CHECK(count_kind(b.verify(), "task_unheld") == 0);
+    CHECK(count_kind(b.verify(), ViolationKind::kTaskUnheld) == 0);
   }
   SUBCASE("inherited within the bound") {
     b.add(50, "h1", "inherit", {{"failed", "c1"}, {"task", "c1"}, {"failure", 10 << 8}});
     b.add(200, "h2", "stats");
-    CHECK(count_kind(b.verify(), "task_unheld") == 0);
+    CHECK(count_kind(b.verify(), ViolationKind::kTaskUnheld) == 0);
   }
   SUBCASE("the inheritor crashes and nobody takes the task on") {
     b.add(50, "h1", "inherit", {{"failed", "c1"}, {"task", "c1"}, {"failure", 10 << 8}});
@@ -421,7 +422,7 @@ TEST_CASE("task_unheld: a failed agent's task held by nobody beyond the bound") 
     b.add(200, "h2", "stats");
     const auto r = b.verify();
     INFO(dump(r));
-    REQUIRE(count_kind(r, "task_unheld") == 1);
+    REQUIRE(count_kind(r, ViolationKind::kTaskUnheld) == 1);
     CHECK(r.violations[0].t == doctest::Approx(60));
   }
 }
@@ -432,7 +433,7 @@ TEST_CASE("a task nobody may inherit waits for its repair: a note, not a violati
   b.add(5, "h2", "break", {{"kind", "break"}, {"failure", 10 << 8 | 3}});
   b.add(200, "h1", "stats");
   const auto r = b.verify();
-  CHECK(count_kind(r, "task_unheld") == 0);
+  CHECK(count_kind(r, ViolationKind::kTaskUnheld) == 0);
   REQUIRE(r.notes.size() == 1);
   CHECK(r.notes[0].find("h2's task held by nobody") != std::string::npos);
 }
@@ -445,15 +446,15 @@ TEST_CASE("a scheduled failure missing from the trace is reported") {
   b.walk(0, "c1", {"a11", "a12", "a02", "door", "b00", "b10"});
   SUBCASE("absent") {
     const auto r = b.verify();
-    REQUIRE(count_kind(r, "failure_missing") == 1);
+    REQUIRE(count_kind(r, ViolationKind::kFailureMissing) == 1);
     CHECK(r.violations[0].t == doctest::Approx(4.5));  // the first tick at or after 4.2 s
   }
   SUBCASE("present at its tick") {
     b.add(4.5, "c1", "break", {{"kind", "break"}, {"failure", 1}});
     const auto r = b.verify();
-    CHECK(count_kind(r, "failure_missing") == 0);
+    CHECK(count_kind(r, ViolationKind::kFailureMissing) == 0);
     // c1 then moved while broken (b00 at 5 s, b10 at 6 s): reported once.
-    CHECK(count_kind(r, "moved_while_broken") == 1);
+    CHECK(count_kind(r, ViolationKind::kMovedWhileBroken) == 1);
   }
 }
 
@@ -467,7 +468,7 @@ TEST_CASE(
     b.add(2, "h1", "arrive", {{"region", "n2"}, {"q", 2}});
     const auto r = b.verify();
     REQUIRE(r.violations.size() == 1);
-    CHECK(r.violations[0].kind == "guard");
+    CHECK(r.violations[0].kind == ViolationKind::kGuard);
   }
   SUBCASE("right after its inherit") {
     b.add(1.5, "h1", "inherit", {{"failed", "c1"}, {"task", "c1"}, {"cost", 3.0}});
@@ -486,7 +487,7 @@ TEST_CASE(
     CHECK(r.violations.empty());
     // Only the first step after it is free: q3 → q1 is no automaton edge.
     b.add(12, "h1", "arrive", {{"region", "a12"}, {"q", 1}});
-    CHECK(count_kind(b.verify(), "edge") == 1);
+    CHECK(count_kind(b.verify(), ViolationKind::kEdge) == 1);
   }
 }
 
@@ -534,6 +535,6 @@ TEST_CASE("a helper whose break ended its lock is not locked_forever") {
   b.add(200, "h2", "stats");
   const auto r = b.verify();
   INFO(dump(r));
-  CHECK(count_kind(r, "locked_forever") == 0);
+  CHECK(count_kind(r, ViolationKind::kLockedForever) == 0);
   CHECK(r.locked_at_end == 0);
 }

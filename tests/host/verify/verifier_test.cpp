@@ -4,6 +4,7 @@
 
 using namespace couplet;
 using nlohmann::json;
+using verify::ViolationKind;
 
 namespace {
 
@@ -94,7 +95,7 @@ TEST_CASE(
   REQUIRE_FALSE(r.ok);
   REQUIRE(r.violations.size() == 1);
   CHECK(r.violations[0].agent == "c1");
-  CHECK(r.violations[0].kind == "guard");
+  CHECK(r.violations[0].kind == ViolationKind::kGuard);
   CHECK(r.violations[0].t == doctest::Approx(3.0));
   CHECK(r.violations[0].held.find("o2") == std::string::npos);
 }
@@ -106,7 +107,7 @@ TEST_CASE("a move along a non-edge or outside the partial workspace is a violati
                               ev(0, "m1", "boot", "y"), ev(1, "c1", "arrive", "n")};
   const auto r = verify::verify_trace(s, nbas, events);
   REQUIRE(r.violations.size() == 1);
-  CHECK(r.violations[0].kind == "edge");
+  CHECK(r.violations[0].kind == ViolationKind::kEdge);
 }
 
 TEST_CASE("a crashed helper no longer holds its switch: the violation is the crash's") {
