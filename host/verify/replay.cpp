@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <map>
+#include <type_traits>
 #include <utility>
+#include <variant>
 
 #include "host/verify/text.h"
 
@@ -11,24 +13,17 @@ namespace {
 
 using scenario::RegionId;
 using scenario::Scenario;
-using Json = nlohmann::json;
 
-const std::string& str(const Json& e, const char* key) {
-  static const std::string empty;
-  auto it = e.find(key);
-  return (it != e.end() && it->is_string()) ? it->get_ref<const std::string&>() : empty;
+template <class E, class... Ignored>
+constexpr bool kOneOf = (std::is_same_v<E, Ignored> || ...);
+
+std::optional<long long> failure_id(const std::optional<std::uint32_t>& id) {
+  if (!id) return std::nullopt;
+  return static_cast<long long>(*id);
 }
 
-std::optional<long long> integer(const Json& e, const char* key) {
-  auto it = e.find(key);
-  if (it == e.end() || !it->is_number_integer()) return std::nullopt;
-  return it->get<long long>();
-}
-
-std::optional<double> number(const Json& e, const char* key) {
-  auto it = e.find(key);
-  if (it == e.end() || !it->is_number()) return std::nullopt;
-  return it->get<double>();
+long long request_id(const std::optional<std::uint32_t>& id) {
+  return id ? static_cast<long long>(*id) : -1LL;
 }
 
 // What an agent is doing while the trace is replayed; its findings go to its AgentRun.
@@ -69,21 +64,15 @@ class Replayer {
  public:
   Replayer(const Scenario& sc, Report& report) : sc_(sc), report_(report) {}
 
-  Replay run(const std::vector<Json>& events) {
+  Replay run(const std::vector<trace::Event>& events) {
     add_agents();
     double last_t = 0.0;
     for (std::size_t line = 0; line < events.size(); ++line) {
-      const Json& e = events[line];
-      if (!e.is_object() || !e.contains("t") || !e["t"].is_number()) {
-        out_.record(report_, Violation::trace(0.0, "", "an event with a time",
-                                              numbered("line ", line + 1) + " has none"));
-        continue;
-      }
-      const double t = e["t"].get<double>();
-      last_t = std::max(last_t, t);
-      const std::size_t i = agent_of(e, "agent");
+      const trace::Event& e = events[line];
+      last_t = std::max(last_t, e.t);
+      const std::size_t i = agent_of(e.agent);
       if (i == kNone) continue;  // host events of no agent
-      read_agent_event(i, line, t, e);
+      std::visit([&](const auto& body) { on(i, line, e.t, body); }, e.body);
     }
     end_of_run(last_t);
     return std::move(out_);
@@ -133,23 +122,15 @@ class Replayer {
     for (auto& h : out_.holds) h.to = std::min(h.to, last_t);
   }
 
-  std::size_t agent_of(const Json& e, const char* key) const {
-    auto it = out_.agent_index.find(str(e, key));
+  std::size_t agent_of(const std::optional<std::string>& id) const {
+    if (!id) return kNone;
+    auto it = out_.agent_index.find(*id);
     return it == out_.agent_index.end() ? kNone : it->second;
   }
 
-  std::optional<std::size_t> group_of(const Json& e, const char* key) const {
-    auto it = e.find(key);
-    if (it == e.end()) return std::nullopt;
-    if (it->is_number_integer()) {
-      const long long g = it->get<long long>();
-      if (g >= 0 && static_cast<std::size_t>(g) < sc_.groups.size())
-        return static_cast<std::size_t>(g);
-      return std::nullopt;
-    }
-    if (it->is_string())
-      for (std::size_t g = 0; g < sc_.groups.size(); ++g)
-        if (sc_.groups[g].name == it->get<std::string>()) return g;
+  std::optional<std::size_t> group_of(const std::string& name) const {
+    for (std::size_t g = 0; g < sc_.groups.size(); ++g)
+      if (sc_.groups[g].name == name) return g;
     return std::nullopt;
   }
 
@@ -218,23 +199,39 @@ class Replayer {
   bool failed_now(std::size_t a) const { return state_[a].broken || state_[a].crashed; }
 
   // ---- the events ----------------------------------------------------------------------------
-  void read_agent_event(std::size_t i, std::size_t line, double t, const Json& e);
-  void on_place(std::size_t i, std::size_t line, double t, const Json& e, bool boot);
-  void on_boot(std::size_t i, std::size_t line, double t, const Json& e, RegionId r,
+  // One handler per event the replay reads; `line` indexes the trace (0-based), t is the time.
+  void on(std::size_t i, std::size_t line, double t, const trace::Boot& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Arrive& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Crash& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Break& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Repair& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Warning& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Inherit& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::ModelSwitch& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Return& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Wait& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::WaitEnd& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Depart& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Elected& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Confirmed& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Unlock& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::ModeChange& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Request& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Replied& e);
+  void on(std::size_t i, std::size_t line, double t, const trace::Stats& e);
+  // The events that change nothing the verifier checks; a new event must be read or listed.
+  template <class E>
+  void on(std::size_t, std::size_t, double, const E&) {
+    static_assert(kOneOf<E, trace::Plan, trace::Accept, trace::Bid, trace::Reply, trace::Confirm,
+                         trace::InheritBid, trace::PeerUp, trace::PeerLost, trace::Dropped>,
+                  "an event the replay neither reads nor ignores");
+  }
+  // `boot` and `arrive`: a stay at region r in state q, or a trace violation.
+  void on_place(std::size_t i, std::size_t line, double t, const std::string& region,
+                const std::optional<std::uint32_t>& q, const trace::Boot* boot);
+  void on_boot(std::size_t i, std::size_t line, double t, const trace::Boot& e, RegionId r,
                std::uint32_t q);
   void on_arrive(std::size_t i, std::size_t line, double t, RegionId r, std::uint32_t q);
-  void on_crash(std::size_t i, double t, const Json& e);
-  void on_repair_event(std::size_t i, double t, const Json& e);
-  void on_warning(std::size_t i, double t, const Json& e);
-  void on_inherit(std::size_t i, std::size_t line, double t, const Json& e);
-  void on_model(std::size_t i, std::size_t line, double t, const Json& e);
-  void on_return(std::size_t i, double t, const Json& e);
-  void on_depart(std::size_t i, double t, const Json& e);
-  void on_lock_event(std::size_t i, double t, const std::string& ev, const Json& e);
-  void on_mode(std::size_t i, double t, const Json& e);
-  void on_request(std::size_t i, const Json& e);
-  void on_replied(std::size_t i, const Json& e);
-  void on_stats(std::size_t i, const Json& e);
 
   const Scenario& sc_;
   Report& report_;
@@ -247,63 +244,30 @@ class Replayer {
   std::set<std::size_t> locked_now_;
 };
 
-void Replayer::read_agent_event(std::size_t i, std::size_t line, double t, const Json& e) {
-  AgentState& a = state_[i];
-  AgentRun& run = out_.agents[i];
-  const std::string& ev = str(e, "event");
-  if (ev == "boot" || ev == "arrive") {
-    on_place(i, line, t, e, ev == "boot");
-  } else if (ev == "crash") {
-    on_crash(i, t, e);
-  } else if (ev == "break") {
-    on_failure(i, t, "break", integer(e, "failure"));
-    a.broken = true;
-    a.moved_reported = false;
-  } else if (ev == "repair") {
-    on_repair_event(i, t, e);
-  } else if (ev == "warning") {
-    on_warning(i, t, e);
-  } else if (ev == "inherit") {
-    on_inherit(i, line, t, e);
-  } else if (ev == "model") {
-    on_model(i, line, t, e);
-  } else if (ev == "return") {
-    on_return(i, t, e);
-  } else if (ev == "wait") {
-    if (str(e, "reason") == "replies" && a.wait_since < 0) a.wait_since = t;
-  } else if (ev == "wait_end") {
-    a.end_wait(run, t);
-  } else if (ev == "depart") {
-    on_depart(i, t, e);
-  } else if (ev == "elected" || ev == "confirmed" || ev == "unlock") {
-    on_lock_event(i, t, ev, e);
-  } else if (ev == "mode") {
-    on_mode(i, t, e);
-  } else if (ev == "request") {
-    on_request(i, e);
-  } else if (ev == "replied") {
-    on_replied(i, e);
-  } else if (ev == "stats") {
-    on_stats(i, e);
-  }
+void Replayer::on(std::size_t i, std::size_t line, double t, const trace::Boot& e) {
+  on_place(i, line, t, e.region, e.q, &e);
 }
 
-void Replayer::on_place(std::size_t i, std::size_t line, double t, const Json& e, bool boot) {
-  const auto r = sc_.workspace.find(str(e, "region"));
-  if (!r || !e.contains("q") || !e["q"].is_number_integer() || e["q"].get<long long>() < 0) {
+void Replayer::on(std::size_t i, std::size_t line, double t, const trace::Arrive& e) {
+  on_place(i, line, t, e.region, e.q, nullptr);
+}
+
+void Replayer::on_place(std::size_t i, std::size_t line, double t, const std::string& region,
+                        const std::optional<std::uint32_t>& q, const trace::Boot* boot) {
+  const auto r = sc_.workspace.find(region);
+  if (!r || !q) {
     out_.record(report_,
                 Violation::trace(t, out_.agents[i].id, "region and q", "missing or unknown"));
     return;
   }
-  const auto q = e["q"].get<std::uint32_t>();
-  if (boot)
-    on_boot(i, line, t, e, *r, q);
+  if (boot != nullptr)
+    on_boot(i, line, t, *boot, *r, *q);
   else
-    on_arrive(i, line, t, *r, q);
+    on_arrive(i, line, t, *r, *q);
   out_.agents[i].occupancy.push_back({t, static_cast<int>(*r)});
 }
 
-void Replayer::on_boot(std::size_t i, std::size_t line, double t, const Json& e, RegionId r,
+void Replayer::on_boot(std::size_t i, std::size_t line, double t, const trace::Boot& e, RegionId r,
                        std::uint32_t q) {
   AgentState& a = state_[i];
   AgentRun& run = out_.agents[i];
@@ -328,7 +292,7 @@ void Replayer::on_boot(std::size_t i, std::size_t line, double t, const Json& e,
   // A restart in another group's workspace stands in that group's product (`model`).
   std::size_t seg_group = run.group;
   if (restart)
-    if (const auto g = group_of(e, "model")) seg_group = *g;
+    if (const auto g = group_of(e.model)) seg_group = *g;
   run.segments.push_back({seg_group, i, restart ? SegmentStart::kRestart : SegmentStart::kBoot});
   run.stays.push_back({t, r, q, line, run.segments.size() - 1, since});
 }
@@ -355,7 +319,7 @@ void Replayer::on_arrive(std::size_t i, std::size_t line, double t, RegionId r, 
   run.stays.push_back({t, r, q, line, run.segments.size() - 1, since});
 }
 
-void Replayer::on_crash(std::size_t i, double t, const Json& e) {
+void Replayer::on(std::size_t i, std::size_t, double t, const trace::Crash& e) {
   AgentState& a = state_[i];
   AgentRun& run = out_.agents[i];
   run.occupancy.push_back({t, kDead});
@@ -366,27 +330,31 @@ void Replayer::on_crash(std::size_t i, double t, const Json& e) {
   }
   a.unlock(run, t);
   locked_now_.erase(i);
-  on_failure(i, t, "crash", integer(e, "failure"));
+  on_failure(i, t, "crash", failure_id(e.failure));
   a.crashed = true;
   a.broken = false;
   close_holds(i, t);
 }
 
-void Replayer::on_repair_event(std::size_t i, double t, const Json& e) {
-  std::size_t f = failure_by_id(integer(e, "failure"));
+void Replayer::on(std::size_t i, std::size_t, double t, const trace::Break& e) {
+  on_failure(i, t, "break", failure_id(e.failure));
+  state_[i].broken = true;
+  state_[i].moved_reported = false;
+}
+
+void Replayer::on(std::size_t i, std::size_t, double t, const trace::Repair& e) {
+  std::size_t f = failure_by_id(failure_id(e.failure));
   if (f == kNone) f = out_.latest_failure(i, t, true);
   if (f == kNone) f = out_.latest_failure(i, t);
   if (f != kNone && out_.failures[f].rep.kind == "break") state_[i].broken = false;
   on_repair(i, t, f);
 }
 
-void Replayer::on_warning(std::size_t i, double t, const Json& e) {
-  const std::size_t failed = agent_of(e, "failed");
-  const std::size_t f = failure_of(integer(e, "failure"), failed, t);
+void Replayer::on(std::size_t i, std::size_t, double t, const trace::Warning& e) {
+  const std::size_t f = failure_of(failure_id(e.failure), agent_of(e.failed), t);
   if (f == kNone) return;
   FailureReport& fr = out_.failures[f].rep;
-  const bool sent = e.contains("sent") && e["sent"].is_boolean() && e["sent"].get<bool>();
-  if (sent && fr.reporter.empty()) {
+  if (e.sent && fr.reporter.empty()) {
     fr.warning_t = t;
     fr.reporter = out_.agents[i].id;
   } else if (!fr.warning_t) {
@@ -394,11 +362,11 @@ void Replayer::on_warning(std::size_t i, double t, const Json& e) {
   }
 }
 
-void Replayer::on_inherit(std::size_t i, std::size_t line, double t, const Json& e) {
+void Replayer::on(std::size_t i, std::size_t line, double t, const trace::Inherit& e) {
   AgentRun& run = out_.agents[i];
-  std::size_t task = agent_of(e, "task");
-  if (task == kNone) task = agent_of(e, "failed");
-  const auto id = integer(e, "failure");
+  std::size_t task = agent_of(e.task);
+  if (task == kNone) task = agent_of(e.failed);
+  const auto id = failure_id(e.failure);
   std::size_t f = failure_by_id(id);
   if (f == kNone && task != kNone) f = failure_of(id, task, t);
   if (task == kNone && f != kNone) task = out_.failures[f].agent;
@@ -409,7 +377,7 @@ void Replayer::on_inherit(std::size_t i, std::size_t line, double t, const Json&
   }
   Inheritance inh;
   inh.agent = run.id;
-  inh.cost = number(e, "cost");
+  inh.cost = e.cost;
   inh.t = t;
   std::size_t k = kNone;
   if (f != kNone) {
@@ -422,16 +390,16 @@ void Replayer::on_inherit(std::size_t i, std::size_t line, double t, const Json&
   held_by(task, i, t);
 }
 
-void Replayer::on_model(std::size_t i, std::size_t line, double t, const Json& e) {
+void Replayer::on(std::size_t i, std::size_t line, double t, const trace::ModelSwitch& e) {
   AgentState& a = state_[i];
   AgentRun& run = out_.agents[i];
-  const auto g = group_of(e, "model");
+  const auto g = group_of(e.model);
   if (!g) {
     out_.record(report_,
                 Violation::trace(t, run.id, "a model naming a group", numbered("line ", line + 1)));
     return;
   }
-  std::size_t task = agent_of(e, "task");
+  std::size_t task = agent_of(e.task);
   if (task == kNone) task = *g == run.group ? i : a.inherited_task;
   if (task == kNone) task = i;
   a.pending_group = *g;
@@ -446,9 +414,9 @@ void Replayer::on_model(std::size_t i, std::size_t line, double t, const Json& e
     }
 }
 
-void Replayer::on_return(std::size_t i, double t, const Json& e) {
+void Replayer::on(std::size_t i, std::size_t, double t, const trace::Return& e) {
   AgentRun& run = out_.agents[i];
-  if (str(e, "role") == "inheritor") {
+  if (e.role == wire::ReturnRole::kInheritor) {
     if (!run.stays.empty()) run.stays.back().q_free = true;
     for (auto& h : out_.holds)
       if (h.runner == i && h.to > t && h.failure != kNone && h.inherit != kNone) {
@@ -457,85 +425,89 @@ void Replayer::on_return(std::size_t i, double t, const Json& e) {
       }
     close_holds(i, t);
   } else {
-    std::size_t f = failure_by_id(integer(e, "failure"));
+    std::size_t f = failure_by_id(failure_id(e.failure));
     if (f == kNone) f = out_.latest_failure(i, t);
     if (f != kNone && !out_.failures[f].rep.return_t) out_.failures[f].rep.return_t = t;
   }
 }
 
-void Replayer::on_depart(std::size_t i, double t, const Json& e) {
+void Replayer::on(std::size_t i, std::size_t, double t, const trace::Wait& e) {
+  if (e.reason == wire::WaitReason::kReplies && state_[i].wait_since < 0) state_[i].wait_since = t;
+}
+
+void Replayer::on(std::size_t i, std::size_t, double t, const trace::WaitEnd&) {
+  state_[i].end_wait(out_.agents[i], t);
+}
+
+void Replayer::on(std::size_t i, std::size_t, double t, const trace::Depart& e) {
   AgentState& a = state_[i];
   a.end_wait(out_.agents[i], t);
   if (a.broken && !a.moved_reported) {
     a.moved_reported = true;
-    out_.record(report_, Violation::moved_while_broken(t, out_.agents[i].id, str(e, "region"),
-                                                       str(e, "to"), "departed"));
+    out_.record(report_, Violation::moved_while_broken(t, out_.agents[i].id, e.region,
+                                                       e.to.value_or(""), "departed"));
   }
 }
 
 // `elected`, `confirmed` and `unlock`: the pieces of a helper's lock.
-void Replayer::on_lock_event(std::size_t i, double t, const std::string& ev, const Json& e) {
+void Replayer::on(std::size_t i, std::size_t, double t, const trace::Elected& e) {
   AgentState& a = state_[i];
-  AgentRun& run = out_.agents[i];
-  if (ev == "unlock") {
-    a.unlock(run, t);
-    return;
-  }
-  const std::size_t r = agent_of(e, "requester");
-  const auto key = std::make_pair(r, e.value("request", -1LL));
-  if (ev == "elected") {
-    a.close_piece(run, t);
-    if (!a.locked) a.piece_from = t;
-    a.locked = true;
-    if (r != kNone) a.served.insert(key);
-  } else if (a.locked && a.served.count(key)) {  // confirmed
-    a.close_piece(run, t);
+  const std::size_t r = agent_of(e.requester);
+  a.close_piece(out_.agents[i], t);
+  if (!a.locked) a.piece_from = t;
+  a.locked = true;
+  if (r != kNone) a.served.insert({r, request_id(e.request)});
+}
+
+void Replayer::on(std::size_t i, std::size_t, double t, const trace::Confirmed& e) {
+  AgentState& a = state_[i];
+  const auto key = std::make_pair(agent_of(e.requester), request_id(e.request));
+  if (a.locked && a.served.count(key)) {
+    a.close_piece(out_.agents[i], t);
     a.served.erase(key);
   }
 }
 
-void Replayer::on_mode(std::size_t i, double t, const Json& e) {
+void Replayer::on(std::size_t i, std::size_t, double t, const trace::Unlock&) {
+  state_[i].unlock(out_.agents[i], t);
+}
+
+void Replayer::on(std::size_t i, std::size_t, double t, const trace::ModeChange& e) {
   AgentState& a = state_[i];
-  const std::string& mode = str(e, "mode");
-  if (mode == "locked" && a.locked_since < 0) {
+  if (e.mode == trace::Mode::kLocked && a.locked_since < 0) {
     a.locked_since = t;
     locked_now_.insert(i);
     if (!a.locked) {
       a.locked = true;
       a.piece_from = t;
     }
-  } else if (mode != "locked") {
+  } else if (e.mode != trace::Mode::kLocked) {
     if (a.locked_since >= 0) {
       report_.agents[i].locked_time += t - a.locked_since;
       a.locked_since = -1.0;
       locked_now_.erase(i);
     }
-    if (mode != "broken") a.unlock(out_.agents[i], t);  // a broken helper still holds its region
+    // A broken helper still holds its region.
+    if (e.mode != trace::Mode::kBroken) a.unlock(out_.agents[i], t);
   }
 }
 
-void Replayer::on_request(std::size_t i, const Json& e) {
+void Replayer::on(std::size_t i, std::size_t, double, const trace::Request& e) {
   AgentReport& ar = report_.agents[i];
-  const long long id = e.value("request", -1LL);
-  if (e.value("resend", 0) > 0)
+  if (e.resend > 0)
     ++ar.requests_resent;
   else
     ++ar.requests_sent;
-  auto key = std::make_pair(i, id);
-  if (!answered_.count(key) && !open_requests_.count(key)) {
-    std::set<std::string> props;
-    if (e.contains("props") && e["props"].is_array())
-      for (const auto& p : e["props"])
-        if (p.is_string()) props.insert(p.get<std::string>());
-    open_requests_[key] = props;
-  }
+  auto key = std::make_pair(i, request_id(e.request));
+  if (!answered_.count(key) && !open_requests_.count(key))
+    open_requests_[key] = std::set<std::string>(e.props.begin(), e.props.end());
 }
 
-void Replayer::on_replied(std::size_t i, const Json& e) {
-  auto key = std::make_pair(i, e.value("request", -1LL));
+void Replayer::on(std::size_t i, std::size_t, double, const trace::Replied& e) {
+  auto key = std::make_pair(i, request_id(e.request));
   auto it = open_requests_.find(key);
   if (it == open_requests_.end()) return;
-  it->second.erase(str(e, "prop"));
+  it->second.erase(e.prop);
   if (it->second.empty()) {
     open_requests_.erase(it);
     answered_.insert(key);
@@ -543,13 +515,11 @@ void Replayer::on_replied(std::size_t i, const Json& e) {
   }
 }
 
-void Replayer::on_stats(std::size_t i, const Json& e) {
-  if (!e.contains("sent") || !e["sent"].is_object()) return;
-  for (const auto& [type, count] : e["sent"].items())
-    if (count.is_number_integer() && count.get<long long>() >= 0) {
-      report_.agents[i].sent[type] += count.get<std::size_t>();
-      report_.messages[type] += count.get<std::size_t>();
-    }
+void Replayer::on(std::size_t i, std::size_t, double, const trace::Stats& e) {
+  for (const auto& [type, count] : e.sent) {
+    report_.agents[i].sent[type] += static_cast<std::size_t>(count);
+    report_.messages[type] += static_cast<std::size_t>(count);
+  }
 }
 
 }  // namespace
@@ -584,7 +554,7 @@ void Replay::record(Report& report, Violation v, std::size_t failure) {
   report.violations.push_back(std::move(v));
 }
 
-Replay replay(const Scenario& scenario, const std::vector<Json>& events, Report& report) {
+Replay replay(const Scenario& scenario, const std::vector<trace::Event>& events, Report& report) {
   return Replayer(scenario, report).run(events);
 }
 

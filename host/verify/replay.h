@@ -13,9 +13,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "host/scenario/scenario.h"
+#include "host/trace/events.h"
 #include "host/verify/intervals.h"
 #include "host/verify/report.h"
 
@@ -114,10 +113,11 @@ struct Replay {
   void record(Report& report, Violation v, std::size_t failure = kNone);
 };
 
-// Replays the events of trace.jsonl (in order) for the scenario's agents. Fills the report's
+// Replays the events of trace.jsonl (in order) for the scenario's agents; events of agents the
+// scenario does not name are skipped. Fills the report's
 // agents, messages, duration and locked_at_end, and adds the violations the replay itself finds
 // (unreadable events, teleports, moves while broken).
 [[nodiscard]] Replay replay(const scenario::Scenario& scenario,
-                            const std::vector<nlohmann::json>& events, Report& report);
+                            const std::vector<trace::Event>& events, Report& report);
 
 }  // namespace couplet::verify

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "host/trace/parse.h"
 #include "host/util/error.h"
 #include "host/verify/bounds.h"
 #include "host/verify/labels.h"
@@ -91,7 +92,7 @@ void finish(double bound, Replay& replay, Report& report) {
 }  // namespace
 
 Report verify_trace(const Scenario& sc, const std::vector<automata::Buchi>& automata,
-                    const std::vector<nlohmann::json>& events, const Options& options) {
+                    const std::vector<trace::Event>& events, const Options& options) {
   if (automata.size() != sc.groups.size())
     throw UserError("verify: one automaton per group expected");
   const Propositions props = propositions(sc, automata);
@@ -107,6 +108,15 @@ Report verify_trace(const Scenario& sc, const std::vector<automata::Buchi>& auto
   count_progress(sc, visits, replay, report);
   finish(bound, replay, report);
   return report;
+}
+
+Report verify_trace(const Scenario& sc, const std::vector<automata::Buchi>& automata,
+                    const std::vector<nlohmann::json>& events, const Options& options) {
+  std::vector<trace::Event> typed;
+  typed.reserve(events.size());
+  for (std::size_t line = 0; line < events.size(); ++line)
+    typed.push_back(trace::parse_event(events[line], line + 1));
+  return verify_trace(sc, automata, typed, options);
 }
 
 }  // namespace couplet::verify

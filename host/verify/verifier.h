@@ -17,6 +17,7 @@
 
 #include "host/automata/buchi.h"
 #include "host/scenario/scenario.h"
+#include "host/trace/events.h"
 #include "host/verify/report.h"
 #include "host/verify/report_io.h"
 
@@ -27,7 +28,15 @@ struct Options {
   std::optional<double> bound;
 };
 
-// `automata[g]` is the NBA of group g's task (the same translation the agents' images hold).
+// `automata[g]` is the NBA of group g's task (the same translation the agents' images hold);
+// `events` are trace.jsonl's lines in order (host/trace). Throws UserError on a scenario it
+// cannot check (automata missing, more than 64 propositions, a bound that is no time).
+[[nodiscard]] Report verify_trace(const scenario::Scenario& scenario,
+                                  const std::vector<automata::Buchi>& automata,
+                                  const std::vector<trace::Event>& events,
+                                  const Options& options = {});
+// The same on the lines as JSON objects, each read through host/trace first: a line that is no
+// event of the format throws trace::TraceError naming it (1-based).
 [[nodiscard]] Report verify_trace(const scenario::Scenario& scenario,
                                   const std::vector<automata::Buchi>& automata,
                                   const std::vector<nlohmann::json>& events,

@@ -18,6 +18,7 @@
 #include "host/automata/translate.h"
 #include "host/scenario/loader.h"
 #include "host/verify/verifier.h"
+#include "tests/host/report/complete.h"
 
 namespace couplet::testing {
 
@@ -96,13 +97,14 @@ class TraceBuilder {
     emit_arrive(t, agent, region);
   }
 
-  // Events sorted by time (stable: same-time events keep the order they were added in).
+  // Events sorted by time (stable: same-time events keep the order they were added in), each
+  // completed with neutral values for the fields of the format a test does not name.
   [[nodiscard]] std::vector<nlohmann::json> events() const {
     auto out = events_;
     std::stable_sort(out.begin(), out.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
       return a["t"].get<double>() < b["t"].get<double>();
     });
-    return out;
+    return complete_json(s_, std::move(out));
   }
 
   [[nodiscard]] verify::Report verify(const verify::Options& options = {}) const {

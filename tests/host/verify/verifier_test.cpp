@@ -1,6 +1,8 @@
 #include <doctest/doctest.h>
 
+#include "host/trace/parse.h"
 #include "host/verify/verifier.h"
+#include "tests/host/report/complete.h"
 
 using namespace couplet;
 using nlohmann::json;
@@ -55,6 +57,12 @@ json ev(double t, const std::string& agent, const std::string& event, const std:
   return {{"t", t}, {"agent", agent}, {"event", event}, {"region", region}, {"q", q}};
 }
 
+// The lines completed with neutral values for what a test does not name, read as typed events.
+verify::Report verify_lines(const scenario::Scenario& s, const std::vector<automata::Buchi>& nbas,
+                            const std::vector<json>& lines) {
+  return verify::verify_trace(s, nbas, testing::complete(s, lines));
+}
+
 std::vector<json> crossing(double helper_o2_leaves) {
   return {ev(0, "c1", "boot", "p"),
           ev(0, "b1", "boot", "x"),
@@ -76,7 +84,7 @@ TEST_CASE("a door crossing covered by both switches for the whole stay verifies"
   std::sort(events.begin(), events.end(), [](const json& a, const json& b) {
     return a["t"].get<double>() < b["t"].get<double>();
   });
-  const auto r = verify::verify_trace(s, nbas, events);
+  const auto r = verify_lines(s, nbas, events);
   CHECK(r.ok);
   CHECK(r.violations.empty());
   CHECK(r.agents[0].transitions == 2);
@@ -91,7 +99,7 @@ TEST_CASE(
   std::stable_sort(events.begin(), events.end(), [](const json& a, const json& b) {
     return a["t"].get<double>() < b["t"].get<double>();
   });
-  const auto r = verify::verify_trace(s, nbas, events);
+  const auto r = verify_lines(s, nbas, events);
   REQUIRE_FALSE(r.ok);
   REQUIRE(r.violations.size() == 1);
   CHECK(r.violations[0].agent == "c1");
@@ -105,7 +113,7 @@ TEST_CASE("a move along a non-edge or outside the partial workspace is a violati
   const std::vector<automata::Buchi> nbas = {door_nba(), always_true("o"), always_true("o2")};
   std::vector<json> events = {ev(0, "c1", "boot", "p"), ev(0, "b1", "boot", "x"),
                               ev(0, "m1", "boot", "y"), ev(1, "c1", "arrive", "n")};
-  const auto r = verify::verify_trace(s, nbas, events);
+  const auto r = verify_lines(s, nbas, events);
   REQUIRE(r.violations.size() == 1);
   CHECK(r.violations[0].kind == ViolationKind::kEdge);
 }
@@ -118,7 +126,7 @@ TEST_CASE("a crashed helper no longer holds its switch: the violation is the cra
   std::stable_sort(events.begin(), events.end(), [](const json& a, const json& b) {
     return a["t"].get<double>() < b["t"].get<double>();
   });
-  const auto r = verify::verify_trace(s, nbas, events);
+  const auto r = verify_lines(s, nbas, events);
   REQUIRE(r.violations.size() == 1);
   CHECK(r.violations[0].t == doctest::Approx(3.0));
   CHECK(r.violations[0].by_failure);
@@ -126,4 +134,77 @@ TEST_CASE("a crashed helper no longer holds its switch: the violation is the cra
   CHECK(r.ok);  // no protocol violation
   CHECK(r.protocol_violations == 0);
   CHECK(r.failure_violations == 1);
+}
+
+TEST_CASE("an automaton state the model does not have is an unknown_state of the trace") {
+  const auto s = door_scenario();
+  const std::vector<automata::Buchi> nbas = {door_nba(), always_true("o"), always_true("o2")};
+  std::vector<json> events = {ev(0, "c1", "boot", "p"), ev(0, "b1", "boot", "x"),
+                              ev(0, "m1", "boot", "y"), ev(1, "c1", "arrive", "d", 5)};
+  const auto r = verify_lines(s, nbas, events);
+  REQUIRE(r.violations.size() == 1);
+  const auto& v = r.violations[0];
+  CHECK(v.kind == ViolationKind::kUnknownState);
+  CHECK(v.t == doctest::Approx(1.0));
+  CHECK(v.to == "d:q5");
+  CHECK(v.required == "a state of collectors's automaton");
+  CHECK(v.held == "q5");
+  CHECK(v.cause == "trace");
+  CHECK_FALSE(r.ok);
+  CHECK(r.agents[0].transitions == 0);  // the step into q5 is not checked as a transition
+}
+
+TEST_CASE("a stay the verifier cannot place or a switch it cannot follow is a trace violation") {
+  const auto s = door_scenario();
+  const std::vector<automata::Buchi> nbas = {door_nba(), always_true("o"), always_true("o2")};
+  std::vector<json> events = {ev(0, "c1", "boot", "p"), ev(0, "b1", "boot", "x"),
+                              ev(0, "m1", "boot", "y")};
+  SUBCASE("a region not in the workspace") {
+    events.push_back(ev(1, "c1", "arrive", "nowhere"));
+    const auto r = verify_lines(s, nbas, events);
+    REQUIRE(r.violations.size() == 1);
+    CHECK(r.violations[0].kind == ViolationKind::kTrace);
+    CHECK(r.violations[0].required == "region and q");
+    CHECK(r.violations[0].held == "missing or unknown");
+    CHECK(r.violations[0].cause == "trace");
+    CHECK_FALSE(r.ok);
+  }
+  SUBCASE("an arrival without its automaton state") {
+    json arrive = ev(1, "c1", "arrive", "d");
+    arrive.erase("q");
+    events.push_back(arrive);
+    const auto r = verify_lines(s, nbas, events);
+    REQUIRE(r.violations.size() == 1);
+    CHECK(r.violations[0].kind == ViolationKind::kTrace);
+    CHECK(r.violations[0].required == "region and q");
+  }
+  SUBCASE("a model switch into no group of the scenario") {
+    events.push_back({{"t", 1.0}, {"agent", "c1"}, {"event", "model"}, {"model", "nobody"}});
+    const auto r = verify_lines(s, nbas, events);
+    REQUIRE(r.violations.size() == 1);
+    CHECK(r.violations[0].kind == ViolationKind::kTrace);
+    CHECK(r.violations[0].required == "a model naming a group");
+    CHECK(r.violations[0].held == "line 4");
+  }
+  SUBCASE("an inherit that names no task and no failure") {
+    events.push_back({{"t", 1.0}, {"agent", "b1"}, {"event", "inherit"}});
+    const auto r = verify_lines(s, nbas, events);
+    REQUIRE(r.violations.size() == 1);
+    CHECK(r.violations[0].kind == ViolationKind::kTrace);
+    CHECK(r.violations[0].agent == "b1");
+    CHECK(r.violations[0].held == "line 4 names none");
+  }
+}
+
+TEST_CASE("a JSON line that is no event of the format is an error naming its line") {
+  const auto s = door_scenario();
+  const std::vector<automata::Buchi> nbas = {door_nba(), always_true("o"), always_true("o2")};
+  std::vector<json> lines = testing::complete_json(s, {ev(0, "c1", "boot", "p")});
+  lines.push_back({{"agent", "c1"}, {"event", "arrive"}, {"region", "d"}, {"q", 0}});
+  try {
+    (void)verify::verify_trace(s, nbas, lines);
+    FAIL("a line without its time verified");
+  } catch (const trace::TraceError& e) {
+    CHECK(e.line == 2);
+  }
 }
