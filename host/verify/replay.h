@@ -114,9 +114,9 @@ struct Replay {
 };
 
 // Replays the events of trace.jsonl (in order) for the scenario's agents; events of agents the
-// scenario does not name are skipped. Fills the report's
-// agents, messages, duration and locked_at_end, and adds the violations the replay itself finds
-// (unreadable events, teleports, moves while broken).
+// scenario does not name are skipped. Fills the report's agents, messages, duration and
+// locked_at_end, and adds the violations the replay itself finds (stays it cannot place, switches
+// it cannot follow, teleports, moves while broken).
 [[nodiscard]] Replay replay(const scenario::Scenario& scenario,
                             const std::vector<trace::Event>& events, Report& report);
 

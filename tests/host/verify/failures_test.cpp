@@ -5,6 +5,7 @@
 
 using namespace couplet;
 using nlohmann::json;
+using testing::posts;
 using testing::TraceBuilder;
 using verify::ViolationKind;
 
@@ -12,16 +13,6 @@ namespace {
 
 TraceBuilder team() {
   return TraceBuilder(testing::door_team_json());
-}
-
-// Everyone at their posts: the switch holders on o and o2 from t = 1 s.
-void posts(TraceBuilder& b) {
-  b.boot(0, "c1", "a10");
-  b.boot(0, "h1", "n0");
-  b.boot(0, "h3", "n3");
-  b.boot(0, "h2", "s3");
-  b.arrive(1, "h3", "sw_o");
-  b.arrive(1, "h2", "sw_o2");
 }
 
 std::size_t count_kind(const verify::Report& r, ViolationKind kind) {

@@ -154,13 +154,18 @@ inline constexpr long long kFailureC1 = (40LL << 8) | 0;  // warning at tick 40,
 // A correct inheritance on the door team: c1 delivers, breaks at a01 (t = 20 s); h1 inherits,
 // bridges n2 → a12 into the collectors' model, delivers once; c1 is repaired (50 s) and announces
 // its return, h1 bridges back a12 → n2 and c1 delivers again. h3 and h2 hold the switches.
-inline void correct_inheritance(TraceBuilder& b) {
+// Everyone at their posts: the switch holders on o and o2 from t = 1 s.
+inline void posts(TraceBuilder& b) {
   b.boot(0, "c1", "a10");
   b.boot(0, "h1", "n0");
   b.boot(0, "h3", "n3");
   b.boot(0, "h2", "s3");
   b.arrive(1, "h3", "sw_o");
   b.arrive(1, "h2", "sw_o2");
+}
+
+inline void correct_inheritance(TraceBuilder& b) {
+  posts(b);
   b.walk(0, "c1",
          {"a11", "a12", "a02", "door", "b00", "b10", "b11", "b12", "b11", "b10", "b00", "door",
           "a02", "a01"});  // t = 1..14; accepting at b11 (9 s)
