@@ -24,14 +24,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The trace, validated by host/trace, as the JSON lines the verifier reads.
-std::vector<nlohmann::json> read_events(const std::string& path) {
+// The trace, read and validated once by host/trace.
+std::vector<trace::Event> read_events(const std::string& path) {
   if (!fs::exists(path))
     throw UserError(path + ": cannot read the trace (is this a run directory?)");
-  std::vector<nlohmann::json> events;
-  for (const auto& e : trace::read_trace(path))
-    events.push_back(nlohmann::json::parse(trace::to_line(e)));
-  return events;
+  return trace::read_trace(path);
 }
 
 int run_verify(const Args& args) {

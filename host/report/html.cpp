@@ -502,7 +502,7 @@ std::string report_html(const RunData& run, const Timeline& tl, const Summary& s
   o << "<header><h1>" << xml_escape(s.name) << "<small>couplet run report</small></h1>"
     << "<div class=\"facts\"><span><b>" << secs(tl.duration) << " s</b> simulated</span><span><b>"
     << tl.agents.size() << "</b> agents in <b>" << s.groups.size() << "</b> groups</span><span>"
-    << "tick <b>" << format_number(s.run.tick, 3) << " s</b></span><span><b>" << run.events.size()
+    << "tick <b>" << format_number(s.run.tick, 3) << " s</b></span><span><b>" << run.trace.size()
     << "</b> trace events</span>";
   if (!sum.clock.empty()) o << "<span>clock <b>" << xml_escape(sum.clock) << "</b></span>";
   o << "</div><div class=\"verdict " << (ok ? "ok" : "bad") << "\" id=\"cp-verdict\">"

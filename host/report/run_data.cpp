@@ -90,8 +90,6 @@ RunData load_run(const std::string& rundir) {
   if (run.trace.empty())
     throw UserError(trace_path.string() + ": no events (expected one JSON object per line)");
   check_events(run.scenario, run.trace, trace_path.string());
-  // The verifier reads JSON events until it takes typed ones.
-  for (const auto& e : run.trace) run.events.push_back(Json::parse(trace::to_line(e)));
   run.verify = read_optional_json(dir / "verify.json");
   run.summary = read_optional_json(dir / "summary.json");
   return run;

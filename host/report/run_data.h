@@ -17,7 +17,6 @@ struct RunData {
   std::string dir;
   scenario::Scenario scenario;
   std::vector<trace::Event> trace;        // trace.jsonl, in file order
-  std::vector<nlohmann::json> events;     // the same lines as JSON, for the verifier
   std::optional<nlohmann::json> verify;   // verify.json
   std::optional<nlohmann::json> summary;  // summary.json
 };

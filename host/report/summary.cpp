@@ -26,7 +26,7 @@ Summary summarize(const RunData& run) {
     const build::BuildResult models = build::build_models(run.scenario, false);
     std::vector<automata::Buchi> nbas;
     for (const auto& g : models.groups) nbas.push_back(g.nba);
-    out.verification = verify::verify_trace(run.scenario, nbas, run.events);
+    out.verification = verify::verify_trace(run.scenario, nbas, run.trace);
   }
   if (run.summary) {
     try {
