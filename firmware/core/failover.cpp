@@ -4,7 +4,8 @@
 // with union-model bids, the walk over a bridge into the inherited product, and the way back
 // when the owner returns. Every agent sees the same messages in the same ticks, so all of them
 // agree on who failed and who runs which task without a coordinator.
-#include <cmath>
+#include "firmware/core/failover.h"
+
 #include <limits>
 #include <utility>
 
@@ -14,24 +15,12 @@
 
 namespace couplet::firmware {
 
-namespace {
-
-constexpr double kFailoverTimeoutTicks = 4.0;
-
-std::uint32_t failure_id_of(std::uint32_t tick, std::uint16_t agent) {
-  return (tick << 8) | (agent & 0xFFu);
-}
-
-// Index of `props` in the model's requirement table, or kNoRequirement when it has none.
 std::uint8_t requirement_index(const ModelView& m, PropSet props) {
   for (std::size_t i = 0; i < m.requirements.size(); ++i)
     if (m.requirements[i] == props) return static_cast<std::uint8_t>(i);
   return planner::kNoRequirement;
 }
 
-// Marks the states at[0..n) (all at local region r of `m`, the product of `img`) that enter the
-// task afresh there: their Büchi state is one automaton step from the initial one on r's label,
-// as a bridge enters a task. Returns whether any is.
 bool mark_entries(const image::ImageView& img, const ModelView& m, std::uint32_t r,
                   const planner::StateId* at, std::uint32_t n, bool* out) {
   bool any = false;
@@ -61,103 +50,84 @@ wire::Mode wire_mode_of(AgentMode m) {
   return wire::Mode::kNormal;
 }
 
-}  // namespace
-
-std::uint16_t AgentCore::runner_of(std::uint16_t owner) const {
-  for (std::uint16_t a = 0; a < team_.agent_count; ++a)
-    if (!peers_[a].failed && peers_[a].task == owner) return a;
-  return kNoAgent;
+void FailoverElection::record(const wire::Inherit& b) {
+  if (b.inheritor >= kMaxAgents || bids_from.test(b.inheritor) || !candidates.test(b.inheritor))
+    return;
+  bids_from.set(b.inheritor);
+  costs[b.inheritor] = b.cost;
 }
 
-bool AgentCore::live_own(std::uint16_t agent) const {
-  return agent < kMaxAgents && !peers_[agent].failed && peers_[agent].task == agent;
+void FailoverTable::sort() {
+  for (std::size_t i = 1; i < elections_.size(); ++i)
+    for (std::size_t j = i; j > 0 && elections_[j].failure_id < elections_[j - 1].failure_id; --j)
+      std::swap(elections_[j], elections_[j - 1]);
+}
+
+FailoverElection* FailoverTable::find_open(std::uint32_t failure_id) {
+  for (FailoverElection& f : elections_)
+    if (f.failure_id == failure_id && !f.decided && !f.closed) return &f;
+  return nullptr;
 }
 
 AgentMode AgentCore::base_mode() const {
-  if (broken_) return AgentMode::kBroken;
-  if (task_ != team_.self || transfer_ != Transfer::kNone || bridging_)
+  if (health_.broken) return AgentMode::kBroken;
+  if (task_ != team_.self || bridge_.transfer != Transfer::kNone || bridge_.crossing)
     return AgentMode::kInheriting;
   return AgentMode::kNormal;
 }
 
 bool AgentCore::free_for_failover() const {
-  return !broken_ && served_.empty() && !outstanding_.active && !on_detour_ && !detour_pending_ &&
-         transfer_ == Transfer::kNone && !bridging_ && !replan_pending_ && task_ == team_.self &&
-         model_.group == own_model_.group;
+  return !health_.broken && helping_.empty() && !requester_.active() && !motion_.on_detour() &&
+         !motion_.joining_detour() && bridge_.transfer == Transfer::kNone && !bridge_.crossing &&
+         !pending_.replan && task_ == team_.self && model_.group == own_model_.group;
 }
 
 // To every other agent, failed ones too: a broken agent still listens (it must know who runs its
 // task), and a frame for a crashed one is simply not sent.
 void AgentCore::broadcast(const PeerMessage& m) {
   for (std::uint16_t a = 0; a < team_.agent_count; ++a)
-    if (a != team_.self) send(a, m);
+    if (a != team_.self) fx_.send(a, m);
 }
 
-// A lost link shortens the bound to one more heartbeat period of silence (a link that drops and
-// comes back is not a crash).
 void AgentCore::peer_link_lost(std::uint16_t peer) {
-  if (peer >= kMaxAgents || peer == team_.self || !peers_[peer].heard) return;
-  const std::uint32_t bound = kHeartbeatMisses * heartbeat_period_;
-  const std::uint32_t soon =
-      tick_ + heartbeat_period_ > bound ? tick_ + heartbeat_period_ - bound : 0;
-  if (peers_[peer].last_heard > soon) peers_[peer].last_heard = soon;
+  if (peer >= kMaxAgents || peer == team_.self || !liveness_.peer(peer).heard) return;
+  liveness_.link_lost(peer, tick_);
 }
 
 // --- liveness ----------------------------------------------------------------------------------
 
 void AgentCore::send_heartbeats() {
-  if (heartbeat_sent_ && tick_ - last_heartbeat_tick_ < heartbeat_period_) return;
-  heartbeat_sent_ = true;
-  last_heartbeat_tick_ = tick_;
+  if (!liveness_.heartbeat_due(tick_)) return;
   wire::Heartbeat hb;
-  hb.product_state = current_state();
+  hb.product_state = motion_.current_state();
   hb.region = static_cast<std::uint16_t>(region_global(hb.product_state));
   hb.mode = wire_mode_of(mode_);
   hb.group = model_.group;
   hb.task = task_;
   const std::uint8_t g = group_of(team_.self);
   for (std::uint16_t a = 0; a < team_.agent_count; ++a)
-    if (a != team_.self && group_of(a) == g) send(a, hb);
+    if (a != team_.self && group_of(a) == g) fx_.send(a, hb);
 }
 
 void AgentCore::on_heartbeat(std::uint16_t sender, std::uint32_t, const wire::Heartbeat& h) {
   if (sender >= team_.agent_count || sender == team_.self) return;
-  PeerInfo& p = peers_[sender];
-  p.last_state = h.product_state;
-  p.last_region = h.region;
-  p.last_group = h.group;
-  // A restarted agent learns from its group who is away on another task, or broken; the others
-  // know it from the elections they took part in.
-  if (restarted_ && !p.failed) {
-    if (h.task < team_.agent_count) p.task = h.task;
-    if (h.mode == wire::Mode::kBroken) p.failed = true;
-  }
+  liveness_.on_heartbeat(sender, h, health_.restarted, team_.agent_count);
 }
 
 void AgentCore::check_liveness() {
-  const std::uint32_t bound = kHeartbeatMisses * heartbeat_period_;
-  const std::uint8_t g = group_of(team_.self);
-  std::bitset<kMaxAgents> lost;
+  const Silent lost = liveness_.silent(team_, tick_);
+  if (lost.agents.none()) return;
   for (std::uint16_t a = 0; a < team_.agent_count; ++a) {
-    if (a == team_.self || group_of(a) != g || peers_[a].failed) continue;
-    const std::uint32_t heard = peers_[a].heard ? peers_[a].last_heard : 0;
-    if (tick_ > heard + bound) lost.set(a);
-  }
-  if (lost.none()) return;
-  // The lowest-id live member of the group reports (every member computes the same one).
-  std::uint16_t reporter = kNoAgent;
-  for (std::uint16_t a = 0; a < team_.agent_count && reporter == kNoAgent; ++a)
-    if (group_of(a) == g && !peers_[a].failed && !lost.test(a)) reporter = a;
-  for (std::uint16_t a = 0; a < team_.agent_count; ++a) {
-    if (!lost.test(a)) continue;
-    if (reporter != team_.self) {
+    if (!lost.agents.test(a)) continue;
+    PeerInfo& p = liveness_.peer(a);
+    if (lost.reporter != team_.self) {
       // Another member reports it; this one stops counting on it only when the Warning comes.
       // If the reporter is gone too, the bound runs again from now.
-      if (reporter == kNoAgent) peers_[a].last_heard = tick_;
+      if (lost.reporter == kNoAgent) p.last_heard = tick_;
       continue;
     }
-    warn(a, wire::FailureKind::kCrash, failure_id_of(tick_, a), peers_[a].task,
-         peers_[a].last_state, peers_[a].last_region);
+    warn(a, wire::FailureKind::kCrash, failure_id_of(tick_, a), p.task, p.last_state,
+         p.last_region);
   }
 }
 
@@ -177,75 +147,86 @@ void AgentCore::warn(std::uint16_t failed, wire::FailureKind kind, std::uint32_t
   for (std::size_t h = 0; h < team_.groups.size(); ++h)
     if ((team_.groups[h].inherits >> w.group) & 1u) w.capacity_mask |= 1u << h;
   broadcast(w);
-  trace(wire::TraceEvent::kWarningSent, failed, true, failure_id, true, 0,
-        kind == wire::FailureKind::kCrash ? 1 : 0);
+  fx_.trace_warning_sent(failed, failure_id, kind);
   on_warning(w);
 }
 
 // --- host control --------------------------------------------------------------------------
 
 void AgentCore::apply_control() {
-  if (announce_restart_) {
-    announce_restart_ = false;
-    // Request ids from before the crash may still sit in the helpers' election tables: start a
-    // fresh range, above anything the previous life can have used by this tick.
-    next_request_id_ = (tick_ << 4) + 1;
-    for (std::uint16_t a = 0; a < team_.agent_count; ++a)
-      if (!peers_[a].failed) {
-        peers_[a].last_heard = tick_;
-        peers_[a].heard = true;
-      }
-    // Value 2: it stands in another group's workspace, in that group's product (props).
-    const bool foreign = model_.group != own_model_.group;
-    trace(wire::TraceEvent::kBoot, 0, false, 0, false, foreign ? model_.group : 0, foreign ? 2 : 1);
-    trace_plan();
-    trace(wire::TraceEvent::kRepair, 0, false, 0, true, 0, 1);
-    wire::Return r{0, team_.self, current_state()};
-    broadcast(r);
-    trace(wire::TraceEvent::kReturn, team_.self, true, 0, true, 0, 0);
-    if (transfer_ != Transfer::kNone) set_mode(AgentMode::kInheriting);
+  if (health_.announce_restart) {
+    health_.announce_restart = false;
+    announce_restart();
   }
-  if (break_requested_) {
-    break_requested_ = false;
-    if (!broken_) {
-      broken_ = true;
-      my_failure_id_ = failure_id_of(tick_, team_.self);
-      trace(wire::TraceEvent::kBreak, 0, false, my_failure_id_, true);
-      // Whatever it was doing is abandoned: its helpers and requesters learn it from the
-      // Warning and act on their own.
-      outstanding_ = {};
-      served_.clear();
-      at_provider_ = false;
-      inherit_pending_ = return_pending_ = false;
-      warn(team_.self, wire::FailureKind::kBreak, my_failure_id_, task_, current_state(),
-           static_cast<std::uint16_t>(region_global(current_state())));
-      set_mode(AgentMode::kBroken);
-    }
+  if (health_.break_requested) {
+    health_.break_requested = false;
+    if (!health_.broken) break_here();
   }
-  if (repair_requested_) {
-    repair_requested_ = false;
-    if (broken_) {
-      broken_ = false;
-      return_pending_ = inherit_pending_ = false;
-      served_.clear();
-      at_provider_ = false;
-      trace(wire::TraceEvent::kRepair, 0, false, my_failure_id_, true, 0, 0);
-      const wire::Return r{my_failure_id_, team_.self, current_state()};
-      broadcast(r);
-      trace(wire::TraceEvent::kReturn, team_.self, true, my_failure_id_, true, 0, 0);
-      on_return(r);
-      const std::uint16_t leaving = task_ != team_.self ? task_ : kNoAgent;
-      const std::uint32_t failure = leaving != kNoAgent ? peers_[leaving].failure_id : 0;
-      task_ = team_.self;
-      if (moving_) {
-        replan_pending_ = true;  // finishes the edge it stopped on, then replans
-        resume_leaving_ = leaving;
-        resume_failure_ = failure;
-      } else {
-        fail(resume_own_task(leaving, failure));
-      }
-      set_mode(base_mode());
+  if (health_.repair_requested) {
+    health_.repair_requested = false;
+    if (health_.broken) repair_here();
+  }
+}
+
+void AgentCore::announce_restart() {
+  // Request ids from before the crash may still sit in the helpers' election tables: start a
+  // fresh range, above anything the previous life can have used by this tick.
+  requester_.restart_ids((tick_ << 4) + 1);
+  for (std::uint16_t a = 0; a < team_.agent_count; ++a)
+    if (PeerInfo& p = liveness_.peer(a); !p.failed) {
+      p.last_heard = tick_;
+      p.heard = true;
     }
+  // It may stand in another group's workspace, in that group's product.
+  const bool foreign = model_.group != own_model_.group;
+  fx_.trace_boot(foreign ? BootKind::kRestartForeign : BootKind::kRestart,
+                 foreign ? model_.group : 0);
+  fx_.trace_plan(motion_.plan());
+  fx_.trace_restart();
+  wire::Return r{0, team_.self, motion_.current_state()};
+  broadcast(r);
+  fx_.trace_return(team_.self, 0, ReturnRole::kOwner);
+  if (bridge_.transfer != Transfer::kNone) set_mode(AgentMode::kInheriting);
+}
+
+void AgentCore::break_here() {
+  health_.broken = true;
+  health_.failure_id = failure_id_of(tick_, team_.self);
+  fx_.trace_break(health_.failure_id);
+  // Whatever it was doing is abandoned: its helpers and requesters learn it from the Warning
+  // and act on their own.
+  requester_.reset();
+  helping_.clear();
+  pending_.inherit = pending_.give_back = false;
+  const planner::StateId s = motion_.current_state();
+  warn(team_.self, wire::FailureKind::kBreak, health_.failure_id, task_, s,
+       static_cast<std::uint16_t>(region_global(s)));
+  set_mode(AgentMode::kBroken);
+}
+
+void AgentCore::repair_here() {
+  health_.broken = false;
+  pending_.give_back = pending_.inherit = false;
+  helping_.clear();
+  fx_.trace_repair(health_.failure_id);
+  const wire::Return r{health_.failure_id, team_.self, motion_.current_state()};
+  broadcast(r);
+  fx_.trace_return(team_.self, health_.failure_id, ReturnRole::kOwner);
+  on_return(r);
+  const std::uint16_t leaving = task_ != team_.self ? task_ : kNoAgent;
+  const std::uint32_t failure = leaving != kNoAgent ? liveness_.peer(leaving).failure_id : 0;
+  task_ = team_.self;
+  resume_when_standing(leaving, failure);
+  set_mode(base_mode());
+}
+
+void AgentCore::resume_when_standing(std::uint16_t leaving, std::uint32_t failure) {
+  if (motion_.moving()) {
+    pending_.replan = true;  // finishes the edge it stopped on, then replans
+    pending_.leaving = leaving;
+    pending_.leaving_failure = failure;
+  } else {
+    fx_.fail(resume_own_task(leaving, failure), FaultSite::kResume);
   }
 }
 
@@ -254,49 +235,43 @@ void AgentCore::apply_control() {
 void AgentCore::on_warning(const wire::Warning& w) {
   const std::uint16_t a = w.failed_agent;
   if (a >= team_.agent_count) return;
-  if (a == team_.self && !broken_) {
+  if (a == team_.self && !health_.broken) {
     // Reported crashed while alive (a link dropped for longer than the bound): it says it is
     // back at once, so whoever inherits its task returns it.
-    const wire::Return r{w.failure_id, team_.self, current_state()};
+    const wire::Return r{w.failure_id, team_.self, motion_.current_state()};
     broadcast(r);
-    trace(wire::TraceEvent::kReturn, team_.self, true, w.failure_id, true, 0, 0);
+    fx_.trace_return(team_.self, w.failure_id, ReturnRole::kOwner);
     return;
   }
-  PeerInfo& p = peers_[a];
+  PeerInfo& p = liveness_.peer(a);
   if (p.failed) return;  // idempotent: one failure, however many reports
   p.failed = true;
   p.crashed = w.kind == wire::FailureKind::kCrash;
   p.failure_id = w.failure_id;
-  trace(wire::TraceEvent::kWarningReceived, a, true, w.failure_id, true, 0,
-        w.kind == wire::FailureKind::kCrash ? 1 : 0);
+  fx_.trace_warning_received(a, w.failure_id, w.kind);
   // A restarted agent's book may not know who ran what; the reporter's does.
-  const std::uint16_t task = restarted_ && w.task < team_.agent_count ? w.task
-                             : p.task < team_.agent_count             ? p.task
-                                                                      : w.task;
+  const std::uint16_t task = health_.restarted && w.task < team_.agent_count ? w.task
+                             : p.task < team_.agent_count                    ? p.task
+                                                                             : w.task;
+  forget_failed(a);
+  // Inheritance elections lose the candidate.
+  for (FailoverElection& f : failovers_) f.candidates.reset(a);
+  if (pending_.inherit && a == team_.self) pending_.inherit = false;
+  open_failover(w.failure_id, a, task);
+}
 
+// What `a`'s failure undoes in the requests: served ones, elections, the own request.
+void AgentCore::forget_failed(std::uint16_t a) {
   // A helper serving the failed requester unlocks (it would wait for a Confirm forever).
-  bool served_any = false;
-  for (std::size_t i = 0; i < served_.size();) {
-    if (served_[i].requester == a) {
-      served_.swap_remove(i);
-      served_any = true;
-    } else {
-      ++i;
-    }
-  }
-  if (served_any && served_.empty()) {
-    at_provider_ = false;
+  if (helping_.drop_requester(a) && helping_.empty()) {
+    helping_.set_at_provider(false);
     set_mode(base_mode());
-    trace(wire::TraceEvent::kUnlock, a, true, 0, false, 0, 1);
+    fx_.trace_unlock_failed(a);
   }
   // Elections: the failed requester's are void; a failed candidate is no longer waited for; a
   // failed winner's election is open again for the requester's re-send.
-  for (std::size_t i = 0; i < elections_.size();) {
-    Election& e = elections_[i];
-    if (e.requester == a) {
-      elections_.swap_remove(i);
-      continue;
-    }
+  elections_.drop_requester(a);
+  for (Election& e : elections_) {
     e.candidates.reset(a);
     if (e.decided && e.have_winner && e.winner == a) e.have_winner = false;
     if (!e.decided && e.any_bid && e.best_bidder == a) {
@@ -307,34 +282,23 @@ void AgentCore::on_warning(const wire::Warning& w) {
       e.opened_at = now_;
       if (e.bid_sent && e.candidates.test(team_.self)) send_bid(e);
     }
-    ++i;
   }
   // The own request: a proposition the failed agent held (or was to hold) is asked for again,
   // unless the agent is already inside the coupled region (nothing to undo there).
-  if (outstanding_.active && !outstanding_.inside) {
-    for (std::uint8_t q = 0; q < kMaxPropositions; ++q) {
-      const PropSet bit = PropSet{1} << q;
-      if ((outstanding_.replied & bit) && outstanding_.helper[q] == a) outstanding_.replied &= ~bit;
-    }
+  if (requester_.forget_helper(a)) {
     // Ask again when the failed agent held, or could have been elected for, a missing one.
     bool provider = false;
     for (std::uint8_t q = 0; q < kMaxPropositions && !provider; ++q)
-      provider = ((outstanding_.chi & ~outstanding_.replied) >> q & 1u) != 0 &&
-                 q < team_.prop_providers.size() &&
-                 ((team_.prop_providers[q] >> group_of(a)) & 1u) != 0;
+      provider = ((requester_.missing() >> q) & 1u) != 0 && team_.provides(a, q);
     if (provider) send_request(true);
   }
-  // Inheritance elections lose the candidate.
-  for (Failover& f : failovers_) f.candidates.reset(a);
-  if (inherit_pending_ && a == team_.self) inherit_pending_ = false;
-  open_failover(w.failure_id, a, task);
 }
 
 void AgentCore::open_failover(std::uint32_t failure_id, std::uint16_t failed, std::uint16_t task) {
   if (task >= team_.agent_count || team_.groups.empty()) return;
   const std::uint8_t g = group_of(task);
   // An earlier election for the same task is over: this failure takes its place.
-  for (Failover& f : failovers_)
+  for (FailoverElection& f : failovers_)
     if (f.task == task && !f.closed) f.closed = true;
   // Candidates: the live agents on their own task whose group may take over g's task, of the
   // lowest importance among those (the virtual order O).
@@ -345,7 +309,7 @@ void AgentCore::open_failover(std::uint32_t failure_id, std::uint16_t failed, st
     if (((team_.groups[h].inherits >> g) & 1u) == 0) continue;
     if (team_.groups[h].importance < lowest) lowest = team_.groups[h].importance;
   }
-  Failover f;
+  FailoverElection f;
   f.failure_id = failure_id;
   f.failed = failed;
   f.task = task;
@@ -365,36 +329,28 @@ void AgentCore::open_failover(std::uint32_t failure_id, std::uint16_t failed, st
   }
   // A full table forgets the oldest closed election; failing that, the oldest decided one
   // whose task is held (never a pending winner's, nor one waiting to be elected again).
-  if (failovers_.full()) {
-    std::size_t drop = failovers_.size();
-    for (int pass = 0; pass < 2 && drop == failovers_.size(); ++pass)
-      for (std::size_t i = 0; i < failovers_.size(); ++i) {
-        const Failover& x = failovers_[i];
-        const bool ok = pass == 0 ? x.closed
-                                  : x.decided && runner_of(x.task) != kNoAgent &&
-                                        !(inherit_pending_ && pending_failure_ == x.failure_id);
-        if (ok && (drop == failovers_.size() || x.failure_id < failovers_[drop].failure_id))
-          drop = i;
-      }
-    if (drop < failovers_.size()) failovers_.swap_remove(drop);
-  }
-  if (failovers_.push_back(f) != Status::kOk) {
-    ++stats_.ignored;
+  const auto held = [this](std::uint16_t t) { return runner_of(t) != kNoAgent; };
+  const auto pending = [this](std::uint32_t id) {
+    return pending_.inherit && pending_.failure == id;
+  };
+  if (failovers_.add(f, held, pending) != Status::kOk) {
+    ++fx_.stats().ignored;
     return;
   }
-  Failover& mine = failovers_.back();
+  FailoverElection& mine = failovers_.back();
   if (mine.candidates.test(team_.self)) bid_failover(mine);
 }
 
-std::int32_t AgentCore::failover_bid(const Failover& f) {
-  if (!free_for_failover() || task_ != team_.self || inherit_pending_) return kDecline;
-  planner::StateId from = current_state();
+std::int32_t AgentCore::failover_bid(const FailoverElection& f) {
+  if (!free_for_failover() || task_ != team_.self || pending_.inherit) return kDecline;
+  planner::StateId from = motion_.current_state();
   double offset = 0.0;
-  if (moving_) {
+  if (motion_.moving()) {
     std::uint32_t idx = 0;
     float w = 0.0f;
-    if (!next_position(idx, from, w)) return kDecline;
-    offset = static_cast<double>(w) * (1.0 - travelled_ / (edge_time_ > 0.0 ? edge_time_ : 1.0));
+    if (!motion_.next_position(idx, from, w)) return kDecline;
+    const double edge = motion_.edge_time() > 0.0 ? motion_.edge_time() : 1.0;
+    offset = static_cast<double>(w) * (1.0 - motion_.travelled() / edge);
   }
   const Result<model::UnionPlan> p = plan_union(f.group, true, from);
   if (!p.ok()) return kDecline;
@@ -412,37 +368,30 @@ std::int32_t AgentCore::failover_bid(const Failover& f) {
   return wire::to_fixed_cost(p->cost + offset);
 }
 
-void AgentCore::bid_failover(Failover& f) {
+void AgentCore::bid_failover(FailoverElection& f) {
   const std::int32_t cost = failover_bid(f);
   const wire::Inherit bid{f.failure_id, team_.self, cost};
   broadcast(bid);
-  trace(wire::TraceEvent::kInheritBid, f.failed, true, f.failure_id, true, 0, cost);
+  fx_.trace_inherit_bid(f.failed, f.failure_id, cost);
   on_inherit(bid);
 }
 
 void AgentCore::on_inherit(const wire::Inherit& b) {
-  for (Failover& f : failovers_) {
-    if (f.failure_id != b.failure_id || f.decided || f.closed) continue;
-    if (b.inheritor >= kMaxAgents || f.bids_from.test(b.inheritor) ||
-        !f.candidates.test(b.inheritor))
-      return;
-    f.bids_from.set(b.inheritor);
-    f.costs[b.inheritor] = b.cost;
+  FailoverElection* f = failovers_.find_open(b.failure_id);
+  if (f == nullptr) {
+    ++fx_.stats().ignored;
     return;
   }
-  ++stats_.ignored;
+  f->record(b);
 }
 
 void AgentCore::decide_failovers() {
-  // In failure order, so every agent (whatever its table's order) assigns the same winners.
-  for (std::size_t i = 1; i < failovers_.size(); ++i)
-    for (std::size_t j = i; j > 0 && failovers_[j].failure_id < failovers_[j - 1].failure_id; --j)
-      std::swap(failovers_[j], failovers_[j - 1]);
-  for (Failover& f : failovers_) {
+  failovers_.sort();
+  for (FailoverElection& f : failovers_) {
     if (f.closed) continue;
     if (f.decided) {
       // Nobody could take the task: elect again after T_u (every agent does, at the same tick).
-      if (runner_of(f.task) == kNoAgent && peers_[f.task].failed &&
+      if (runner_of(f.task) == kNoAgent && liveness_.peer(f.task).failed &&
           now_ - f.decided_at >= team_.ultimate_time - kEps) {
         const std::uint32_t id = f.failure_id;
         const std::uint16_t failed = f.failed, task = f.task;
@@ -453,46 +402,38 @@ void AgentCore::decide_failovers() {
       continue;
     }
     const bool complete = (f.bids_from & f.candidates) == f.candidates;
-    if (!complete && now_ - f.opened_at < kFailoverTimeoutTicks * team_.tick - kEps) continue;
+    if (!complete && now_ - f.opened_at < FailoverTable::kTimeoutTicks * team_.tick - kEps)
+      continue;
     f.decided = true;
     f.decided_at = now_;
     // The minimum among the candidates still live and free (ties: the lower id); one that an
     // earlier election of this tick took is not free.
-    f.any_bid = false;
-    for (std::uint16_t x = 0; x < team_.agent_count; ++x) {
-      if (!f.candidates.test(x) || !f.bids_from.test(x) || !live_own(x)) continue;
-      if (!f.any_bid || f.costs[x] < f.best_cost) {
-        f.any_bid = true;
-        f.best_cost = f.costs[x];
-        f.best = x;
-      }
-    }
-    if (!f.any_bid || f.best_cost == kDecline) continue;
+    if (!f.pick(team_.agent_count, [this](std::uint16_t x) { return live_own(x); })) continue;
     // The winner runs the task from now on, in every agent's book.
-    peers_[f.best].task = f.task;
+    liveness_.peer(f.best).task = f.task;
     if (f.best == team_.self) {
-      inherit_pending_ = true;
-      pending_failure_ = f.failure_id;
+      pending_.inherit = true;
+      pending_.failure = f.failure_id;
     }
   }
 }
 
 void AgentCore::start_pending() {
-  if (moving_ || broken_) return;
-  if (return_pending_ && !outstanding_.active && served_.empty()) {
-    return_pending_ = false;
-    fail(start_return());
+  if (motion_.moving() || health_.broken) return;
+  if (pending_.give_back && !requester_.active() && helping_.empty()) {
+    pending_.give_back = false;
+    fx_.fail(start_return(), FaultSite::kReturn);
     return;
   }
-  if (!inherit_pending_ || !free_for_failover()) return;
-  inherit_pending_ = false;
-  for (const Failover& f : failovers_)
-    if (f.failure_id == pending_failure_ && !f.closed) {
+  if (!pending_.inherit || !free_for_failover()) return;
+  pending_.inherit = false;
+  for (const FailoverElection& f : failovers_)
+    if (f.failure_id == pending_.failure && !f.closed) {
       if (start_inheritance(f) != Status::kOk) {
         // The plan is gone (the agent moved on meanwhile): give the task back to the election.
-        peers_[team_.self].task = team_.self;
+        liveness_.peer(team_.self).task = team_.self;
         task_ = team_.self;
-        ++stats_.ignored;
+        ++fx_.stats().ignored;
       }
       return;
     }
@@ -545,22 +486,20 @@ Status AgentCore::install_transfer(const model::UnionModel& u, const model::Unio
       if (req[i] == planner::kNoRequirement) return Status::kNotFound;
     }
   }
-  COUPLET_TRY(plan_.assign({states, n}, {req, n}, {weights, n}, n - 1));
+  COUPLET_TRY(motion_.plan().assign({states, n}, {req, n}, {weights, n}, n - 1));
   const planner::StateId entry = union_plan_.state(n);
-  bridge_to_ = u.local_state(entry);
-  bridge_weight_ = union_plan_.weight(n - 1);
-  bridge_group_ = target_group;
-  bridge_task_ = target_task;
-  bridge_region_ = static_cast<std::uint16_t>(u.region_global[u.state_region[entry]]);
-  transfer_ = inherit ? Transfer::kInherit : Transfer::kReturn;
-  on_detour_ = detour_pending_ = detour_swap_ = false;
-  detour_.clear();
-  index_ = 0;
+  bridge_.to = u.local_state(entry);
+  bridge_.weight = union_plan_.weight(n - 1);
+  bridge_.group = target_group;
+  bridge_.task = target_task;
+  bridge_.region = static_cast<std::uint16_t>(u.region_global[u.state_region[entry]]);
+  bridge_.transfer = inherit ? Transfer::kInherit : Transfer::kReturn;
+  motion_.restart_walk();
   return Status::kOk;
 }
 
-Status AgentCore::start_inheritance(const Failover& f) {
-  const Result<model::UnionPlan> p = plan_union(f.group, true, current_state());
+Status AgentCore::start_inheritance(const FailoverElection& f) {
+  const Result<model::UnionPlan> p = plan_union(f.group, true, motion_.current_state());
   if (!p.ok()) return p.status();
   const Result<image::ImageView> img = image::ImageView::from_bytes(team_.groups[f.group].image);
   if (!img.ok()) return img.status();
@@ -569,17 +508,16 @@ Status AgentCore::start_inheritance(const Failover& f) {
   COUPLET_TRY(install_transfer(u, *p, true, f.group, f.task));
   task_ = f.task;
   set_mode(AgentMode::kInheriting);
-  trace(wire::TraceEvent::kInherit, f.task, true, f.failure_id, true, f.group,
-        wire::to_fixed_cost(p->cost));
-  trace_plan();
+  fx_.trace_inherit(f.task, f.failure_id, f.group, wire::to_fixed_cost(p->cost));
+  fx_.trace_plan(motion_.plan());
   return Status::kOk;
 }
 
 Status AgentCore::start_return() {
   const std::uint16_t owner = task_;
-  const std::uint32_t failure = peers_[owner].failure_id;
+  const std::uint32_t failure = liveness_.peer(owner).failure_id;
   task_ = team_.self;
-  peers_[team_.self].task = team_.self;
+  liveness_.peer(team_.self).task = team_.self;
   return resume_own_task(owner, failure);
 }
 
@@ -587,11 +525,11 @@ Status AgentCore::resume_own_task(std::uint16_t leaving, std::uint32_t failure) 
   // The event comes after the plan is in place: its state is where the way back starts (the
   // reverse search may start from another Büchi state of the same region, like the inheritance).
   const auto returned = [&] {
-    if (leaving != kNoAgent) trace(wire::TraceEvent::kReturn, leaving, true, failure, true, 0, 1);
+    if (leaving != kNoAgent) fx_.trace_return(leaving, failure, ReturnRole::kInheritor);
   };
   if (model_.group == own_model_.group) {
-    transfer_ = Transfer::kNone;
-    bridging_ = false;
+    bridge_.transfer = Transfer::kNone;
+    bridge_.crossing = false;
     COUPLET_TRY(replan_here());
     returned();
     set_mode(base_mode());
@@ -599,53 +537,51 @@ Status AgentCore::resume_own_task(std::uint16_t leaving, std::uint32_t failure) 
   }
   if (leaving == kNoAgent) leaving = team_.self;
   // In another group's workspace: back through the union model (the reverse search).
-  const Result<model::UnionPlan> p = plan_union(model_.group, false, current_state());
+  const Result<model::UnionPlan> p = plan_union(model_.group, false, motion_.current_state());
   if (!p.ok()) return p.status();
   const model::UnionModel u = failover_.union_store->model();
   COUPLET_TRY(install_transfer(u, *p, false, own_model_.group, team_.self));
   set_mode(base_mode());
   returned();
-  trace_plan();
+  fx_.trace_plan(motion_.plan());
   return Status::kOk;
 }
 
 Status AgentCore::replan_here() {
-  const planner::StateId s = current_state();
+  const planner::StateId s = motion_.current_state();
   planner::LassoQuery q{s, model_.accepting_states, team_.alpha};
-  COUPLET_TRY(planner::plan_lasso(model_.graph, q, ws_, plan_));
-  index_ = 0;
-  on_detour_ = detour_pending_ = detour_swap_ = false;
-  detour_.clear();
-  trace_plan();
+  COUPLET_TRY(planner::plan_lasso(model_.graph, q, ws_, motion_.plan()));
+  motion_.restart_walk();
+  fx_.trace_plan(motion_.plan());
   return Status::kOk;
 }
 
 void AgentCore::cross_bridge_arrived() {
-  bridging_ = false;
-  if (replan_pending_) {
+  bridge_.crossing = false;
+  if (pending_.replan) {
     // Repaired on the bridge (it broke there): it runs its own task again, not the one the
     // bridge led to, which has been elected anew meanwhile.
-    bridge_task_ = team_.self;
+    bridge_.task = team_.self;
   }
-  const bool inherit = transfer_ == Transfer::kInherit;
-  transfer_ = Transfer::kNone;
+  const bool inherit = bridge_.transfer == Transfer::kInherit;
+  bridge_.transfer = Transfer::kNone;
   model_ = inherit ? failover_.inherited->view() : own_model_;
-  task_ = bridge_task_;
-  planner::LassoQuery q{bridge_to_, model_.accepting_states, team_.alpha};
-  const Status st = planner::plan_lasso(model_.graph, q, ws_, plan_);
-  index_ = 0;
+  task_ = bridge_.task;
+  planner::LassoQuery q{bridge_.to, model_.accepting_states, team_.alpha};
+  const Status st = planner::plan_lasso(model_.graph, q, ws_, motion_.plan());
+  motion_.restart_walk();
   if (st != Status::kOk) {
     // No lasso from the entry state (it had one in the union search): stand there.
-    fail(stand_at(bridge_to_));
-    fail(st);
+    fx_.fail(motion_.stand_at(bridge_.to), FaultSite::kBridge);
+    fx_.fail(st, FaultSite::kBridge);
   }
-  trace(wire::TraceEvent::kModel, bridge_task_, true, 0, false, bridge_group_);
+  fx_.trace_model(bridge_.task, bridge_.group);
   trace_arrival();
-  trace_plan();
-  if (replan_pending_) {
-    replan_pending_ = false;
+  fx_.trace_plan(motion_.plan());
+  if (pending_.replan) {
+    pending_.replan = false;
     task_ = team_.self;
-    fail(resume_own_task(resume_leaving_, resume_failure_));
+    fx_.fail(resume_own_task(pending_.leaving, pending_.leaving_failure), FaultSite::kResume);
   }
   set_mode(base_mode());
 }
@@ -653,42 +589,32 @@ void AgentCore::cross_bridge_arrived() {
 void AgentCore::on_return(const wire::Return& r) {
   const std::uint16_t a = r.agent;
   if (a >= team_.agent_count) return;
-  PeerInfo& p = peers_[a];
+  PeerInfo& p = liveness_.peer(a);
   p.failed = p.crashed = false;
   p.task = a;
   p.last_heard = tick_;
   p.heard = true;
   // Its elections from before are over (a restarted agent numbers its requests afresh).
-  for (std::size_t i = 0; i < elections_.size();)
-    if (elections_[i].requester == a)
-      elections_.swap_remove(i);
-    else
-      ++i;
+  elections_.drop_requester(a);
   // Whoever ran its task goes back to its own (in every agent's book at once).
   for (std::uint16_t x = 0; x < team_.agent_count; ++x) {
-    if (x == a || peers_[x].task != a) continue;
-    peers_[x].task = x;
+    if (x == a || liveness_.peer(x).task != a) continue;
+    liveness_.peer(x).task = x;
     if (x == team_.self && task_ == a) {
-      if (transfer_ == Transfer::kInherit && model_.group == own_model_.group && !bridging_ &&
-          !outstanding_.active) {
+      if (bridge_.transfer == Transfer::kInherit && model_.group == own_model_.group &&
+          !bridge_.crossing && !requester_.active()) {
         // Still walking to the bridge: turn around where it stands.
         task_ = team_.self;
-        if (moving_) {
-          replan_pending_ = true;
-          resume_leaving_ = a;
-          resume_failure_ = p.failure_id;
-        } else {
-          fail(resume_own_task(a, p.failure_id));
-        }
+        resume_when_standing(a, p.failure_id);
       } else {
-        return_pending_ = true;
+        pending_.give_back = true;
       }
     }
   }
-  if (inherit_pending_)
-    for (const Failover& f : failovers_)
-      if (f.failure_id == pending_failure_ && f.task == a) inherit_pending_ = false;
-  for (Failover& f : failovers_)
+  if (pending_.inherit)
+    for (const FailoverElection& f : failovers_)
+      if (f.failure_id == pending_.failure && f.task == a) pending_.inherit = false;
+  for (FailoverElection& f : failovers_)
     if (f.task == a) f.closed = true;
 }
 
@@ -774,14 +700,15 @@ Status AgentCore::boot_restart(const TeamView& team, const ModelView& model,
     std::uint32_t pick = 0;
     if (mark_entries(*img, model_, r, at, n, entry))
       while (!entry[pick]) ++pick;
-    COUPLET_TRY(stand_at(at[pick]));
+    COUPLET_TRY(motion_.stand_at(at[pick]));
     COUPLET_TRY(resume_own_task());
-    traces_.clear();
+    fx_.clear_traces();
   }
-  restarted_ = true;
-  announce_restart_ = true;
+  health_.restarted = true;
+  health_.announce_restart = true;
   for (std::uint16_t a = 0; a < team.agent_count; ++a)
-    if (restart.down.test(a) && a != team.self) peers_[a].failed = peers_[a].crashed = true;
+    if (restart.down.test(a) && a != team.self)
+      liveness_.peer(a).failed = liveness_.peer(a).crashed = true;
   return Status::kOk;
 }
 

@@ -475,6 +475,8 @@ const char* to_string(TraceEvent event) {
       return "inherit_bid";
     case TraceEvent::kModel:
       return "model";
+    case TraceEvent::kFault:
+      return "fault";
     case TraceEvent::kCount:
       break;
   }
