@@ -68,7 +68,8 @@ void print_usage() {
       "  --help     this text\n"
       "\n"
       "exit codes: 0 stopped by the host, 2 refused at boot (invalid record or image, bad usage),\n"
-      "3 lost the host during the run, 4 cannot listen on its port\n");
+      "3 lost the host during the run, 4 cannot listen on its port, 5 the agent core failed\n"
+      "during the run (the log and a fault trace say what and where)\n");
 }
 
 int refuse(const BootMessage& msg) {

@@ -217,14 +217,7 @@ std::int32_t AgentCore::my_bid(Election& e, bool& serving) {
 }
 
 void AgentCore::on_bid(const wire::Bid& b) {
-  Election* e = elections_.find(b.requester, b.request_id, b.proposition);
-  if (e == nullptr && provides(b.proposition))
-    e = elections_.open(b.requester, b.request_id, b.proposition);
-  if (e == nullptr) {
-    ++fx_.stats().ignored;
-    return;
-  }
-  e->record(b);
+  if (!elections_.on_bid(b, provides(b.proposition))) ++fx_.stats().ignored;
 }
 
 void AgentCore::win(Election& e) {

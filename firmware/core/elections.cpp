@@ -45,6 +45,14 @@ Election* ElectionTable::open(std::uint16_t requester, std::uint32_t id, std::ui
   return &elections_.back();
 }
 
+bool ElectionTable::on_bid(const wire::Bid& b, bool may_open) {
+  Election* e = find(b.requester, b.request_id, b.proposition);
+  if (e == nullptr && may_open) e = open(b.requester, b.request_id, b.proposition);
+  if (e == nullptr) return false;
+  e->record(b);
+  return true;
+}
+
 // Decided elections are kept only to recognise re-sends; when the table is full the oldest goes
 // (a busy door fills the table well within the 4·T_u they would otherwise stay).
 bool ElectionTable::evict_decided() {

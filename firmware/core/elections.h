@@ -54,6 +54,9 @@ class ElectionTable {
   // A new election, making room by forgetting the oldest decided one; nullptr when every entry
   // is still undecided.
   [[nodiscard]] Election* open(std::uint16_t requester, std::uint32_t id, std::uint8_t prop);
+  // A bid for (requester, request, proposition): taken by its election, opened for it when
+  // `may_open` (this agent is a candidate; the request may come later). False when ignored.
+  [[nodiscard]] bool on_bid(const wire::Bid& b, bool may_open);
   // Decides every election whose candidates have all bid, or whose timeout (`timeout` seconds)
   // has passed, in table order; `won(e)` runs for each one `self` won.
   template <class Won>

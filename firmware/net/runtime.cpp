@@ -185,7 +185,7 @@ void Runtime::try_step() {
   if (t > 0 && arrived(t - 1) < pending_.expected) return;  // more are on their way
   tick_pending_ = false;
   step(t, t);
-  if (have_host_) {
+  if (have_host_ && phase_ != Phase::kStopping) {
     wire::TickDone done;
     done.t = t;
     for (std::uint16_t p = 0; p < agent_count_; ++p)
@@ -251,8 +251,7 @@ void Runtime::step(std::uint32_t tick, std::uint32_t stamp) {
   const std::size_t n = collect_inbox(lockstep ? tick : tick + 1);
   last_tick_ = tick;
   report_network_events(stamp);
-  // The core counts its own errors (status_errors).
-  (void)core_->step(tick, inbox_.span().first(n));
+  const Status st = core_->step(tick, inbox_.span().first(n));
   drop_front(n);
   sent_to_.fill(0);
   for (const Outgoing& o : core_->outbox()) {
@@ -267,6 +266,8 @@ void Runtime::step(std::uint32_t tick, std::uint32_t stamp) {
   ++stats_.steps;
   stats_.step_ns_total += ns;
   stats_.step_ns_max = std::max(stats_.step_ns_max, ns);
+  // The step's messages and traces (its fault event among them) are out; nothing more is.
+  if (st != Status::kOk) halt(st);
 }
 
 void Runtime::send_trace(std::uint32_t stamp, wire::Trace t) {
@@ -351,6 +352,7 @@ void Runtime::on_wakeup() {
   };
   for (std::uint32_t n = 0; n < kMaxCatchUpSteps && due(next_step_) <= now; ++n) {
     step(next_step_, next_step_ * tick_ms_);
+    if (phase_ == Phase::kStopping) return;
     ++next_step_;
   }
   node_->wake_at(due(next_step_));
@@ -360,6 +362,18 @@ void Runtime::on_wakeup() {
 
 void Runtime::finish() {
   if (phase_ == Phase::kStopping) return;
+  stop(kExitStopped);
+}
+
+void Runtime::halt(Status st) {
+  const std::optional<Fault>& f = core_->fault();
+  std::fprintf(stderr, "couplet-agent: agent core failed at tick %u: %s (site %s); stopping\n",
+               last_tick_, to_string(f ? f->status : st),
+               to_string(f ? f->site : FaultSite::kNone));
+  stop(kExitCoreFault);
+}
+
+void Runtime::stop(int exit_code) {
   const std::uint64_t allocations =
       phase_ == Phase::kBooting ? 0 : allocations_so_far().value_or(0) - stats_.boot_allocations;
   phase_ = Phase::kStopping;
@@ -378,7 +392,7 @@ void Runtime::finish() {
       stats_.steps ? static_cast<double>(stats_.step_ns_total) / stats_.steps / 1000.0 : 0.0,
       static_cast<unsigned long long>(allocations), handler_memory_stats().fallbacks,
       handler_memory_stats().largest_request);
-  exit_code_ = kExitStopped;
+  exit_code_ = exit_code;
   node_->shutdown();
 }
 

@@ -22,10 +22,11 @@ inline constexpr std::size_t kMaxInbox = 4096;        // peer messages buffered 
 inline constexpr std::uint32_t kMaxCatchUpSteps = 8;  // realtime: steps run back to back when late
 
 // Exit codes of couplet-agent.
-inline constexpr int kExitStopped = 0;   // Stop from the host
-inline constexpr int kExitBadImage = 2;  // refused at boot (record, image, start state)
-inline constexpr int kExitHostLost = 3;  // the control link died during the run
-inline constexpr int kExitNetwork = 4;   // cannot listen
+inline constexpr int kExitStopped = 0;    // Stop from the host
+inline constexpr int kExitBadImage = 2;   // refused at boot (record, image, start state)
+inline constexpr int kExitHostLost = 3;   // the control link died during the run
+inline constexpr int kExitNetwork = 4;    // cannot listen
+inline constexpr int kExitCoreFault = 5;  // the agent core failed during the run (a fault trace)
 
 enum class Phase : std::uint8_t { kBooting, kReady, kRunning, kStopping };
 
@@ -83,7 +84,13 @@ class Runtime final : public NodeEvents {
   void report_network_events(std::uint32_t stamp);
   void send_trace(std::uint32_t stamp, wire::Trace t);
   [[nodiscard]] wire::Trace event_trace(wire::TraceEvent ev, std::uint32_t stamp) const;
+  // Stop from the host: the final counters, then exit code 0.
   void finish();
+  // The core failed (`st`, its first error): one log line, the final counters, then
+  // kExitCoreFault. Its state may be inconsistent, so it takes no further step; the team sees
+  // a crash and inherits its task.
+  void halt(Status st);
+  void stop(int exit_code);
   void send_stats(std::uint32_t stamp);
   [[nodiscard]] std::uint32_t arrived(std::uint32_t tick) const;
   void count_arrival(std::uint32_t tick);
