@@ -12,22 +12,6 @@ constexpr int kMaxStepsPerTick = 256;
 
 }  // namespace
 
-const char* to_string(AgentMode mode) {
-  switch (mode) {
-    case AgentMode::kNormal:
-      return "normal";
-    case AgentMode::kRequesting:
-      return "requesting";
-    case AgentMode::kLocked:
-      return "locked";
-    case AgentMode::kBroken:
-      return "broken";
-    case AgentMode::kInheriting:
-      return "inheriting";
-  }
-  return "unknown";
-}
-
 Status AgentCore::boot(const TeamView& team, const ModelView& model, planner::StateId start,
                        const planner::PlannerWorkspace& workspace,
                        const FailoverStorage& failover) {
@@ -68,7 +52,7 @@ void AgentCore::trace_boot(std::uint32_t tick) {
   tick_ = tick;
   now_ = tick * team_.tick;
   fx_.begin_step(now_);
-  fx_.trace_boot(BootKind::kFirst, 0);
+  fx_.trace_boot(BootKind::kFresh, 0);
   fx_.trace_plan(motion_.plan());
 }
 

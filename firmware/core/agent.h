@@ -31,11 +31,6 @@
 
 namespace couplet::firmware {
 
-// The value of a kWaitBegin trace: why the agent stands still (WaitReason as numbers).
-inline constexpr std::int32_t kWaitReplies = static_cast<std::int32_t>(WaitReason::kReplies);
-inline constexpr std::int32_t kWaitLocked = static_cast<std::int32_t>(WaitReason::kLocked);
-inline constexpr std::int32_t kWaitElection = static_cast<std::int32_t>(WaitReason::kElection);
-
 // How a restarted agent comes back (couplet-agent --restart --at R --dead LIST).
 struct RestartInfo {
   std::uint16_t region = 0;      // global region index where the robot stands

@@ -10,8 +10,8 @@ PropSet bit(std::uint8_t prop) {
   return PropSet{1} << prop;
 }
 
-std::int32_t crash_value(wire::FailureKind kind) {
-  return kind == wire::FailureKind::kCrash ? 1 : 0;
+std::int32_t kind_value(wire::FailureKind kind) {
+  return static_cast<std::int32_t>(kind);
 }
 
 }  // namespace
@@ -112,7 +112,8 @@ void Effects::trace_plan(const planner::Plan& plan) {
 }
 
 void Effects::trace_arrive(bool accepting) {
-  emit(E::kArrive, {}, {}, 0, accepting ? 1 : 0);
+  const wire::Arrival a = accepting ? wire::Arrival::kAccepting : wire::Arrival::kOrdinary;
+  emit(E::kArrive, {}, {}, 0, static_cast<std::int32_t>(a));
 }
 
 void Effects::trace_accept() {
@@ -167,12 +168,12 @@ void Effects::trace_unlock_failed(std::uint16_t requester) {
 
 void Effects::trace_warning_sent(std::uint16_t failed, std::uint32_t failure,
                                  wire::FailureKind kind) {
-  emit(E::kWarningSent, failed, failure, 0, crash_value(kind));
+  emit(E::kWarningSent, failed, failure, 0, kind_value(kind));
 }
 
 void Effects::trace_warning_received(std::uint16_t failed, std::uint32_t failure,
                                      wire::FailureKind kind) {
-  emit(E::kWarningReceived, failed, failure, 0, crash_value(kind));
+  emit(E::kWarningReceived, failed, failure, 0, kind_value(kind));
 }
 
 void Effects::trace_inherit_bid(std::uint16_t failed, std::uint32_t failure, std::int32_t cost) {

@@ -13,6 +13,7 @@
 #include "shared/core/fixed_vector.h"
 #include "shared/core/status.h"
 #include "shared/wire/messages.h"
+#include "shared/wire/trace_kinds.h"
 
 namespace couplet::firmware {
 
@@ -37,14 +38,11 @@ struct Fault {
   std::uint32_t time_ms = 0;
 };
 
-// Why an agent stands still (the value of a wait_begin trace).
-enum class WaitReason : std::int32_t { kReplies = 0, kLocked = 1, kElection = 2 };
-// How an agent booted (the value of a boot trace).
-enum class BootKind : std::int32_t { kFirst = 0, kRestart = 1, kRestartForeign = 2 };
-// Why a helper unlocked (the value of an unlock trace).
-enum class UnlockReason : std::int32_t { kConfirmed = 0, kRequesterFailed = 1 };
-// Whose return a return trace records (its value).
-enum class ReturnRole : std::int32_t { kOwner = 0, kInheritor = 1 };
+// The codes trace events carry in their value (shared with the host).
+using wire::BootKind;
+using wire::ReturnRole;
+using wire::UnlockReason;
+using wire::WaitReason;
 
 class Effects {
  public:

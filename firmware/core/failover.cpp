@@ -46,6 +46,8 @@ wire::Mode wire_mode_of(AgentMode m) {
       return wire::Mode::kBroken;
     case AgentMode::kInheriting:
       return wire::Mode::kInheriting;
+    case AgentMode::kCount:
+      break;
   }
   return wire::Mode::kNormal;
 }
@@ -185,7 +187,7 @@ void AgentCore::announce_restart() {
   fx_.trace_restart();
   wire::Return r{0, team_.self, motion_.current_state()};
   broadcast(r);
-  fx_.trace_return(team_.self, 0, ReturnRole::kOwner);
+  fx_.trace_return(team_.self, 0, ReturnRole::kRepaired);
   if (bridge_.transfer != Transfer::kNone) set_mode(AgentMode::kInheriting);
 }
 
@@ -211,7 +213,7 @@ void AgentCore::repair_here() {
   fx_.trace_repair(health_.failure_id);
   const wire::Return r{health_.failure_id, team_.self, motion_.current_state()};
   broadcast(r);
-  fx_.trace_return(team_.self, health_.failure_id, ReturnRole::kOwner);
+  fx_.trace_return(team_.self, health_.failure_id, ReturnRole::kRepaired);
   on_return(r);
   const std::uint16_t leaving = task_ != team_.self ? task_ : kNoAgent;
   const std::uint32_t failure = leaving != kNoAgent ? liveness_.peer(leaving).failure_id : 0;
@@ -240,7 +242,7 @@ void AgentCore::on_warning(const wire::Warning& w) {
     // back at once, so whoever inherits its task returns it.
     const wire::Return r{w.failure_id, team_.self, motion_.current_state()};
     broadcast(r);
-    fx_.trace_return(team_.self, w.failure_id, ReturnRole::kOwner);
+    fx_.trace_return(team_.self, w.failure_id, ReturnRole::kRepaired);
     return;
   }
   PeerInfo& p = liveness_.peer(a);

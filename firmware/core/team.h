@@ -97,8 +97,7 @@ struct Outgoing {
   PeerMessage message;
 };
 
-enum class AgentMode : std::uint8_t { kNormal, kRequesting, kLocked, kBroken, kInheriting };
-[[nodiscard]] const char* to_string(AgentMode mode);
+using wire::AgentMode;  // shared/wire/trace_kinds.h: the mode a kMode trace carries
 
 // Counters an agent reports at the end of a run (trace `stats`).
 struct AgentStats {
