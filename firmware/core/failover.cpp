@@ -620,97 +620,125 @@ void AgentCore::on_return(const wire::Return& r) {
     if (f.task == a) f.closed = true;
 }
 
+namespace {
+
+constexpr std::uint32_t kNoRegion = std::numeric_limits<std::uint32_t>::max();
+
+// The local index of global region `global` in `m`, or kNoRegion.
+std::uint32_t local_region(const ModelView& m, std::uint16_t global) {
+  for (std::uint32_t r = 0; r < m.region_global.size(); ++r)
+    if (m.region_global[r] == global) return r;
+  return kNoRegion;
+}
+
+// The product states at local region r (at most `cap`) into `out`; returns how many.
+std::uint32_t states_at(const ModelView& m, std::uint32_t r, planner::StateId* out,
+                        std::uint32_t cap) {
+  std::uint32_t n = 0;
+  for (std::uint32_t s = 0; s < m.state_region.size() && n < cap; ++s)
+    if (m.state_region[s] == r) out[n++] = s;
+  return n;
+}
+
+// Where the own task starts afresh at local region `local`, as at boot: in the automaton's
+// initial state when the product has that state at this region; otherwise in a state the
+// automaton reaches in one step from its initial state on this region's label (as a union
+// bridge enters a task); the one with the cheapest lasso; any state of the region when none is.
+Result<planner::StateId> fresh_start(const TeamView& team, const ModelView& model,
+                                     std::uint32_t local,
+                                     const planner::PlannerWorkspace& workspace) {
+  const std::uint8_t own = team.agent_group[team.self];
+  planner::StateId at[kMaxBuchiStates];
+  const std::uint32_t n = states_at(model, local, at, kMaxBuchiStates);
+  if (n == 0) return Status::kNotFound;
+  bool fresh[kMaxBuchiStates] = {};
+  bool any_fresh = false;
+  if (own < team.groups.size() && !team.groups[own].image.empty()) {
+    const Result<image::ImageView> img = image::ImageView::from_bytes(team.groups[own].image);
+    if (img.ok()) {
+      for (std::uint32_t i = 0; i < n; ++i)
+        if (model.state_q[at[i]] == img->buchi_initial()) fresh[i] = any_fresh = true;
+      if (!any_fresh) any_fresh = mark_entries(*img, model, local, at, n, fresh);
+    }
+  }
+  Status best_status = Status::kNotFound;
+  planner::StateId best = at[0];
+  double best_cost = 0.0;
+  planner::PlanBuffer<> trial;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (any_fresh && !fresh[i]) continue;
+    planner::LassoQuery q{at[i], model.accepting_states, team.alpha};
+    if (planner::plan_lasso(model.graph, q, workspace, trial) != Status::kOk) continue;
+    const double c = trial.total_cost(team.alpha);
+    if (best_status != Status::kOk || c < best_cost) {
+      best_status = Status::kOk;
+      best = at[i];
+      best_cost = c;
+    }
+  }
+  if (best_status != Status::kOk) return best_status;
+  return best;
+}
+
+}  // namespace
+
 Status AgentCore::boot_restart(const TeamView& team, const ModelView& model,
                                const RestartInfo& restart,
                                const planner::PlannerWorkspace& workspace,
                                const FailoverStorage& failover) {
   if (team.agent_count == 0 || team.self >= team.agent_count) return Status::kInvalidArgument;
-  const std::uint8_t own = team.agent_group[team.self];
-  const auto region_in = [&](const ModelView& m) -> std::uint32_t {
-    for (std::uint32_t r = 0; r < m.region_global.size(); ++r)
-      if (m.region_global[r] == restart.region) return r;
-    return std::numeric_limits<std::uint32_t>::max();
-  };
-  const auto states_at = [](const ModelView& m, std::uint32_t r, planner::StateId* out,
-                            std::uint32_t cap) {
-    std::uint32_t n = 0;
-    for (std::uint32_t s = 0; s < m.state_region.size() && n < cap; ++s)
-      if (m.state_region[s] == r) out[n++] = s;
-    return n;
-  };
-  planner::StateId at[kMaxBuchiStates];
-  const std::uint32_t local = region_in(model);
-  if (local != std::numeric_limits<std::uint32_t>::max()) {
-    // The task starts afresh here, as at boot: in the automaton's initial state when the
-    // product has that state at this region; otherwise in a state the automaton reaches in one
-    // step from its initial state on this region's label (as a union bridge enters a task); the
-    // one with the cheapest lasso; any state of the region when none is.
-    const std::uint32_t n = states_at(model, local, at, kMaxBuchiStates);
-    if (n == 0) return Status::kNotFound;
-    bool fresh[kMaxBuchiStates] = {};
-    bool any_fresh = false;
-    if (own < team.groups.size() && !team.groups[own].image.empty()) {
-      const Result<image::ImageView> img = image::ImageView::from_bytes(team.groups[own].image);
-      if (img.ok()) {
-        for (std::uint32_t i = 0; i < n; ++i)
-          if (model.state_q[at[i]] == img->buchi_initial()) fresh[i] = any_fresh = true;
-        if (!any_fresh) any_fresh = mark_entries(*img, model, local, at, n, fresh);
-      }
-    }
-    Status best_status = Status::kNotFound;
-    planner::StateId best = at[0];
-    double best_cost = 0.0;
-    planner::PlanBuffer<> trial;
-    for (std::uint32_t i = 0; i < n; ++i) {
-      if (any_fresh && !fresh[i]) continue;
-      planner::LassoQuery q{at[i], model.accepting_states, team.alpha};
-      if (planner::plan_lasso(model.graph, q, workspace, trial) != Status::kOk) continue;
-      const double c = trial.total_cost(team.alpha);
-      if (best_status != Status::kOk || c < best_cost) {
-        best_status = Status::kOk;
-        best = at[i];
-        best_cost = c;
-      }
-    }
-    COUPLET_TRY(best_status);
-    COUPLET_TRY(boot(team, model, best, workspace, failover));
+  const std::uint32_t local = local_region(model, restart.region);
+  if (local != kNoRegion) {
+    const Result<planner::StateId> start = fresh_start(team, model, local, workspace);
+    if (!start.ok()) return start.status();
+    COUPLET_TRY(boot(team, model, *start, workspace, failover));
   } else {
-    // Crashed in another group's workspace (while inheriting): walk back through the union model.
-    if (failover.inherited == nullptr || failover.union_store == nullptr) return Status::kNotFound;
-    std::uint8_t found = 0xFF;
-    for (std::uint8_t g = 0; g < team.groups.size() && found == 0xFF; ++g) {
-      if (g == own || team.groups[g].image.empty()) continue;
-      const Result<image::ImageView> img = image::ImageView::from_bytes(team.groups[g].image);
-      if (!img.ok()) continue;
-      for (std::uint32_t r = 0; r < img->region_count(); ++r)
-        if (img->region_global(r) == restart.region) found = g;
-    }
-    if (found == 0xFF) return Status::kNotFound;
-    const Result<image::ImageView> img = image::ImageView::from_bytes(team.groups[found].image);
-    if (!img.ok()) return img.status();
-    // The own task's lasso from its usual start keeps boot()'s checks; it is replaced below.
-    const planner::StateId any_own = model.accepting_states.empty() ? 0 : model.accepting_states[0];
-    COUPLET_TRY(boot(team, model, any_own, workspace, failover));
-    COUPLET_TRY(failover.inherited->load(*img, found));
-    model_ = failover.inherited->view();
-    const std::uint32_t r = region_in(model_);
-    const std::uint32_t n = states_at(model_, r, at, kMaxBuchiStates);
-    if (n == 0) return Status::kNotFound;
-    // Stands in that task's product as if it had just entered it (a bridge's entry: one step of
-    // the automaton from its initial state on this region's label), else in its first state.
-    bool entry[kMaxBuchiStates] = {};
-    std::uint32_t pick = 0;
-    if (mark_entries(*img, model_, r, at, n, entry))
-      while (!entry[pick]) ++pick;
-    COUPLET_TRY(motion_.stand_at(at[pick]));
-    COUPLET_TRY(resume_own_task());
-    fx_.clear_traces();
+    COUPLET_TRY(boot_foreign(team, model, restart, workspace, failover));
   }
   health_.restarted = true;
   health_.announce_restart = true;
   for (std::uint16_t a = 0; a < team.agent_count; ++a)
     if (restart.down.test(a) && a != team.self)
       liveness_.peer(a).failed = liveness_.peer(a).crashed = true;
+  return Status::kOk;
+}
+
+// Crashed in another group's workspace (while inheriting): walk back through the union model.
+Status AgentCore::boot_foreign(const TeamView& team, const ModelView& model,
+                               const RestartInfo& restart,
+                               const planner::PlannerWorkspace& workspace,
+                               const FailoverStorage& failover) {
+  if (failover.inherited == nullptr || failover.union_store == nullptr) return Status::kNotFound;
+  const std::uint8_t own = team.agent_group[team.self];
+  std::uint8_t found = 0xFF;
+  for (std::uint8_t g = 0; g < team.groups.size() && found == 0xFF; ++g) {
+    if (g == own || team.groups[g].image.empty()) continue;
+    const Result<image::ImageView> img = image::ImageView::from_bytes(team.groups[g].image);
+    if (!img.ok()) continue;
+    for (std::uint32_t r = 0; r < img->region_count(); ++r)
+      if (img->region_global(r) == restart.region) found = g;
+  }
+  if (found == 0xFF) return Status::kNotFound;
+  const Result<image::ImageView> img = image::ImageView::from_bytes(team.groups[found].image);
+  if (!img.ok()) return img.status();
+  // The own task's lasso from its usual start keeps boot()'s checks; it is replaced below.
+  const planner::StateId any_own = model.accepting_states.empty() ? 0 : model.accepting_states[0];
+  COUPLET_TRY(boot(team, model, any_own, workspace, failover));
+  COUPLET_TRY(failover.inherited->load(*img, found));
+  model_ = failover.inherited->view();
+  const std::uint32_t r = local_region(model_, restart.region);
+  planner::StateId at[kMaxBuchiStates];
+  const std::uint32_t n = states_at(model_, r, at, kMaxBuchiStates);
+  if (n == 0) return Status::kNotFound;
+  // Stands in that task's product as if it had just entered it (a bridge's entry: one step of
+  // the automaton from its initial state on this region's label), else in its first state.
+  bool entry[kMaxBuchiStates] = {};
+  std::uint32_t pick = 0;
+  if (mark_entries(*img, model_, r, at, n, entry))
+    while (!entry[pick]) ++pick;
+  COUPLET_TRY(motion_.stand_at(at[pick]));
+  COUPLET_TRY(resume_own_task());
+  fx_.clear_traces();
   return Status::kOk;
 }
 
