@@ -7,8 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # Test-only tools: clang's libFuzzer runtime for the decoder fuzz run; the JSON Schema validator
-# that checks configs/ against configs/schema.json.
-test_packages=(clang-14 libclang-rt-14-dev python3-jsonschema)
+# that checks configs/ against configs/schema.json; Spin for the protocol model (spec/).
+test_packages=(clang-14 libclang-rt-14-dev python3-jsonschema spin)
 missing=()
 for p in "${test_packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -32,3 +32,19 @@ add_test(NAME configs_generated COMMAND ${PROJECT_SOURCE_DIR}/scripts/gen_config
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(configs_generated PROPERTIES LABELS scripts TIMEOUT 300
                      ENVIRONMENT "COUPLET=$<TARGET_FILE:couplet>")
+
+# The collaboration protocol model-checked (spec/, label `spec`; docs/protocol-model.md): the
+# model's constants are the code's, and Spin finds no counterexample to safety or an invalid end
+# state, without failures and with one crash or break. Skipped (77) without spin.
+add_test(NAME spec_constants COMMAND ${PROJECT_SOURCE_DIR}/spec/check_constants.sh)
+set_tests_properties(spec_constants PROPERTIES LABELS spec TIMEOUT 60)
+add_test(NAME spec_constants_refuses
+         COMMAND sh -c "sed 's/^#define HEARTBEAT_MISSES 3/#define HEARTBEAT_MISSES 4/' spec/protocol.pml > \"$1\" && ! spec/check_constants.sh \"$1\""
+                 sh ${CMAKE_CURRENT_BINARY_DIR}/spec_constants_refuses.pml
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(spec_constants_refuses PROPERTIES LABELS spec TIMEOUT 60)
+foreach(check core failures)
+  add_test(NAME spec_protocol_${check} COMMAND ${PROJECT_SOURCE_DIR}/spec/check.sh ${check})
+  set_tests_properties(spec_protocol_${check} PROPERTIES LABELS spec TIMEOUT 300
+                       SKIP_RETURN_CODE 77)
+endforeach()

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Model-checks spec/protocol.pml with Spin: the constants against the code, then safety (the
+# Monitor's assertions: no requester in the coupled region without both switches held by live
+# helpers that replied to it) and the absence of invalid end states, without failures ("core")
+# and with one crash or break of any agent ("failures"); "liveness" checks the LTL property
+# answered_or_warned under weak fairness. Searches are bitstate (-DBITSTATE, -k3) with partial-
+# order reduction; the bit array size bounds the time. Usage: spec/check.sh [core|failures|liveness]...
+# Exit 0 when every check passes, 1 on a counterexample (its trail is printed), 77 without spin.
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+command -v spin >/dev/null || { echo "check: spin is not installed (apt-get install spin)"; exit 77; }
+"$here/check_constants.sh" >/dev/null
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cp "$here/protocol.pml" "$work/"
+cd "$work"
+BITS=${SPEC_BITS:-21}  # 2^BITS bits of state hash (-w)
+status=0
+run() {  # NAME SPIN_DEFINES CC_DEFINES PAN_ARGS
+  local name=$1
+  spin $2 -a protocol.pml >/dev/null
+  cc -O1 -w -DVECTORSZ=2048 -DBITSTATE $3 -o "pan_$name" pan.c
+  local start end out
+  start=$(date +%s.%N)
+  out="$(./"pan_$name" $4 -w"$BITS" -k3 -m100000 2>&1 || true)"
+  end=$(date +%s.%N)
+  local states mem depth errors
+  states="$(sed -n 's/^ *\([0-9.e+]*\) states, stored.*/\1/p' <<<"$out")"
+  mem="$(sed -n 's/^ *\([0-9.]*\).total actual memory usage.*/\1/p' <<<"$out")"
+  depth="$(sed -n 's/.*depth reached \([0-9]*\),.*/\1/p' <<<"$out")"
+  errors="$(sed -n 's/.*errors: \([0-9]*\).*/\1/p' <<<"$out")"
+  printf '%-9s states %s  depth %s  memory %s MB  time %.1f s  errors %s\n' "$name" \
+    "${states:-?}" "${depth:-?}" "${mem:-?}" "$(echo "$end - $start" | bc)" "${errors:-?}"
+  if [ "${errors:-1}" != "0" ]; then
+    echo "$out" | grep -E "assertion violated|acceptance cycle|invalid end state" || true
+    [ -f protocol.pml.trail ] && "$here/trail.sh" "$work" | head -n 200
+    status=1
+  fi
+  rm -f protocol.pml.trail
+}
+modes=("$@")
+[ ${#modes[@]} -gt 0 ] || modes=(core failures)
+for m in "${modes[@]}"; do
+  case "$m" in
+    core) run core "-DMAX_FAILURES=0" "-DSAFETY -DNOCLAIM" "" ;;
+    failures) run failures "-DMAX_FAILURES=1" "-DSAFETY -DNOCLAIM" "" ;;
+    liveness) run liveness "-DMAX_FAILURES=1" "-DNFAIR=3" "-a -f -N answered_or_warned" ;;
+    *) echo "check: unknown check '$m' (core, failures, liveness)" >&2; exit 2 ;;
+  esac
+done
+exit "$status"

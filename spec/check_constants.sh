@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Checks that the constants of spec/protocol.pml are the code's: each #define is compared with
+# the constexpr (or scenario default) it names. Exit 0 when all match, 1 with the differences.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+model="${1:-$root/spec/protocol.pml}"
+
+# value of `#define NAME V` in the model
+model_value() { sed -n "s/^#define $1 \([0-9][0-9]*\).*/\1/p" "$model"; }
+# value of `NAME = V` (a constexpr or a field default) in a source file
+code_value() { sed -n "s/.*[^A-Za-z_]$2 = \([0-9.][0-9.]*\).*/\1/p" "$root/$1" | head -n1; }
+# seconds to milliseconds (the model counts time in ms)
+ms() { awk -v s="$1" 'BEGIN { printf "%d", s * 1000 + 0.5 }'; }
+
+fail=0
+check() {  # NAME_IN_MODEL EXPECTED WHERE
+  local got
+  got="$(model_value "$1")"
+  if [ -z "$2" ]; then
+    echo "check_constants: $3: not found" >&2
+    fail=1
+  elif [ "$got" != "$2" ]; then
+    echo "check_constants: $1 is '$got' in spec/protocol.pml but $2 in $3" >&2
+    fail=1
+  else
+    echo "$1 = $2 ($3)"
+  fi
+}
+int() { awk -v v="$1" 'BEGIN { if (v == "") exit; printf "%d", v }'; }
+
+check ELECTION_TIMEOUT_TICKS "$(int "$(code_value firmware/core/agent.cpp kElectionTimeoutTicks)")" \
+  "firmware/core/agent.cpp kElectionTimeoutTicks"
+check FAILOVER_TIMEOUT_TICKS "$(int "$(code_value firmware/core/failover.cpp kFailoverTimeoutTicks)")" \
+  "firmware/core/failover.cpp kFailoverTimeoutTicks"
+hb="$(code_value firmware/core/agent.h kHeartbeatSeconds)"
+check HEARTBEAT_MS "${hb:+$(ms "$hb")}" "firmware/core/agent.h kHeartbeatSeconds"
+check HEARTBEAT_MISSES "$(code_value firmware/core/agent.h kHeartbeatMisses)" \
+  "firmware/core/agent.h kHeartbeatMisses"
+check MAX_SERVED "$(code_value firmware/core/agent.h kMaxServed)" "firmware/core/agent.h kMaxServed"
+check MAX_CONFIRM_HELPERS "$(code_value shared/logic/guard.h kMaxPropositions)" \
+  "shared/logic/guard.h kMaxPropositions (wire::kMaxConfirmHelpers)"
+grep -q "kMaxConfirmHelpers = kMaxPropositions" "$root/shared/wire/messages.h" || {
+  echo "check_constants: shared/wire/messages.h: kMaxConfirmHelpers is no longer kMaxPropositions" >&2
+  fail=1
+}
+tick="$(code_value host/scenario/scenario.h tick)"
+check TICK_MS "${tick:+$(ms "$tick")}" "host/scenario/scenario.h run.tick default"
+tu="$(code_value host/scenario/scenario.h ultimate_time)"
+check ULTIMATE_MS "${tu:+$(ms "$tu")}" "host/scenario/scenario.h run.ultimate_time default (T_u)"
+exit "$fail"

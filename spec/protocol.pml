@@ -1,0 +1,573 @@
+/* The collaboration protocol of firmware/core (agent.cpp, failover.cpp) as a Promela model.
+ *
+ * Agents: two requesters R0, R1 (group 0) that each cross one door whose couple-edge needs
+ * both propositions p and q; two candidates for p (agents 2, 3: group 1) and two for q
+ * (agents 4, 5: group 2). Every ordered pair of agents has its own FIFO link (a TCP connection,
+ * or the lockstep inbox sorted by sender); a message stays on its link for any time and the
+ * links are read in any order, so messages of different links overtake each other.
+ *
+ * What each part mirrors is named at the part. docs/protocol-model.md lists the abstractions.
+ * spec/check_constants.sh checks the constants below against the firmware headers.
+ */
+
+/* ---- constants of the code (checked by spec/check_constants.sh) ------------------------- */
+#define ELECTION_TIMEOUT_TICKS 4   /* kElectionTimeoutTicks, agent.cpp */
+#define FAILOVER_TIMEOUT_TICKS 4   /* kFailoverTimeoutTicks, failover.cpp */
+#define HEARTBEAT_MS 1000          /* kHeartbeatSeconds, agent.h */
+#define HEARTBEAT_MISSES 3         /* kHeartbeatMisses, agent.h */
+#define MAX_SERVED 32              /* kMaxServed, agent.h */
+#define MAX_CONFIRM_HELPERS 64     /* wire::kMaxConfirmHelpers = kMaxPropositions */
+/* The scenario defaults (host/scenario/scenario.h): run.tick and run.ultimate_time (T_u). */
+#define TICK_MS 500
+#define ULTIMATE_MS 60000
+/* In lockstep a message sent in tick t is handled in tick t + 1. */
+#define DELAY_TICKS 1
+
+/* The timing facts the untimed model relies on (see docs/protocol-model.md, "Time"): a live
+ * candidate's Bid arrives (request + bid: 2 delays) before the election timeout; a live
+ * agent's Heartbeat arrives before the detector's bound; T_u exceeds both, so a re-send
+ * follows the end of the elections it repeats. */
+#define HB_PERIOD_TICKS (HEARTBEAT_MS / TICK_MS)
+#define TIMING_ASSUMPTIONS_HOLD \
+  (2 * DELAY_TICKS < ELECTION_TIMEOUT_TICKS && \
+   DELAY_TICKS + HB_PERIOD_TICKS <= HEARTBEAT_MISSES * HB_PERIOD_TICKS && \
+   ULTIMATE_MS / TICK_MS > ELECTION_TIMEOUT_TICKS + 2 * DELAY_TICKS && \
+   ULTIMATE_MS / TICK_MS > HEARTBEAT_MISSES * HB_PERIOD_TICKS + DELAY_TICKS)
+
+/* ---- the team ------------------------------------------------------------------------ */
+#define N 6        /* agents */
+#define NR 2       /* requesters: 0, 1 */
+#define CHI 3      /* the door's requirement: bit 0 = p, bit 1 = q */
+#define LINK_CAP 4 /* messages one link holds (an overflow is an assertion failure) */
+#ifndef MAX_FAILURES
+#define MAX_FAILURES 1 /* crashes and breaks in one run */
+#endif
+#ifndef REQUESTERS
+#define REQUESTERS 2 /* how many of R0, R1 ask (1: R1 stays away from the door) */
+#endif
+
+#define group(a) ((a) / 2)
+#define prop_of(h) (group(h) - 1)                   /* the proposition helper h provides */
+#define provides(a, p) ((a) >= 2 && prop_of(a) == (p))
+#define E(h, r) ((h) * NR + (r))                    /* election / service slot of h for r */
+#define K(x, a) ((x) * N + (a))                     /* what x knows of a */
+
+#define serving_any(h) (served[E(h, 0)] || served[E(h, 1)])
+
+mtype = { REQ, BID, REPLY, CONFIRM, WARN };
+mtype = { M_BREAK, M_CRASH };
+
+/* Fields: REQ(chi, resend_count), BID(requester, cost), REPLY(requester, prop),
+ * CONFIRM(requester), WARN(failed, kind). The sender is the link's source. Every requester
+ * makes one request in the model, so request ids are left out. */
+chan link[N * N] = [LINK_CAP] of { mtype, byte, byte };
+
+/* Costs (Eq. 1 in fixed point): 0 is "already serving" (kBidAlreadyServing beats every
+ * ordinary bid, so it orders like the lowest cost), 1 and 2 real detours, 3 a decline. */
+#define SERVING 0
+#define DECLINE 3
+
+/* ---- requesters: AgentCore::Outstanding and the plan around the door ------------------ */
+#define FAR 0  /* before the predecessor of the door */
+#define WAIT 1 /* at the predecessor (waits there for the replies) */
+#define DOOR 2 /* in the coupled region pi_c */
+#define PAST 3 /* left pi_c by the couple-edge */
+byte rloc[NR];
+bool ractive[NR];   /* outstanding_.active */
+byte rreplied[NR];  /* outstanding_.replied */
+byte rhelper[NR * 2]; /* outstanding_.helper[p] */
+bool rinside[NR];   /* outstanding_.inside */
+byte rextra[NR];    /* outstanding_.extra (bit per agent) */
+byte rresends[NR];  /* outstanding_.resends (only zero or not matters on the wire) */
+bool rdone[NR];
+
+/* ---- helpers: the detour R+ and the service (Served) --------------------------------- */
+#define HOME 0 /* on its own plan */
+#define GO 1   /* on the detour, before the providing state (detour_via_) */
+#define PROV 2 /* at the providing state */
+#define BACK 3 /* on the detour after it, walking back to the plan's next accepting state */
+byte hloc[N];
+bool fresh[N];       /* now - serving_since_ < T_u: may bid "already serving" */
+bool atprov[N];      /* at_provider_ */
+bool served[N * NR]; /* served_ holds r's request */
+bool hreplied[N * NR];
+
+/* Elections (AgentCore::Election) of helper h for requester r's request. */
+bool ex[N * NR];     /* the entry exists */
+bool hreq[N * NR];   /* have_request */
+bool dec[N * NR];    /* decided */
+bool hw[N * NR];     /* have_winner */
+byte winner[N * NR];
+byte cand[N * NR];   /* candidates (bit per agent) */
+byte bfrom[N * NR];  /* bids_from */
+byte bcost[N * NR];  /* best_cost */
+byte bbid[N * NR];   /* best_bidder */
+bool anyb[N * NR];   /* any_bid */
+bool bsent[N * NR];  /* bid_sent */
+bool mserv[N * NR];  /* my_serving */
+
+/* ---- failures: PeerInfo and the ground truth ----------------------------------------- */
+bool kf[N * N];  /* peers_[a].failed as x knows it */
+bool kc[N * N];  /* peers_[a].crashed as x knows it */
+bool broken[N];
+bool crashed[N];
+byte nfail;
+/* Ghosts for the properties. */
+bool failed_ever[N]; /* crashed or broke at some time */
+bool warned[N];      /* a Warning about it was sent */
+bool requested[NR];  /* its first Request was sent */
+bool answered[NR];   /* it held a Reply for every proposition at some time */
+byte inq[N];         /* messages on the links into each agent */
+
+/* ---- sending: AgentCore::send (nothing goes to an agent known to have crashed) -------- */
+inline send(to, k, x, y) {
+  if
+  :: !kc[K(me, to)] ->
+     assert(nfull(link[(me) * N + (to)]));
+     link[(me) * N + (to)]!k, x, y;
+     inq[to]++;
+     printf("@ %d -> %d: %e %d %d\n", me, to, k, x, y)
+  :: else -> skip
+  fi
+}
+
+/* ---- AgentCore::warn and AgentCore::on_warning ---------------------------------------- */
+inline on_warning(a, kind) {
+  if
+  :: kf[K(me, a)] -> skip /* idempotent: one failure, however many reports */
+  :: else ->
+     kf[K(me, a)] = true;
+     kc[K(me, a)] = (kind == M_CRASH);
+     if
+     :: me < NR && ractive[me] && !rinside[me] ->
+        /* The own request: a proposition the failed agent held is asked for again. */
+        j = 0;
+        do
+        :: j < 2 ->
+           if
+           :: (rreplied[me] >> j) & 1 && rhelper[me * 2 + j] == a ->
+              rreplied[me] = rreplied[me] & ~(1 << j)
+           :: else -> skip
+           fi;
+           j++
+        :: else -> break
+        od;
+        if
+        :: a >= 2 && ((CHI & ~rreplied[me]) >> prop_of(a)) & 1 -> send_request(true)
+        :: else -> skip
+        fi
+     :: me >= NR ->
+        /* A helper serving the failed requester unlocks. */
+        if
+        :: a < NR && served[E(me, a)] ->
+           served[E(me, a)] = false;
+           hreplied[E(me, a)] = false;
+           if
+           :: !served[E(me, 0)] && !served[E(me, 1)] -> atprov[me] = false
+           :: else -> skip
+           fi
+        :: else -> skip
+        fi;
+        /* Elections: the failed requester's are void; a failed candidate is not waited for;
+         * a failed winner's election is open again for the re-send. */
+        j = 0;
+        do
+        :: j < NR ->
+           if
+           :: j == a -> clear_election(j)
+           :: else ->
+              cand[E(me, j)] = cand[E(me, j)] & ~(1 << a);
+              if
+              :: dec[E(me, j)] && hw[E(me, j)] && winner[E(me, j)] == a -> hw[E(me, j)] = false
+              :: else -> skip
+              fi;
+              if
+              :: ex[E(me, j)] && !dec[E(me, j)] && anyb[E(me, j)] && bbid[E(me, j)] == a ->
+                 bfrom[E(me, j)] = 0;
+                 anyb[E(me, j)] = false;
+                 if
+                 :: bsent[E(me, j)] && (cand[E(me, j)] >> me) & 1 -> send_bid(j)
+                 :: else -> skip
+                 fi
+              :: else -> skip
+              fi
+           fi;
+           j++
+        :: else -> break
+        od
+     :: else -> skip
+     fi
+  fi
+}
+
+inline warn(a, kind) {
+  warned[a] = true;
+  i = 0;
+  do
+  :: i < N -> if :: i != me -> send(i, WARN, a, kind) :: else -> skip fi; i++
+  :: else -> break
+  od;
+  on_warning(a, kind)
+}
+
+/* ---- requester side: look_ahead / send_request / on_reply / arrive -------------------- */
+/* AgentCore::send_request: to every agent it believes live that provides a proposition of
+ * chi (all of it the first time, the missing ones on a re-send). */
+inline send_request(resend) {
+  chi = (resend -> (CHI & ~rreplied[me]) : CHI);
+  if
+  :: resend -> rresends[me] = 1
+  :: else -> requested[me] = true
+  fi;
+  i = NR;
+  do
+  :: i < N ->
+     if
+     :: ((chi >> prop_of(i)) & 1) && !kf[K(me, i)] -> send(i, REQ, chi, rresends[me])
+     :: else -> skip
+     fi;
+     i++
+  :: else -> break
+  od
+}
+
+/* AgentCore::on_reply */
+inline on_reply(h, p) {
+  if
+  :: kf[K(me, h)] -> skip
+  :: else ->
+     if
+     :: !ractive[me] || ((rreplied[me] >> p) & 1 && rhelper[me * 2 + p] != h) ->
+        /* A helper that arrived for a request already served by another one (or finished):
+         * release it now, or with the crossing when one is under way. */
+        if
+        :: ractive[me] && rinside[me] -> rextra[me] = rextra[me] | (1 << h)
+        :: else -> send(h, CONFIRM, me, 0)
+        fi
+     :: else ->
+        if
+        :: (rreplied[me] >> p) & 1 -> skip /* the same helper again */
+        :: else ->
+           rreplied[me] = rreplied[me] | (1 << p);
+           rhelper[me * 2 + p] = h;
+           if :: rreplied[me] == CHI -> answered[me] = true :: else -> skip fi
+        fi
+     fi
+  fi
+}
+
+/* AgentCore::arrive, leaving the coupled region: Confirm to every helper (and to the late
+ * ones in extra). */
+inline confirm_crossing() {
+  i = NR;
+  do
+  :: i < N ->
+     if
+     :: rhelper[me * 2 + prop_of(i)] == i || (rextra[me] >> i) & 1 -> send(i, CONFIRM, me, 0)
+     :: else -> skip
+     fi;
+     i++
+  :: else -> break
+  od;
+  ractive[me] = false;
+  rdone[me] = true
+}
+
+/* ---- helper side: on_request / send_bid / my_bid / on_bid / decide_elections / win ----- */
+inline clear_election(r) {
+  ex[E(me, r)] = false; hreq[E(me, r)] = false; dec[E(me, r)] = false; hw[E(me, r)] = false;
+  winner[E(me, r)] = 0; cand[E(me, r)] = 0; bfrom[E(me, r)] = 0; bcost[E(me, r)] = 0;
+  bbid[E(me, r)] = 0; anyb[E(me, r)] = false; bsent[E(me, r)] = false; mserv[E(me, r)] = false
+}
+
+/* AgentCore::on_bid (also for the own bid) */
+inline on_bid(r, bidder, cost) {
+  ex[E(me, r)] = true;
+  if
+  :: dec[E(me, r)] || (bfrom[E(me, r)] >> bidder) & 1 -> skip
+  :: else ->
+     bfrom[E(me, r)] = bfrom[E(me, r)] | (1 << bidder);
+     if
+     :: !anyb[E(me, r)] || cost < bcost[E(me, r)] ||
+        (cost == bcost[E(me, r)] && bidder < bbid[E(me, r)]) ->
+        anyb[E(me, r)] = true;
+        bcost[E(me, r)] = cost;
+        bbid[E(me, r)] = bidder
+     :: else -> skip
+     fi
+  fi
+}
+
+/* AgentCore::my_bid: the Eq. 1 cost (1 or 2: the model does not compute detours), a
+ * decline, or "already serving" (Sec. V-B, with the turns after T_u). */
+inline my_bid(r) {
+  if
+  :: broken[me] -> cost = DECLINE
+  :: else ->
+     if
+     :: served[E(me, 0)] || served[E(me, 1)] ->
+        cost = ((fresh[me] || served[E(me, r)]) -> SERVING : DECLINE)
+     :: else ->
+        if
+        :: hloc[me] == PROV && fresh[me] -> cost = SERVING /* just unlocked, still there */
+        :: hloc[me] == HOME ->
+#ifdef TWO_COSTS
+           if :: cost = 1 :: cost = 2 fi
+#else
+           cost = 1 /* equal detours: the lower id wins */
+#endif
+        :: else -> cost = DECLINE /* walking back from the last help */
+        fi
+     fi
+  fi
+}
+
+/* AgentCore::send_bid */
+inline send_bid(r) {
+  my_bid(r);
+  bsent[E(me, r)] = true;
+  mserv[E(me, r)] = (cost == SERVING);
+  i = NR;
+  do
+  :: i < N -> if :: i != me && (cand[E(me, r)] >> i) & 1 -> send(i, BID, r, cost)
+              :: else -> skip fi; i++
+  :: else -> break
+  od;
+  on_bid(r, me, cost)
+}
+
+/* AgentCore::on_request */
+inline on_request(r, rchi, rc) {
+  if
+  :: broken[me] || ((rchi >> prop_of(me)) & 1) == 0 -> skip
+  :: else ->
+     if
+     :: ex[E(me, r)] && dec[E(me, r)] && !(hw[E(me, r)] && rc == 0) ->
+        clear_election(r) /* a re-send: elect again */
+     :: else -> skip
+     fi;
+     if
+     :: ex[E(me, r)] && dec[E(me, r)] -> skip /* a duplicate of the first send */
+     :: bsent[E(me, r)] -> skip /* a duplicate while the election runs */
+     :: else ->
+        ex[E(me, r)] = true;
+        hreq[E(me, r)] = true;
+        i = NR;
+        do
+        :: i < N ->
+           if :: provides(i, prop_of(me)) && !kf[K(me, i)] -> cand[E(me, r)] = cand[E(me, r)] | (1 << i)
+           :: else -> skip fi;
+           i++
+        :: else -> break
+        od;
+        send_bid(r)
+     fi
+  fi
+}
+
+/* AgentCore::arrive_at_provider */
+inline arrive_at_provider() {
+  atprov[me] = true;
+  i = 0;
+  do
+  :: i < NR ->
+     if
+     :: served[E(me, i)] && !hreplied[E(me, i)] ->
+        send(i, REPLY, i, prop_of(me)); hreplied[E(me, i)] = true
+     :: else -> skip
+     fi;
+     i++
+  :: else -> break
+  od
+}
+
+/* AgentCore::win */
+inline win(r) {
+  if
+  :: broken[me] -> skip
+  :: else ->
+     if
+     :: !serving_any(me) && hloc[me] == PROV ->
+        /* Still at the providing state of the last detour: lock again here. */
+        served[E(me, r)] = true;
+        arrive_at_provider()
+     :: served[E(me, r)] ->
+        /* Re-elected for a request it serves (a re-send): say so again if it is there. */
+        if :: atprov[me] -> send(r, REPLY, r, prop_of(me)) :: else -> skip fi
+     :: !served[E(me, r)] && serving_any(me) ->
+        served[E(me, r)] = true;
+        if
+        :: atprov[me] -> send(r, REPLY, r, prop_of(me)); hreplied[E(me, r)] = true
+        :: else -> skip
+        fi
+     :: !serving_any(me) && hloc[me] != PROV ->
+        /* A new detour R+ (from the plan, or from the way back), served from now. */
+        served[E(me, r)] = true;
+        fresh[me] = true;
+        if
+        :: hloc[me] == HOME -> /* detour_via_ == 0: it stands at a providing state */
+           hloc[me] = PROV; printf("@ %d at PROV\n", me); arrive_at_provider()
+        :: true -> hloc[me] = GO; printf("@ %d at GO\n", me)
+        fi
+     fi
+  fi
+}
+
+/* AgentCore::decide_elections, for r's election: complete, or past the timeout. The timeout
+ * comes after every message in flight has arrived (TIMING_ASSUMPTIONS_HOLD): it is taken once
+ * no missing candidate's Bid for r is on its way to this agent and no Request of r's is on its
+ * way to that candidate (a Warning still on its way may be overtaken). */
+#define complete(me, r) ((bfrom[E(me, r)] & cand[E(me, r)]) == cand[E(me, r)])
+#define silent_ok(me, r, c) \
+  ((((cand[E(me, r)] & ~bfrom[E(me, r)]) >> (c)) & 1) == 0 || \
+   (!link[(c) * N + (me)]??[BID, eval(r), _] && !link[(r) * N + (c)]??[REQ, _, _]))
+#define may_decide(me, r) \
+  (ex[E(me, r)] && !dec[E(me, r)] && hreq[E(me, r)] && \
+   (complete(me, r) || (silent_ok(me, r, 2) && silent_ok(me, r, 3) && \
+                        silent_ok(me, r, 4) && silent_ok(me, r, 5))))
+
+inline decide(r) {
+  printf("@ %d decides for %d: winner %d cost %d\n", me, r, bbid[E(me, r)], bcost[E(me, r)]);
+  dec[E(me, r)] = true;
+  hw[E(me, r)] = anyb[E(me, r)] && bcost[E(me, r)] != DECLINE;
+  winner[E(me, r)] = bbid[E(me, r)];
+  if :: hw[E(me, r)] && winner[E(me, r)] == me -> win(r) :: else -> skip fi
+}
+
+/* AgentCore::on_confirm */
+inline on_confirm(r) {
+  if
+  :: served[E(me, r)] ->
+     served[E(me, r)] = false;
+     hreplied[E(me, r)] = false;
+     if :: !served[E(me, 0)] && !served[E(me, 1)] -> atprov[me] = false :: else -> skip fi
+  :: else -> skip
+  fi
+}
+
+/* AgentCore::handle: one message from link src -> me. */
+inline handle(src) {
+  if
+  :: k == WARN -> on_warning(x, y)
+  :: k == REQ -> on_request(src, x, y)
+  :: k == BID -> on_bid(x, src, y)
+  :: k == REPLY -> on_reply(src, y)
+  :: k == CONFIRM -> on_confirm(x)
+  fi
+}
+
+/* AgentCore::apply_control, a break: whatever it was doing is abandoned; it warns for
+ * itself and stays (still listening). A crash ends the process. */
+inline fail_here() {
+  nfail++;
+  failed_ever[me] = true;
+  if
+  :: broken[me] = true; printf("@ %d breaks\n", me);
+     if
+     :: me < NR -> ractive[me] = false
+     :: else -> served[E(me, 0)] = false; served[E(me, 1)] = false; atprov[me] = false
+     fi;
+     warn(me, M_BREAK)
+  :: crashed[me] = true; printf("@ %d crashes\n", me)
+  fi
+}
+
+/* AgentCore::check_liveness, abstracted: a crash of a group member is seen after the
+ * heartbeat bound; the lowest-id live member of the group (as this agent knows it) warns. */
+#define other(me) ((me) ^ 1)
+#define lost_member(me) (crashed[other(me)] && !kf[K(me, other(me))])
+
+/* Nothing is in flight towards a live agent and no election of r's is open: T_u after the
+ * last send every message has arrived and every election ended (TIMING_ASSUMPTIONS_HOLD). */
+#define idle_links \
+  ((crashed[0] || inq[0] == 0) && (crashed[1] || inq[1] == 0) && (crashed[2] || inq[2] == 0) && \
+   (crashed[3] || inq[3] == 0) && (crashed[4] || inq[4] == 0) && (crashed[5] || inq[5] == 0))
+#define open_el(h, r) (ex[E(h, r)] && hreq[E(h, r)] && !dec[E(h, r)] && !crashed[h])
+#define no_open(r) (!open_el(2, r) && !open_el(3, r) && !open_el(4, r) && !open_el(5, r))
+
+/* AgentCore::handle of one message, from any link into this agent that holds one. */
+#define RECV \
+  :: atomic { if :: nempty(link[0 * N + me]) -> x = 0 :: nempty(link[1 * N + me]) -> x = 1 \
+                 :: nempty(link[2 * N + me]) -> x = 2 :: nempty(link[3 * N + me]) -> x = 3 \
+                 :: nempty(link[4 * N + me]) -> x = 4 :: nempty(link[5 * N + me]) -> x = 5 fi; \
+              src = x; link[src * N + me]?k, x, y; inq[me]--; \
+              printf("@ %d <- %d: %e %d %d\n", me, src, k, x, y); handle(src); src = 0; CLR }
+
+/* The scratch variables are cleared after every step, so equal agent states are equal. */
+#define CLR k = 0; x = 0; y = 0; i = 0; j = 0; chi = 0; cost = 0
+
+/* One agent: AgentCore::step's parts as separate atomic steps, in any order. */
+proctype Agent(byte me) {
+  mtype k;
+  byte x, y, i, j, chi, cost, src;
+  assert(TIMING_ASSUMPTIONS_HOLD);
+end:
+  do
+  RECV
+  /* check_liveness: the other member of the group has crashed; this one reports it. */
+  :: atomic { lost_member(me) -> warn(other(me), M_CRASH); CLR }
+  /* A failure of this agent (at most MAX_FAILURES in a run). */
+  :: atomic { nfail < MAX_FAILURES && !failed_ever[me] -> fail_here();
+              if :: crashed[me] -> goto dead :: else -> skip fi; CLR }
+  /* Requester. look_ahead: the door comes into the horizon; a re-send after T_u. */
+  :: atomic { me < REQUESTERS && !broken[me] && !requested[me] -> ractive[me] = true;
+              rloc[me] = WAIT; printf("@ %d at WAIT\n", me); send_request(false); CLR }
+  :: atomic { me < NR && !broken[me] && ractive[me] && rreplied[me] != CHI && idle_links &&
+              no_open(me) -> send_request(true); CLR }
+  /* move / may_depart / arrive (it asks once it reaches the door's predecessor): into the
+   * door once every proposition is replied; out of it by the couple-edge, then Confirm. */
+  :: atomic { me < NR && !broken[me] && ractive[me] && rloc[me] == WAIT && rreplied[me] == CHI ->
+              rloc[me] = DOOR; printf("@ %d at DOOR\n", me); rinside[me] = true; CLR }
+  :: atomic { me < NR && !broken[me] && ractive[me] && rloc[me] == DOOR && rreplied[me] == CHI ->
+              rloc[me] = PAST; printf("@ %d at PAST\n", me); confirm_crossing(); CLR }
+  /* Helper. decide_elections. */
+  :: atomic { me >= NR && may_decide(me, 0) -> decide(0); CLR }
+  :: atomic { me >= NR && may_decide(me, 1) -> decide(1); CLR }
+  /* move / arrive on the detour: at the providing state (arrive_at_provider); away once it
+   * serves nobody and no "already serving" bid of its is open; back on its plan. */
+  :: atomic { me >= NR && !broken[me] && hloc[me] == GO -> hloc[me] = PROV; printf("@ %d at PROV\n", me);
+              if :: serving_any(me) && !atprov[me] -> arrive_at_provider() :: else -> skip fi; CLR }
+  :: atomic { me >= NR && !broken[me] && hloc[me] == PROV && !serving_any(me) &&
+              !(ex[E(me, 0)] && !dec[E(me, 0)] && bsent[E(me, 0)] && mserv[E(me, 0)]) &&
+              !(ex[E(me, 1)] && !dec[E(me, 1)] && bsent[E(me, 1)] && mserv[E(me, 1)]) ->
+              hloc[me] = BACK; printf("@ %d at BACK\n", me); CLR }
+  :: atomic { me >= NR && !broken[me] && hloc[me] == BACK -> hloc[me] = HOME; printf("@ %d at HOME\n", me); CLR }
+  /* Helpers take turns: T_u of continuous service has passed. */
+  :: atomic { me >= NR && fresh[me] && hloc[me] != HOME -> fresh[me] = false; printf("@ %d turn over\n", me); CLR }
+  od;
+dead: skip
+}
+
+/* The safety property: a requester (that has not failed) in the coupled region holds, for
+ * each proposition, a Reply from a helper that stands at the providing state serving it, or
+ * that helper failed during the stay (the verifier attributes that to the failure). */
+#define held(r, p) \
+  (failed_ever[rhelper[(r) * 2 + (p)]] || \
+   (hloc[rhelper[(r) * 2 + (p)]] == PROV && served[E(rhelper[(r) * 2 + (p)], r)] && \
+    hreplied[E(rhelper[(r) * 2 + (p)], r)]))
+#define safe(r) (rloc[r] != DOOR || failed_ever[r] || (held(r, 0) && held(r, 1)))
+
+/* A final state is one where every requester crossed (or failed) and every live helper is
+ * back on its own plan, serving nobody. */
+#define home(h) (failed_ever[h] || (hloc[h] == HOME && !serving_any(h)))
+#define finished ((rdone[0] || failed_ever[0]) && (rdone[1] || failed_ever[1] || REQUESTERS < 2) && \
+                  home(2) && home(3) && home(4) && home(5))
+
+active proctype Monitor() {
+  do
+  :: atomic { !(safe(0) && safe(1)) -> assert(false) }
+  :: atomic { timeout -> assert(finished); break }
+  od
+}
+
+init {
+  atomic {
+    run Agent(0); run Agent(1); run Agent(2); run Agent(3); run Agent(4); run Agent(5)
+  }
+}
+
+/* Liveness: every request is answered, or its requester's failure is known. */
+ltl answered_or_warned {
+  [] (requested[0] -> <> (answered[0] || warned[0])) &&
+  [] (requested[1] -> <> (answered[1] || warned[1]))
+}
