@@ -1,5 +1,6 @@
 // `couplet bench translate`: automaton sizes and translation times on the standard pattern
-// formulas (with the sizes ltl2ba and Spot give), the depot tasks and the G F p1 & ... family.
+// formulas (with the sizes ltl2ba and Spot give), Holeček et al.'s and Pelánek's patterns, the
+// nested-X chain, seeded random formulas (and their negations), the depot tasks and G F p1 & ....
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -11,6 +12,9 @@
 
 #include "host/automata/translate.h"
 #include "host/cli/bench.h"
+#include "host/ltl/patterns.h"
+#include "host/ltl/printer.h"
+#include "host/ltl/random.h"
 #include "host/util/error.h"
 
 namespace couplet::cli {
@@ -25,6 +29,7 @@ struct Entry {
   std::size_t states = 0;
   std::size_t edges = 0;
   double median_us = 0;
+  bool refused = false;  // too large to translate
 };
 
 double median(std::vector<double> v) {
@@ -38,9 +43,16 @@ double median(std::vector<double> v) {
 void measure(Entry& e, double budget_ms) {
   std::vector<double> times;
   double total = 0;
-  while (times.size() < 5 || (total < budget_ms * 1000 && times.size() < 2000)) {
+  const std::size_t runs = budget_ms > 0 ? 5 : 1;
+  while (times.size() < runs || (total < budget_ms * 1000 && times.size() < 2000)) {
     const auto t0 = std::chrono::steady_clock::now();
-    const automata::Buchi b = automata::translate(e.formula);
+    automata::Buchi b;
+    try {
+      b = automata::translate(e.formula);
+    } catch (const UserError&) {
+      e.refused = true;
+      return;
+    }
     const double us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
     times.push_back(us);
@@ -108,8 +120,11 @@ void print_row(const std::string& name, const std::vector<const Entry*>& rows) {
     times.push_back(e->median_us);
   }
   const bool have_spot = spot.has_value();
-  std::printf("%-10s %8zu %7zu %7zu %8s %6s %7s %5s %10.1f\n", name.c_str(), rows.size(), states,
-              edges, cell(ltl2ba ? std::optional<int>(over_ltl2ba) : std::nullopt).c_str(),
+  int refused = 0;
+  for (const Entry* e : rows) refused += e->refused ? 1 : 0;
+  std::printf("%-10s %8zu %7zu %7zu %7d %8s %6s %7s %5s %10.1f\n", name.c_str(), rows.size(),
+              states, edges, refused,
+              cell(ltl2ba ? std::optional<int>(over_ltl2ba) : std::nullopt).c_str(),
               have_spot ? std::to_string(over_spot).c_str() : "-", cell(ltl2ba).c_str(),
               cell(spot).c_str(), median(times));
 }
@@ -121,23 +136,45 @@ int run_bench_translate(const Args& args) {
                      "the pattern table (set, formula, ltl2ba states, Spot states)")(
       "budget-ms", po::value<double>()->default_value(20.0),
       "time spent repeating each formula for its median")(
+      "random", po::value<int>()->default_value(500),
+      "random formulas (tree size 10-35 over p0..p4), each translated with its negation")(
+      "seed", po::value<std::uint64_t>()->default_value(2026), "seed of the random formulas")(
       "verbose,v", "print every formula with its size and the reference sizes");
   const auto vm = parse_args("couplet bench translate [--patterns FILE]",
-                             "Translates the pattern formulas, the depot tasks and G F p1 & ... & "
+                             "Translates the pattern formulas, Holeček et al.'s and Pelánek's "
+                             "patterns, the nested-X chain (depth 1..10), seeded random formulas "
+                             "and their negations, the depot tasks and G F p1 & ... & "
                              "G F pn (n = 1..8); prints sizes against ltl2ba and Spot and median "
                              "times per formula.",
                              opts, {}, args);
   if (!vm) return kExitOk;
   const double budget = (*vm)["budget-ms"].as<double>();
   std::vector<Entry> entries = read_patterns((*vm)["patterns"].as<std::string>());
-  for (int i = 0; i < 3; ++i) entries.push_back({"depot", kDepot[i], kDepotLtl2ba[i], {}, 0, 0, 0});
+  for (int i = 0; i < 3; ++i)
+    entries.push_back({"depot", kDepot[i], kDepotLtl2ba[i], {}, 0, 0, 0, false});
   for (int n = 1; n <= 8; ++n) {
     std::string f;
     for (int i = 1; i <= n; ++i)
       f += (i > 1 ? " && " : "") + std::string("G F p") + std::to_string(i);
-    entries.push_back({"gf", f, n + 1, {}, 0, 0, 0});
+    entries.push_back({"gf", f, n + 1, {}, 0, 0, 0, false});
   }
-  for (Entry& e : entries) measure(e, budget);
+  const std::size_t timed = entries.size();
+  for (const ltl::FormulaFamily& fam :
+       {ltl::hkrss_patterns(), ltl::pelanek_patterns(), ltl::nested_x_family(10)})
+    for (const std::string& f : fam.formulas)
+      entries.push_back({fam.name, f, {}, {}, 0, 0, 0, false});
+  {
+    ltl::Arena arena;
+    const int count = (*vm)["random"].as<int>();
+    if (count < 0) throw UserError("--random must not be negative");
+    for (ltl::Formula f : ltl::random_formulas((*vm)["seed"].as<std::uint64_t>(), arena,
+                                               ltl::numbered_props(5), count, 10, 35)) {
+      entries.push_back({"random", ltl::to_string(f), {}, {}, 0, 0, 0, false});
+      entries.push_back({"random", ltl::to_string(arena.make_not(f)), {}, {}, 0, 0, 0, false});
+    }
+  }
+  // The families beyond the pattern table are sized with one translation each.
+  for (std::size_t i = 0; i < entries.size(); ++i) measure(entries[i], i < timed ? budget : 0);
 
   if (vm->count("verbose")) {
     for (const Entry& e : entries)
@@ -147,19 +184,30 @@ int run_bench_translate(const Args& args) {
                   e.ltl2ba && static_cast<int>(e.states) > *e.ltl2ba ? "   [> ltl2ba]" : "");
     std::printf("\n");
   }
-  std::printf("%-10s %8s %7s %7s %8s %6s %7s %5s %10s\n", "set", "formulas", "states", "edges",
-              ">ltl2ba", ">spot", "ltl2ba", "spot", "median_us");
+  std::printf("%-10s %8s %7s %7s %7s %8s %6s %7s %5s %10s\n", "set", "formulas", "states", "edges",
+              "refused", ">ltl2ba", ">spot", "ltl2ba", "spot", "median_us");
   std::map<std::string, std::vector<const Entry*>> by_set;
   std::vector<const Entry*> patterns;
   std::vector<std::string> order;
-  for (const Entry& e : entries) {
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Entry& e = entries[i];
     if (!by_set.count(e.set)) order.push_back(e.set);
     by_set[e.set].push_back(&e);
-    if (e.set != "depot" && e.set != "gf") patterns.push_back(&e);
+    if (i < timed && e.set != "depot" && e.set != "gf") patterns.push_back(&e);
   }
+  const auto extra = [](const std::string& s) {
+    return s == "hkrss" || s == "p" || s == "xchain" || s == "random";
+  };
+  std::vector<const Entry*> families = patterns;
   for (const std::string& s : order)
-    if (s != "depot" && s != "gf") print_row(s, by_set[s]);
+    if (s != "depot" && s != "gf" && !extra(s)) print_row(s, by_set[s]);
   print_row("patterns", patterns);
+  for (const char* s : {"hkrss", "p", "xchain"}) {
+    print_row(s, by_set[s]);
+    families.insert(families.end(), by_set[s].begin(), by_set[s].end());
+  }
+  print_row("families", families);
+  print_row("random", by_set["random"]);
   print_row("depot", by_set["depot"]);
   print_row("gf", by_set["gf"]);
   std::printf("\ndepot tasks:\n");
