@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "host/util/error.h"
 
@@ -98,11 +99,15 @@ void prune(Trans& ts) {
 class Builder {
  public:
   Builder(Formula phi, const std::vector<std::string>& props, logic::BddManager& bdd,
-          const TranslationLimits& limits)
-      : phi_(phi), bdd_(bdd), limits_(limits) {
+          const TranslationLimits& limits, bool delay_choice)
+      : phi_(phi), bdd_(bdd), limits_(limits), delay_choice_(delay_choice) {
     for (std::size_t i = 0; i < props.size(); ++i) bit_.emplace(props[i], static_cast<int>(i));
+    if (delay_choice_)
+      for (Formula g : ltl::subformulas(phi))
+        if (g.is(Op::kNext)) mark_delayed(g[0]);
     for (Formula g : ltl::subformulas(phi)) {
-      if (g.is(Op::kAnd) || g.is(Op::kOr) || g.is_constant()) continue;
+      if (g.is(Op::kAnd) || g.is_constant()) continue;
+      if (g.is(Op::kOr) && !delayed_.count(g.id())) continue;
       index_.emplace(g.id(), states_.size());
       states_.push_back(g);
       if (g.is(Op::kFinally) || g.is(Op::kUntil) || g.is(Op::kStrongRelease)) {
@@ -175,6 +180,40 @@ class Builder {
 
  private:
   StateSet empty() const { return StateSet(words_); }
+
+  // The disjunctions an X operand is made of (through conjunctions): those become states.
+  void mark_delayed(Formula f) {
+    if (f.is(Op::kOr)) {
+      delayed_.insert(f.id());
+    } else if (f.is(Op::kAnd)) {
+      for (std::size_t i = 0; i < f.arity(); ++i) mark_delayed(f[i]);
+    }
+  }
+
+  // bar for the operand of X: a delayed disjunction stays whole.
+  std::vector<StateSet> bar_next(Formula f) {
+    if (f.is(Op::kOr) && delayed_.count(f.id())) {
+      StateSet s = empty();
+      s.set(index_.at(f.id()));
+      return {s};
+    }
+    if (!f.is(Op::kAnd) || !delay_choice_) return bar(f);
+    std::vector<StateSet> r{empty()};
+    for (std::size_t i = 0; i < f.arity(); ++i) {
+      const std::vector<StateSet> k = bar_next(f[i]);
+      count(r.size() * k.size());
+      check_list(r.size() * k.size());
+      std::vector<StateSet> next;
+      for (const StateSet& x : r)
+        for (const StateSet& y : k) {
+          StateSet z = x;
+          z.unite(y);
+          next.push_back(std::move(z));
+        }
+      r = minimal(std::move(next));
+    }
+    return r;
+  }
 
   // g absorbs f when delta(g) x delta(f) = delta(g): then any configuration holding g has the
   // same transitions with or without f, so f can be left out of it (the two are bisimilar).
@@ -390,6 +429,7 @@ class Builder {
         return r;
       }
       case Op::kOr: {
+        if (delayed_.count(f.id())) return delta_state(index_.at(f.id()));
         Trans r;
         for (std::size_t i = 0; i < f.arity(); ++i) r = unite(std::move(r), delta(f[i]));
         return r;
@@ -409,7 +449,10 @@ class Builder {
         r.push_back({literal(f), empty(), empty()});
         break;
       case Op::kNext:
-        for (const StateSet& e : bar(f[0])) r.push_back({{}, e, empty()});
+        for (const StateSet& e : bar_next(f[0])) r.push_back({{}, e, empty()});
+        break;
+      case Op::kOr:  // a delayed disjunction: the union of its disjuncts'
+        for (std::size_t i = 0; i < f.arity(); ++i) r = unite(std::move(r), delta(f[i]));
         break;
       case Op::kFinally:  // F a = a | X F a
         r = unite(with_fulfilled(delta(f[0]), q), self_loop(q));
@@ -491,6 +534,8 @@ class Builder {
   Formula phi_;
   logic::BddManager& bdd_;
   TranslationLimits limits_;
+  bool delay_choice_ = false;
+  std::unordered_set<std::uint32_t> delayed_;  // ids of the disjunctions that are states
   std::unordered_map<std::string, int> bit_;
   std::vector<Formula> states_;
   std::unordered_map<std::uint32_t, std::size_t> index_;
@@ -506,8 +551,8 @@ class Builder {
 }  // namespace
 
 Tgba gastin_oddoux(ltl::Formula phi, const std::vector<std::string>& props, logic::BddManager& bdd,
-                   const TranslationLimits& limits) {
-  return Builder(phi, props, bdd, limits).build();
+                   const TranslationLimits& limits, bool delay_choice) {
+  return Builder(phi, props, bdd, limits, delay_choice).build();
 }
 
 }  // namespace couplet::automata

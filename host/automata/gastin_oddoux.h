@@ -2,6 +2,10 @@
 // automata translation", CAV 2001): the formula's very weak alternating automaton, whose states
 // are its temporal subformulas, then the GBA on sets of them, built on the fly with dominated
 // transitions dropped. One acceptance set per eventuality (F, U, M subformula).
+//
+// With `delay_choice`, a disjunction under X is one VWAA state that chooses its disjunct when
+// it reads the next letter (as LTL3BA does) instead of guessing it a step early: a chain
+// G(a | X(a | X(a | …))) then needs one configuration per depth instead of one per subset.
 #pragma once
 
 #include <cstddef>
@@ -23,6 +27,7 @@ struct TranslationLimits {
 // `phi` must be in negation normal form; bit i of the guards is `props[i]` (every proposition of
 // phi must be listed). Throws UserError when a limit is exceeded.
 [[nodiscard]] Tgba gastin_oddoux(ltl::Formula phi, const std::vector<std::string>& props,
-                                 logic::BddManager& bdd, const TranslationLimits& limits = {});
+                                 logic::BddManager& bdd, const TranslationLimits& limits = {},
+                                 bool delay_choice = false);
 
 }  // namespace couplet::automata

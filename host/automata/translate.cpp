@@ -39,11 +39,9 @@ bool smaller(const Tgba& a, const Tgba& b) {
          (a.state_count() == b.state_count() && a.edge_count() < b.edge_count());
 }
 
-// Gastin-Oddoux, then the reductions; among the degeneralization choices the smallest result.
-Tgba build_sba(Formula g, const std::vector<std::string>& props, logic::BddManager& bdd,
-               PropSet monotone, const TranslateOptions& options) {
-  Tgba tgba = gastin_oddoux(g, props, bdd, options.limits);
-  if (!options.reduce) return sba_filter(degeneralize(tgba));
+// The reductions on a generalized automaton; among the degeneralization choices the smallest
+// result.
+Tgba reduce_to_sba(Tgba tgba, PropSet monotone) {
   tgba = reduce_tgba(tgba, monotone);
   std::vector<std::vector<int>> orders;
   std::vector<int> order(static_cast<std::size_t>(tgba.num_sets));
@@ -71,6 +69,41 @@ Tgba build_sba(Formula g, const std::vector<std::string>& props, logic::BddManag
     }
   }
   return best;
+}
+
+bool has_disjunction_under_next(Formula g) {
+  for (Formula s : ltl::subformulas(g))
+    if (s.is(Op::kNext))
+      for (Formula t : ltl::subformulas(s[0]))
+        if (t.is(Op::kOr)) return true;
+  return false;
+}
+
+// Gastin-Oddoux, then the reductions. Where a disjunction sits under X, both ways of choosing
+// it are built and the smaller automaton kept (ties: the choice made a step early, the
+// classic construction); the classic one may give up early once it is far larger.
+Tgba build_sba(Formula g, const std::vector<std::string>& props, logic::BddManager& bdd,
+               PropSet monotone, const TranslateOptions& options) {
+  if (!options.reduce)
+    return sba_filter(
+        degeneralize(gastin_oddoux(g, props, bdd, options.limits, options.delay_choice)));
+  if (!options.delay_choice || !has_disjunction_under_next(g))
+    return reduce_to_sba(gastin_oddoux(g, props, bdd, options.limits, false), monotone);
+  Tgba delayed;
+  try {
+    delayed = gastin_oddoux(g, props, bdd, options.limits, true);
+  } catch (const UserError&) {  // too large this way: the classic construction decides
+    return reduce_to_sba(gastin_oddoux(g, props, bdd, options.limits, false), monotone);
+  }
+  TranslationLimits bounded = options.limits;
+  bounded.max_states = std::min(bounded.max_states, 8 * delayed.state_count() + 100);
+  Tgba delayed_sba = reduce_to_sba(delayed, monotone);
+  try {
+    Tgba classic = reduce_to_sba(gastin_oddoux(g, props, bdd, bounded, false), monotone);
+    if (!smaller(delayed_sba, classic)) return classic;
+  } catch (const UserError&) {  // the classic construction is far larger: keep the other
+  }
+  return delayed_sba;
 }
 
 // For obligations, the minimal weak deterministic automaton is often smaller. It replaces the

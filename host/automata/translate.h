@@ -18,8 +18,9 @@
 namespace couplet::automata {
 
 struct TranslateOptions {
-  bool simplify = true;  // rewrite the formula first (host/ltl/simplify.h)
-  bool reduce = true;    // simulation and component reductions before and after degeneralizing
+  bool simplify = true;      // rewrite the formula first (host/ltl/simplify.h)
+  bool reduce = true;        // simulation and component reductions before and after degeneralizing
+  bool delay_choice = true;  // disjunctions under X choose when read (gastin_oddoux.h)
   TranslationLimits limits;
 };
 

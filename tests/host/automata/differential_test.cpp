@@ -116,6 +116,20 @@ TEST_CASE("without simplification and reductions the raw construction agrees as 
   CHECK(o.mismatches == 0);
 }
 
+TEST_CASE("the classic construction, guessing a disjunction under X a step early, agrees") {
+  automata::TranslateOptions classic;
+  classic.delay_choice = false;
+  const Outcome o = run_differential(9, 600, 40, classic);
+  INFO(o.first_failure);
+  CHECK(o.mismatches == 0);
+  CHECK(o.malformed == 0);
+  classic.simplify = false;
+  classic.reduce = false;
+  const Outcome raw = run_differential(10, 600, 40, classic);
+  INFO(raw.first_failure);
+  CHECK(raw.mismatches == 0);
+}
+
 TEST_CASE("the reductions alone, on unsimplified formulas, agree as well") {
   automata::TranslateOptions o;
   o.simplify = false;
