@@ -1,6 +1,7 @@
 #include "host/automata/reduce.h"
 
 #include <algorithm>
+#include <deque>
 #include <map>
 
 #include "host/automata/scc.h"
@@ -234,33 +235,74 @@ Tgba sba_filter(const Tgba& a, bool transient_accepting) {
   return r;
 }
 
-Tgba simulation_reduce(const Tgba& a, PropSet monotone, std::size_t max_states) {
+namespace {
+
+// sim[s][t]: t simulates s (every run from s is matched from t, with at least its marks).
+std::vector<std::vector<bool>> direct_simulation(const Tgba& a) {
   const std::size_t n = a.state_count();
-  if (n <= 1 || n > max_states) return a;
   logic::BddManager& bdd = *a.bdd;
-  // sim[s][t]: t simulates s (every run from s is matched from t, with at least its marks).
   std::vector<std::vector<bool>> sim(n, std::vector<bool>(n, true));
   if (a.state_based)
     for (std::size_t s = 0; s < n; ++s)
       for (std::size_t t = 0; t < n; ++t)
         if (a.accepting[s] && !a.accepting[t]) sim[s][t] = false;
-  for (bool changed = true; changed;) {
+  std::vector<std::vector<std::uint32_t>> pred(n);
+  for (std::uint32_t s = 0; s < n; ++s)
+    for (const TEdge& e : a.out[s])
+      if (pred[e.dst].empty() || pred[e.dst].back() != s) pred[e.dst].push_back(s);
+  auto holds = [&](std::size_t s, std::size_t t) {
+    for (const TEdge& e : a.out[s]) {
+      Bdd cover = kBddFalse;
+      for (const TEdge& f : a.out[t])
+        if ((e.marks & ~f.marks) == 0 && sim[e.dst][f.dst]) cover = bdd.bdd_or(cover, f.guard);
+      if (!bdd.implies(e.guard, cover)) return false;
+    }
+    return true;
+  };
+  // A few rounds over every pair settle dense automata cheaply; what still changes after them
+  // goes through a first-in first-out worklist (a pair already waiting is not queued twice).
+  bool changed = true;
+  for (int round = 0; changed && round < 4; ++round) {
     changed = false;
     for (std::size_t s = 0; s < n; ++s)
-      for (std::size_t t = 0; t < n; ++t) {
-        if (s == t || !sim[s][t]) continue;
-        for (const TEdge& e : a.out[s]) {
-          Bdd cover = kBddFalse;
-          for (const TEdge& f : a.out[t])
-            if ((e.marks & ~f.marks) == 0 && sim[e.dst][f.dst]) cover = bdd.bdd_or(cover, f.guard);
-          if (!bdd.implies(e.guard, cover)) {
-            sim[s][t] = false;
-            changed = true;
-            break;
-          }
+      for (std::size_t t = 0; t < n; ++t)
+        if (s != t && sim[s][t] && !holds(s, t)) {
+          sim[s][t] = false;
+          changed = true;
         }
-      }
   }
+  if (!changed) return sim;
+  std::deque<std::pair<std::uint32_t, std::uint32_t>> work;
+  std::vector<std::vector<bool>> queued(n, std::vector<bool>(n, false));
+  for (std::uint32_t s = 0; s < n; ++s)
+    for (std::uint32_t t = 0; t < n; ++t)
+      if (s != t && sim[s][t]) {
+        work.emplace_back(s, t);
+        queued[s][t] = true;
+      }
+  while (!work.empty()) {
+    const auto [s, t] = work.front();
+    work.pop_front();
+    queued[s][t] = false;
+    if (!sim[s][t] || holds(s, t)) continue;
+    sim[s][t] = false;
+    for (std::uint32_t p : pred[s])
+      for (std::uint32_t q : pred[t])
+        if (p != q && sim[p][q] && !queued[p][q]) {
+          queued[p][q] = true;
+          work.emplace_back(p, q);
+        }
+  }
+  return sim;
+}
+
+}  // namespace
+
+Tgba simulation_reduce(const Tgba& a, PropSet monotone, std::size_t max_states) {
+  const std::size_t n = a.state_count();
+  if (n <= 1 || n > max_states) return a;
+  logic::BddManager& bdd = *a.bdd;
+  const std::vector<std::vector<bool>> sim = direct_simulation(a);
 
   // Classes of mutual simulation; rep[c] is the first member.
   std::vector<std::uint32_t> cls(n);

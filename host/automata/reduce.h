@@ -22,7 +22,7 @@ namespace couplet::automata {
 // Direct-simulation quotient with little-brother pruning; works for both kinds (a state-based
 // automaton's edges carry their source's acceptance as marks). Automata larger than
 // `max_states` are returned unchanged (the relation is quadratic).
-[[nodiscard]] Tgba simulation_reduce(const Tgba& a, PropSet monotone, std::size_t max_states = 300);
+[[nodiscard]] Tgba simulation_reduce(const Tgba& a, PropSet monotone, std::size_t max_states = 1000);
 
 // Repeats filtering and simulation until the size stops shrinking.
 [[nodiscard]] Tgba reduce_tgba(const Tgba& a, PropSet monotone);

@@ -105,8 +105,9 @@ TEST_CASE("the random benchmark formulas and their negations agree with the eval
   CHECK(s.mismatches == 0);
 }
 
-// Ceilings at the sizes measured when X chains stopped blowing up (before: hkrss 736 states and
-// 2416 edges, random 18270 and 115533); lower them when a reduction improves on them.
+// Ceilings at the sizes measured with the delayed choice under X and simulation up to 1000 states
+// (before: hkrss 736 states and 2416 edges, random 18270 and 115533); lower them when a reduction
+// improves on them.
 TEST_CASE("no family grows past its pinned size") {
   struct Ceiling {
     ltl::FormulaFamily family;
@@ -128,7 +129,7 @@ TEST_CASE("no family grows past its pinned size") {
   Sizes s;
   for (const std::string& text : bench_random_texts()) add(s, text, rng, 0, false);
   CHECK(s.formulas == 1000);
-  CHECK(s.states <= 17960);
-  CHECK(s.edges <= 115382);
+  CHECK(s.states <= 16011);
+  CHECK(s.edges <= 79018);
   MESSAGE("random: " << s.states << " states, " << s.edges << " edges");
 }
