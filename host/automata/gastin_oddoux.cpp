@@ -190,6 +190,20 @@ class Builder {
     }
   }
 
+  // The configurations of a conjunction: every union of one from each side, minimal ones only.
+  std::vector<StateSet> conjoin(const std::vector<StateSet>& r, const std::vector<StateSet>& k) {
+    count(r.size() * k.size());
+    check_list(r.size() * k.size());
+    std::vector<StateSet> next;
+    for (const StateSet& x : r)
+      for (const StateSet& y : k) {
+        StateSet z = x;
+        z.unite(y);
+        next.push_back(std::move(z));
+      }
+    return minimal(std::move(next));
+  }
+
   // bar for the operand of X: a delayed disjunction stays whole.
   std::vector<StateSet> bar_next(Formula f) {
     if (f.is(Op::kOr) && delayed_.count(f.id())) {
@@ -200,17 +214,7 @@ class Builder {
     if (!f.is(Op::kAnd) || !delay_choice_) return bar(f);
     std::vector<StateSet> r{empty()};
     for (std::size_t i = 0; i < f.arity(); ++i) {
-      const std::vector<StateSet> k = bar_next(f[i]);
-      count(r.size() * k.size());
-      check_list(r.size() * k.size());
-      std::vector<StateSet> next;
-      for (const StateSet& x : r)
-        for (const StateSet& y : k) {
-          StateSet z = x;
-          z.unite(y);
-          next.push_back(std::move(z));
-        }
-      r = minimal(std::move(next));
+      r = conjoin(r, bar_next(f[i]));
     }
     return r;
   }
@@ -371,17 +375,7 @@ class Builder {
       case Op::kAnd: {
         r.push_back(empty());
         for (std::size_t i = 0; i < f.arity(); ++i) {
-          const std::vector<StateSet> k = bar(f[i]);
-          count(r.size() * k.size());
-          check_list(r.size() * k.size());
-          std::vector<StateSet> next;
-          for (const StateSet& x : r)
-            for (const StateSet& y : k) {
-              StateSet z = x;
-              z.unite(y);
-              next.push_back(std::move(z));
-            }
-          r = minimal(std::move(next));
+          r = conjoin(r, bar(f[i]));
         }
         break;
       }

@@ -8,6 +8,7 @@
 
 #include "host/ltl/evaluate.h"
 #include "host/ltl/formula.h"
+#include "host/ltl/random.h"
 
 namespace couplet::testing {
 
@@ -19,19 +20,15 @@ std::string cat(const Parts&... parts) {
   return s;
 }
 
+// The generator of host/ltl/random.h, seeded as these tests always were.
 class Rng {
  public:
-  explicit Rng(std::uint64_t seed) : s_(seed * 0x9e3779b97f4a7c15ull + 1) {}
-  std::uint64_t next() {  // splitmix64
-    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  std::uint32_t below(std::uint32_t n) { return static_cast<std::uint32_t>(next() % n); }
+  explicit Rng(std::uint64_t seed) : m_(seed * 0x9e3779b97f4a7c15ull + 1) {}
+  std::uint64_t next() { return m_.next(); }
+  std::uint32_t below(std::uint32_t n) { return m_.below(n); }
 
  private:
-  std::uint64_t s_;
+  ltl::SplitMix m_;
 };
 
 // Every operator of the syntax, leaves with probability 1/4 above depth 0.

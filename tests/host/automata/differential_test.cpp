@@ -117,17 +117,16 @@ TEST_CASE("without simplification and reductions the raw construction agrees as 
 }
 
 TEST_CASE("the classic construction, guessing a disjunction under X a step early, agrees") {
-  automata::TranslateOptions classic;
-  classic.delay_choice = false;
-  const Outcome o = run_differential(9, 600, 40, classic);
-  INFO(o.first_failure);
-  CHECK(o.mismatches == 0);
-  CHECK(o.malformed == 0);
-  classic.simplify = false;
-  classic.reduce = false;
-  const Outcome raw = run_differential(10, 600, 40, classic);
-  INFO(raw.first_failure);
-  CHECK(raw.mismatches == 0);
+  for (const bool raw : {false, true}) {
+    automata::TranslateOptions classic;
+    classic.delay_choice = false;
+    classic.simplify = classic.reduce = !raw;
+    CAPTURE(raw);
+    const Outcome o = run_differential(raw ? 10 : 9, 600, 40, classic);
+    INFO(o.first_failure);
+    CHECK(o.mismatches == 0);
+    CHECK(o.malformed == 0);
+  }
 }
 
 TEST_CASE("the reductions alone, on unsimplified formulas, agree as well") {
