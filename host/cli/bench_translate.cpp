@@ -122,11 +122,10 @@ void print_row(const std::string& name, const std::vector<const Entry*>& rows) {
   const bool have_spot = spot.has_value();
   int refused = 0;
   for (const Entry* e : rows) refused += e->refused ? 1 : 0;
-  std::printf("%-10s %8zu %7zu %7zu %7d %8s %6s %7s %5s %10.1f\n", name.c_str(), rows.size(),
-              states, edges, refused,
-              cell(ltl2ba ? std::optional<int>(over_ltl2ba) : std::nullopt).c_str(),
+  std::printf("%-10s %8zu %7zu %7zu %8s %6s %7s %5s %10.1f %7d\n", name.c_str(), rows.size(),
+              states, edges, cell(ltl2ba ? std::optional<int>(over_ltl2ba) : std::nullopt).c_str(),
               have_spot ? std::to_string(over_spot).c_str() : "-", cell(ltl2ba).c_str(),
-              cell(spot).c_str(), median(times));
+              cell(spot).c_str(), median(times), refused);
 }
 
 int run_bench_translate(const Args& args) {
@@ -184,8 +183,8 @@ int run_bench_translate(const Args& args) {
                   e.ltl2ba && static_cast<int>(e.states) > *e.ltl2ba ? "   [> ltl2ba]" : "");
     std::printf("\n");
   }
-  std::printf("%-10s %8s %7s %7s %7s %8s %6s %7s %5s %10s\n", "set", "formulas", "states", "edges",
-              "refused", ">ltl2ba", ">spot", "ltl2ba", "spot", "median_us");
+  std::printf("%-10s %8s %7s %7s %8s %6s %7s %5s %10s %7s\n", "set", "formulas", "states", "edges",
+              ">ltl2ba", ">spot", "ltl2ba", "spot", "median_us", "refused");
   std::map<std::string, std::vector<const Entry*>> by_set;
   std::vector<const Entry*> patterns;
   std::vector<std::string> order;
