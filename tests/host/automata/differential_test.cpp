@@ -116,6 +116,19 @@ TEST_CASE("without simplification and reductions the raw construction agrees as 
   CHECK(o.mismatches == 0);
 }
 
+TEST_CASE("the classic construction, guessing a disjunction under X a step early, agrees") {
+  for (const bool raw : {false, true}) {
+    automata::TranslateOptions classic;
+    classic.delay_choice = false;
+    classic.simplify = classic.reduce = !raw;
+    CAPTURE(raw);
+    const Outcome o = run_differential(raw ? 10 : 9, 600, 40, classic);
+    INFO(o.first_failure);
+    CHECK(o.mismatches == 0);
+    CHECK(o.malformed == 0);
+  }
+}
+
 TEST_CASE("the reductions alone, on unsimplified formulas, agree as well") {
   automata::TranslateOptions o;
   o.simplify = false;
