@@ -20,7 +20,7 @@
 #include "firmware/info/footprint.h"
 #include "firmware/net/node.h"
 #include "firmware/net/runtime.h"
-#include "shared/planner/capacity.h"
+#include "shared/core/capacity.h"
 #include "shared/wire/frame.h"
 
 namespace {

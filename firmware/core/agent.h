@@ -13,6 +13,7 @@
 #include <span>
 #include <variant>
 
+#include "shared/core/capacity.h"
 #include "shared/core/fixed_vector.h"
 #include "shared/core/status.h"
 #include "shared/model/model_store.h"
@@ -34,7 +35,6 @@ inline constexpr std::size_t kMaxTraces = 256;   // trace events one tick may re
 inline constexpr std::size_t kMaxElections = kMaxAgents;
 inline constexpr std::size_t kMaxServed = 32;     // requests a locked helper serves at once
 inline constexpr std::size_t kMaxFailovers = 16;  // inheritance elections remembered at once
-inline constexpr std::size_t kMaxGroups = 16;     // groups of one deployment
 
 // Liveness (Semantics 10): every agent sends a Heartbeat to the members of its group once per
 // kHeartbeatSeconds; a member silent for kHeartbeatMisses periods has crashed.

@@ -22,8 +22,8 @@
 
 #include "firmware/net/byte_ring.h"
 #include "firmware/net/handler_memory.h"
+#include "shared/core/capacity.h"
 #include "shared/core/status.h"
-#include "shared/planner/capacity.h"
 #include "shared/wire/codec.h"
 #include "shared/wire/handshake.h"
 #include "shared/wire/session.h"

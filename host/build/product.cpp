@@ -7,7 +7,7 @@
 
 #include "host/build/true_product.h"
 #include "host/util/error.h"
-#include "shared/planner/capacity.h"
+#include "shared/core/capacity.h"
 
 namespace couplet::build {
 

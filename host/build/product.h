@@ -61,7 +61,7 @@ struct Product {
 // std::invalid_argument when the automaton is malformed.
 [[nodiscard]] Product build_product(const Fts& fts, const automata::Buchi& nba);
 
-// Refuses a model the agent firmware cannot hold (shared/planner/capacity.h): UserError naming
+// Refuses a model the agent firmware cannot hold (shared/core/capacity.h): UserError naming
 // the group, the limit and the size needed, e.g. "group 'collectors': product has 9000 states;
 // the firmware holds at most 8192 (kMaxProductStates)".
 void check_firmware_capacity(const scenario::Scenario& scenario, const Fts& fts,

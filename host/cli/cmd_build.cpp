@@ -11,7 +11,7 @@
 #include "host/scenario/loader.h"
 #include "host/util/error.h"
 #include "host/util/text.h"
-#include "shared/planner/capacity.h"
+#include "shared/core/capacity.h"
 
 namespace couplet::cli {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "host/build/product.h"
 #include "host/util/error.h"
-#include "shared/planner/capacity.h"
+#include "shared/core/capacity.h"
 #include "shared/wire/frame.h"
 
 namespace couplet::deploy {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "host/util/error.h"
-#include "shared/planner/capacity.h"
+#include "shared/core/capacity.h"
 
 namespace couplet::image {
 namespace {

@@ -16,7 +16,7 @@ namespace couplet::image {
 // Serialises `model`. Edges may come in any order: FTS, NBA and product edges are grouped by
 // source (CSR), keeping their order within a source. Every integer table gets the narrowest
 // width that holds its values.
-// Throws UserError when a table exceeds a firmware capacity (shared/planner/capacity.h), naming
+// Throws UserError when a table exceeds a firmware capacity (shared/core/capacity.h), naming
 // the group, the table, its size and the limit ("group g: product has 9000 states; the firmware
 // holds at most 8192 (kMaxProductStates)"), or when a name contains a NUL byte.
 // Throws std::invalid_argument when the model is inconsistent (an index past its table, a

@@ -538,9 +538,9 @@ class Loader {
 
   void groups(const json& v, const std::string& ptr) {
     const auto& a = array(v, ptr, 1, "groups");
-    if (a.size() > kMaxGroups) {
+    if (a.size() > kMaxScenarioGroups) {
       fail(ptr, "too many groups: " + std::to_string(a.size()) + " (at most " +
-                    std::to_string(kMaxGroups) + ")");
+                    std::to_string(kMaxScenarioGroups) + ")");
     }
     std::unordered_map<std::string, std::size_t> names;
     for (std::size_t i = 0; i < a.size(); ++i) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "host/scenario/scenario.h"
+#include "shared/core/capacity.h"
 
 namespace couplet::scenario {
 
@@ -19,7 +20,6 @@ inline constexpr double kMaxTime = 1e9;        // seconds
 inline constexpr double kMaxFactor = 1e6;      // α, β
 inline constexpr double kMaxCellSize = 1e4;    // metres
 inline constexpr int kMaxImportance = 1'000'000;
-inline constexpr std::size_t kMaxGroups = 64;
 inline constexpr std::size_t kMaxLabelsPerRegion = 64;
 inline constexpr std::size_t kMaxTagsPerRegion = 64;
 

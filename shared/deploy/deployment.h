@@ -9,6 +9,7 @@
 #include <span>
 #include <string_view>
 
+#include "shared/core/capacity.h"
 #include "shared/core/status.h"
 
 namespace couplet::deploy {
@@ -18,7 +19,6 @@ inline constexpr std::size_t kMarkerBytes = 16;
 inline constexpr std::size_t kKeyBytes = 32;
 inline constexpr std::size_t kNameBytes = 24;  // NUL-padded ids and names
 inline constexpr std::size_t kHostBytes = 40;  // NUL-padded host name or address
-inline constexpr std::size_t kMaxGroups = 16;
 inline constexpr std::size_t kMaxImages = kMaxGroups;
 inline constexpr std::uint32_t kVersion = 1;
 

@@ -3,8 +3,8 @@
 #include <bit>
 #include <cmath>
 
+#include "shared/core/capacity.h"
 #include "shared/core/crc32.h"
-#include "shared/planner/capacity.h"
 
 namespace couplet::image {
 namespace {

@@ -37,7 +37,7 @@ class ImageView {
   //   kCorrupt            section table or counts inconsistent (wrong section count, id, width,
   //                       length, alignment, overlap, non-zero padding or reserved bytes),
   //                       unsorted CSR offsets, bad strings, non-finite or negative numbers
-  //   kCapacityExceeded   a table larger than the firmware capacities (shared/planner/capacity.h)
+  //   kCapacityExceeded   a table larger than the firmware capacities (shared/core/capacity.h)
   //   kOutOfRange         a section past the end, or an index past the end of its table
   [[nodiscard]] static Result<ImageView> from_bytes(std::span<const std::uint8_t> bytes);
 

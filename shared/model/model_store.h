@@ -5,10 +5,10 @@
 
 #include <cstdint>
 
-#include "shared/model/model_view.h"
+#include "shared/core/capacity.h"
 #include "shared/core/status.h"
 #include "shared/image/reader.h"
-#include "shared/planner/capacity.h"
+#include "shared/model/model_view.h"
 #include "shared/planner/graph.h"
 
 namespace couplet::model {

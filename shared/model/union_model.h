@@ -48,10 +48,10 @@
 #include <cstdint>
 #include <span>
 
+#include "shared/core/capacity.h"
 #include "shared/core/status.h"
 #include "shared/image/reader.h"
 #include "shared/logic/guard.h"
-#include "shared/planner/capacity.h"
 #include "shared/planner/graph.h"
 #include "shared/planner/path.h"
 #include "shared/planner/storage.h"

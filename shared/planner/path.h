@@ -10,8 +10,8 @@
 #include <cstdint>
 #include <span>
 
+#include "shared/core/capacity.h"
 #include "shared/core/status.h"
-#include "shared/planner/capacity.h"
 #include "shared/planner/graph.h"
 
 namespace couplet::planner {

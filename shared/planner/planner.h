@@ -2,7 +2,7 @@
 // Entry point for benchmarks: plan_lasso() on a StaticGraph view with a PlannerStorage workspace.
 #pragma once
 
-#include "shared/planner/capacity.h"
+#include "shared/core/capacity.h"
 #include "shared/planner/detour.h"
 #include "shared/planner/dijkstra.h"
 #include "shared/planner/graph.h"

@@ -10,10 +10,10 @@
 #include <span>
 #include <variant>
 
+#include "shared/core/capacity.h"
 #include "shared/core/fixed_vector.h"
 #include "shared/core/status.h"
 #include "shared/logic/guard.h"
-#include "shared/planner/capacity.h"
 
 namespace couplet::wire {
 

@@ -7,7 +7,7 @@
 
 #include "host/build/product.h"
 #include "host/util/error.h"
-#include "shared/planner/capacity.h"
+#include "shared/core/capacity.h"
 #include "tests/host/build/fixtures.h"
 
 using namespace couplet;

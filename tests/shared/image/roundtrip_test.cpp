@@ -9,8 +9,8 @@
 #include "host/image/image_writer.h"
 #include "host/util/error.h"
 #include "sample_models.h"
+#include "shared/core/capacity.h"
 #include "shared/image/reader.h"
-#include "shared/planner/capacity.h"
 #include "shared/planner/graph.h"
 #include "spec_checker.h"
 

@@ -18,4 +18,14 @@ inline constexpr std::size_t kMaxRequirements = 64;  // distinct couple-edge req
 inline constexpr std::size_t kMaxAgents = 256;       // agents in one deployment
 inline constexpr std::size_t kMaxPlanLength = 4096;  // states in prefix + suffix
 
+// Groups of one deployment: the deployment record's group table and every agent's group tables
+// (a group's `inherits` is a 32-bit mask, one bit per group).
+inline constexpr std::size_t kMaxGroups = 16;
+// Groups one scenario may declare. The host checks, plans, verifies and runs the centralized
+// planner on more groups than a deployment holds (its proposition providers are a 64-bit mask,
+// one bit per group); `couplet deploy` refuses a scenario above kMaxGroups.
+inline constexpr std::size_t kMaxScenarioGroups = 64;
+static_assert(kMaxGroups <= kMaxScenarioGroups, "every deployable scenario must load");
+static_assert(kMaxGroups <= 32 && kMaxScenarioGroups <= 64, "one bit per group in the masks");
+
 }  // namespace couplet
