@@ -33,9 +33,18 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 # The version string every binary reports.
 configure_file(shared/core/version.h.in ${CMAKE_BINARY_DIR}/generated/couplet/version.h @ONLY)
 
+# What the firmware rules (fixed capacities, errors as values) mean for the compiler: code the
+# agent runs neither throws nor asks for run-time type information. Applied to shared/ and
+# firmware/ only; the host and the tests keep exceptions, and include shared/ headers freely.
+function(couplet_firmware_rules target)
+  target_compile_options(${target} PRIVATE -fno-exceptions -fno-rtti)
+endfunction()
+
 add_subdirectory(shared)
 add_subdirectory(host)
 add_subdirectory(firmware)
+couplet_firmware_rules(couplet_firmware)
+couplet_firmware_rules(couplet-agent)
 
 enable_testing()
 add_subdirectory(tests)
