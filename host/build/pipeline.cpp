@@ -5,13 +5,10 @@
 
 #include "host/automata/translate.h"
 #include "host/image/image_writer.h"
+#include "host/util/measure.h"
 
 namespace couplet::build {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // A helper must know where it can provide a proposition its own task never mentions (a belt
 // agent's switch `o`): add every deployment proposition that labels a region of the partial

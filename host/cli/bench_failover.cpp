@@ -20,6 +20,7 @@
 #include "host/run/run.h"
 #include "host/scenario/loader.h"
 #include "host/util/error.h"
+#include "host/util/measure.h"
 #include "host/util/text.h"
 #include "shared/image/reader.h"
 #include "shared/model/union_model.h"
@@ -30,17 +31,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using Json = nlohmann::json;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-std::string pad(std::string s, std::size_t width) {
-  if (s.size() < width) s.resize(width, ' ');
-  return s;
-}
 
 std::string cell(const std::optional<double>& v, int digits = 2) {
   return v ? format_number(*v, digits) : std::string("-");

@@ -9,6 +9,7 @@
 #include "host/cli/bench.h"
 #include "host/scenario/loader.h"
 #include "host/util/error.h"
+#include "host/util/measure.h"
 #include "host/util/text.h"
 #include "shared/image/reader.h"
 #include "shared/model/model_store.h"
@@ -18,11 +19,6 @@
 
 namespace couplet::cli {
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
 // The agent's own path: image → static model store → lasso (firmware capacities).
 struct FirmwarePath {

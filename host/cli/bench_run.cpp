@@ -14,18 +14,13 @@
 #include "host/run/run.h"
 #include "host/scenario/loader.h"
 #include "host/util/error.h"
+#include "host/util/measure.h"
 #include "host/util/text.h"
 #include "host/verify/verifier.h"
-#include "shared/planner/capacity.h"
+#include "shared/core/capacity.h"
 
 namespace couplet::cli {
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 // Request (first send) → the requester's Confirm of it: it has crossed the couple-edge and left
 // the coupled region.

@@ -16,6 +16,7 @@
 #include "host/cli/bench.h"
 #include "host/scenario/loader.h"
 #include "host/util/error.h"
+#include "host/util/measure.h"
 #include "host/util/text.h"
 #include "shared/image/reader.h"
 #include "shared/model/union_model.h"
@@ -27,18 +28,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
 double micros(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
-}
-
-std::string pad(std::string s, std::size_t width) {
-  if (s.size() < width) s.resize(width, ' ');
-  return s;
 }
 
 // The candidate's storage, at the firmware's union capacities (one block on the host).

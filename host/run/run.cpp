@@ -16,6 +16,7 @@
 #include "host/run/process.h"
 #include "host/run/trace_json.h"
 #include "host/util/error.h"
+#include "host/util/measure.h"
 #include "host/util/text.h"
 #include "shared/wire/codec.h"
 #include "shared/wire/handshake.h"
@@ -33,10 +34,6 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(20);
 constexpr auto kProgressPeriod = std::chrono::milliseconds(200);
 constexpr std::int64_t kRealtimeLeadMs = 300;  // Start → simulated time 0
 constexpr double kEofGrace = 1.0;  // seconds to wait for the last bytes after a process ended
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 std::int64_t unix_ms() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(

@@ -18,10 +18,6 @@ using scenario::FailureKind;
 
 constexpr std::uint32_t kNever = std::numeric_limits<std::uint32_t>::max();
 
-std::string seconds(double t) {
-  return format_number(t, 6) + " s";
-}
-
 // A number of seconds, all of `text`, finite and not negative.
 std::optional<double> parse_seconds(const std::string& text) {
   if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return std::nullopt;
@@ -75,7 +71,7 @@ void validate_entries(const scenario::Scenario& s, const std::vector<Entry>& ent
   const auto agents = team(s);
   const double end = span.duration();
   const std::string end_text =
-      " (the run ends at " + seconds(end) + ", tick " + std::to_string(span.ticks) + ")";
+      " (the run ends at " + format_seconds(end, 6) + ", tick " + std::to_string(span.ticks) + ")";
   // Per agent: the failures in time order, to find overlaps.
   std::map<std::string, std::vector<const Entry*>> by_agent;
   for (const Entry& e : entries) {
@@ -85,21 +81,22 @@ void validate_entries(const scenario::Scenario& s, const std::vector<Entry>& ent
     if (!std::isfinite(f.at) || f.at < 0.0)
       throw UserError(e.at_where + ": expected a failure time of at least 0 s");
     if (f.at > end + 1e-9)
-      throw UserError(e.at_where + ": the failure at " + seconds(f.at) +
+      throw UserError(e.at_where + ": the failure at " + format_seconds(f.at, 6) +
                       " is after the end of the run" + end_text);
     if (f.repair_at) {
       const double r = *f.repair_at;
       if (!(r > f.at))
         throw UserError(e.repair_where + ": expected a repair time after the failure (at " +
-                        seconds(f.at) + "), got " + seconds(r));
+                        format_seconds(f.at, 6) + "), got " + format_seconds(r, 6));
       if (r > end + 1e-9)
-        throw UserError(e.repair_where + ": the repair at " + seconds(r) +
+        throw UserError(e.repair_where + ": the repair at " + format_seconds(r, 6) +
                         " is after the end of the run" + end_text);
       const std::uint32_t k = event_tick(f.at, span.tick), rk = event_tick(r, span.tick);
       if (rk <= k)
-        throw UserError(e.repair_where + ": the repair at " + seconds(r) +
+        throw UserError(e.repair_where + ": the repair at " + format_seconds(r, 6) +
                         " falls in the failure's tick " + std::to_string(k) +
-                        "; expected it at least one tick (" + seconds(span.tick) + ") later");
+                        "; expected it at least one tick (" + format_seconds(span.tick, 6) +
+                        ") later");
     }
     by_agent[f.agent].push_back(&e);
   }
@@ -112,9 +109,10 @@ void validate_entries(const scenario::Scenario& s, const std::vector<Entry>& ent
       const bool apart =
           prev.repair_at && event_tick(next.at, span.tick) > event_tick(*prev.repair_at, span.tick);
       if (apart) continue;
-      throw UserError(list[i]->where + ": the failure of " + id + " at " + seconds(next.at) +
-                      " overlaps its failure at " + seconds(prev.at) + " (" +
-                      (prev.repair_at ? "repaired at " + seconds(*prev.repair_at)
+      throw UserError(list[i]->where + ": the failure of " + id + " at " +
+                      format_seconds(next.at, 6) + " overlaps its failure at " +
+                      format_seconds(prev.at, 6) + " (" +
+                      (prev.repair_at ? "repaired at " + format_seconds(*prev.repair_at, 6)
                                       : std::string("never repaired")) +
                       "); expected each failure to start after the previous one's repair tick");
     }
@@ -333,7 +331,7 @@ std::vector<Failure> merge_schedule(const scenario::Scenario& s, const ScheduleI
         target = &e;
     if (target == nullptr)
       throw UserError("--repair " + r->text + ": " + r->agent + " has no failure before " +
-                      seconds(r->at) + " without a repair");
+                      format_seconds(r->at, 6) + " without a repair");
     target->failure.repair_at = r->at;
     target->repair_where = "--repair " + r->text;
   }

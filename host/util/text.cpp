@@ -25,4 +25,20 @@ std::string format_number(double value, int digits) {
   return s;
 }
 
+std::string format_seconds(double seconds, int digits) {
+  return format_number(seconds, digits) + " s";
+}
+
+std::string numbered(std::string_view prefix, std::size_t n) {
+  // Appending: "q" + std::to_string(n) trips a GCC 12 -Wrestrict false positive.
+  std::string s(prefix);
+  s += std::to_string(n);
+  return s;
+}
+
+std::string pad(std::string s, std::size_t width) {
+  if (s.size() < width) s.resize(width, ' ');
+  return s;
+}
+
 }  // namespace couplet
