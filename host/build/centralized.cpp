@@ -14,6 +14,7 @@
 #include "host/build/true_product.h"
 #include "host/util/error.h"
 #include "host/util/text.h"
+#include "shared/core/csr.h"
 
 namespace couplet::build {
 
@@ -364,17 +365,19 @@ JointGraph reversed(const JointGraph& g) {
   JointGraph r;
   const std::size_t n = g.size();
   r.offsets.assign(n + 1, 0);
-  for (std::uint32_t t : g.targets) ++r.offsets[t + 1];
-  for (std::size_t v = 0; v < n; ++v) r.offsets[v + 1] += r.offsets[v];
-  std::vector<std::uint64_t> cursor(r.offsets.begin(), r.offsets.end() - 1);
   r.targets.resize(g.targets.size());
   r.weights.resize(g.weights.size());
-  for (std::uint32_t u = 0; u < n; ++u)
-    for (std::uint64_t e = g.offsets[u]; e < g.offsets[u + 1]; ++e) {
-      const std::uint64_t i = cursor[g.targets[e]]++;
-      r.targets[i] = u;
-      r.weights[i] = g.weights[e];
-    }
+  scatter_csr(
+      n, r.offsets.data(),
+      [&](const auto& f) {
+        for (std::uint32_t u = 0; u < n; ++u)
+          for (std::uint64_t e = g.offsets[u]; e < g.offsets[u + 1]; ++e)
+            f(g.targets[e], u, g.weights[e]);
+      },
+      [&](std::uint64_t slot, std::uint32_t u, double w) {
+        r.targets[slot] = u;
+        r.weights[slot] = w;
+      });
   r.codes.resize(n);
   return r;
 }

@@ -10,6 +10,7 @@
 
 #include "host/util/error.h"
 #include "shared/core/capacity.h"
+#include "shared/core/csr.h"
 
 namespace couplet::image {
 namespace {
@@ -157,11 +158,13 @@ template <class Edge, class From>
 std::pair<std::vector<std::uint64_t>, std::vector<std::size_t>> csr_order(
     std::size_t nodes, const std::vector<Edge>& edges, From from) {
   std::vector<std::uint64_t> offsets(nodes + 1, 0);
-  for (const Edge& e : edges) ++offsets[from(e) + 1];
-  for (std::size_t v = 0; v < nodes; ++v) offsets[v + 1] += offsets[v];
-  std::vector<std::uint64_t> cursor(offsets.begin(), offsets.end() - 1);
   std::vector<std::size_t> order(edges.size());
-  for (std::size_t i = 0; i < edges.size(); ++i) order[cursor[from(edges[i])]++] = i;
+  scatter_csr(
+      nodes, offsets.data(),
+      [&](const auto& f) {
+        for (std::size_t i = 0; i < edges.size(); ++i) f(from(edges[i]), i);
+      },
+      [&](std::uint64_t slot, std::size_t i) { order[slot] = i; });
   return {offsets, order};
 }
 

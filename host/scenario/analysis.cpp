@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "host/util/error.h"
+#include "shared/core/csr.h"
 
 namespace couplet::scenario {
 
@@ -34,19 +35,17 @@ std::vector<RegionId> unreachable_regions(const Workspace& ws, const std::vector
   const std::size_t n = ws.regions.size();
   // Undirected adjacency of the induced subgraph in CSR form.
   std::vector<std::size_t> start(n + 1, 0);
-  for (const Edge& e : ws.edges) {
-    if (!in[e.from] || !in[e.to]) continue;
-    ++start[e.from + 1];
-    ++start[e.to + 1];
-  }
-  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-  std::vector<RegionId> adj(start[n]);
-  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-  for (const Edge& e : ws.edges) {
-    if (!in[e.from] || !in[e.to]) continue;
-    adj[fill[e.from]++] = e.to;
-    adj[fill[e.to]++] = e.from;
-  }
+  const auto for_each_end = [&](const auto& f) {
+    for (const Edge& e : ws.edges) {
+      if (!in[e.from] || !in[e.to]) continue;
+      f(e.from, e.to);
+      f(e.to, e.from);
+    }
+  };
+  std::vector<RegionId> adj(2 * ws.edges.size());
+  scatter_csr(n, start.data(), for_each_end,
+              [&](std::size_t slot, RegionId other) { adj[slot] = other; });
+  adj.resize(start[n]);
 
   std::vector<char> seen(n, 0);
   std::vector<RegionId> stack;

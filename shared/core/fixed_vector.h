@@ -2,6 +2,7 @@
 // value the caller must handle, never a silent drop.
 #pragma once
 
+#include <cassert>
 #include <cstddef>
 #include <new>
 #include <span>
@@ -64,10 +65,23 @@ class FixedVector {
 
   T* data() { return std::launder(reinterpret_cast<T*>(storage_)); }
   const T* data() const { return std::launder(reinterpret_cast<const T*>(storage_)); }
-  T& operator[](std::size_t i) { return data()[i]; }
-  const T& operator[](std::size_t i) const { return data()[i]; }
-  T& back() { return data()[size_ - 1]; }
-  const T& back() const { return data()[size_ - 1]; }
+  // Unchecked in release builds; a debug build asserts the index (and that back() has an element).
+  T& operator[](std::size_t i) {
+    assert(i < size_ && "FixedVector index out of range");
+    return data()[i];
+  }
+  const T& operator[](std::size_t i) const {
+    assert(i < size_ && "FixedVector index out of range");
+    return data()[i];
+  }
+  T& back() {
+    assert(size_ > 0 && "FixedVector::back() on an empty vector");
+    return data()[size_ - 1];
+  }
+  const T& back() const {
+    assert(size_ > 0 && "FixedVector::back() on an empty vector");
+    return data()[size_ - 1];
+  }
   T* begin() { return data(); }
   T* end() { return data() + size_; }
   const T* begin() const { return data(); }

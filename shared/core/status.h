@@ -124,9 +124,33 @@ class [[nodiscard]] Result {
 
 }  // namespace couplet
 
-// Returns the Status of an expression from the enclosing function when it is not ok.
-#define COUPLET_TRY(expr)                                                          \
-  do {                                                                             \
-    const ::couplet::Status couplet_try_status_ = (expr);                          \
-    if (couplet_try_status_ != ::couplet::Status::kOk) return couplet_try_status_; \
+namespace couplet::internal {
+[[nodiscard]] constexpr Status status_of(Status s) {
+  return s;
+}
+template <class T>
+[[nodiscard]] Status status_of(const Result<T>& r) {
+  return r.status();
+}
+}  // namespace couplet::internal
+
+#define COUPLET_CONCAT_INNER_(a, b) a##b
+#define COUPLET_CONCAT_(a, b) COUPLET_CONCAT_INNER_(a, b)
+
+// Returns the Status of an expression (a Status or a Result) from the enclosing function when it
+// is not ok.
+#define COUPLET_TRY(expr)                                                               \
+  do {                                                                                  \
+    const ::couplet::Status couplet_try_status_ = ::couplet::internal::status_of(expr); \
+    if (couplet_try_status_ != ::couplet::Status::kOk) return couplet_try_status_;      \
   } while (false)
+
+// Evaluates a Result: returns its Status from the enclosing function when it is not ok, else
+// moves its value into `lhs`, a new variable (`const Header h`) or an existing one.
+//   COUPLET_TRY_ASSIGN(const Header h, parse_header(bytes));
+#define COUPLET_TRY_ASSIGN(lhs, expr) \
+  COUPLET_TRY_ASSIGN_IMPL_(COUPLET_CONCAT_(couplet_try_result_, __LINE__), lhs, expr)
+#define COUPLET_TRY_ASSIGN_IMPL_(result, lhs, expr) \
+  auto result = (expr);                             \
+  if (!result.ok()) return result.status();         \
+  lhs = std::move(result).value()

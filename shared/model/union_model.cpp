@@ -5,7 +5,9 @@
 #include <cmath>
 #include <optional>
 
+#include "shared/core/csr.h"
 #include "shared/planner/dijkstra.h"
+#include "shared/planner/lasso.h"
 
 namespace couplet::model {
 namespace {
@@ -283,13 +285,13 @@ Status prepare_union(const image::ImageView& own, const image::ImageView& inheri
       if (s < no) ++out.own_accepting;
     }
 
-  // States by region: counts, prefix sums, then a cursor per region (ascending state ids).
-  for (std::uint32_t r = 0; r <= nr; ++r) a.region_begin[r] = 0;
-  for (std::uint32_t s = 0; s < n; ++s) ++a.region_begin[a.state_region[s] + 1];
-  for (std::uint32_t r = 0; r < nr; ++r) a.region_begin[r + 1] += a.region_begin[r];
-  for (std::uint32_t s = 0; s < n; ++s) a.region_states[a.region_begin[a.state_region[s]]++] = s;
-  for (std::uint32_t r = nr; r > 0; --r) a.region_begin[r] = a.region_begin[r - 1];
-  a.region_begin[0] = 0;
+  // States by region, ascending state ids within a region.
+  scatter_csr(
+      nr, a.region_begin.data(),
+      [&](const auto& f) {
+        for (std::uint32_t s = 0; s < n; ++s) f(a.state_region[s], s);
+      },
+      [&](std::uint32_t slot, std::uint32_t s) { a.region_states[slot] = s; });
 
   // The products' own requirement tables, translated to global bits.
   const std::uint32_t own_reqs = own.requirement_count();
@@ -389,71 +391,18 @@ Result<UnionPlan> plan_into(const UnionModel& u, StateId from, Part from_part, d
 
   UnionPlan result;
   result.sources = static_cast<std::uint32_t>(here.size());
-  const Result<planner::SearchOutcome> forward =
+  COUPLET_TRY(
       planner::dijkstra(u.graph,
                         planner::SearchRequest{source_span, targets, planner::StopWhen::kAllTargets,
                                                planner::kInfinity},
-                        ws.first);
-  if (!forward.ok()) return forward.status();
+                        ws.first));
 
-  // The lasso objective over the reached accepting states, as plan_lasso does, with every cycle
-  // searched in the bridge-less products so that it stays in the target part.
-  const std::span<const double> prefix = ws.first.dist;
-  std::uint32_t count = 0;
-  for (const StateId a : targets)
-    if (ws.first.settled(a)) ws.scratch[count++] = a;
-  std::uint32_t* const first = ws.scratch.data();
-  std::sort(first, first + count, [&](StateId x, StateId y) {
-    return prefix[x] < prefix[y] || (prefix[x] == prefix[y] && x < y);
-  });
-  bool have = false;
-  StateId best = planner::kNoState;
-  double best_total = planner::kInfinity;
-  StateId cycle_held = planner::kNoState;
-  for (std::uint32_t k = 0; k < count; ++k) {
-    const StateId a = ws.scratch[k];
-    const double p = prefix[a];
-    if (have && p >= best_total) break;
-    double limit = planner::kInfinity;
-    if (have && alpha > 0.0) {
-      limit = (best_total - p) / alpha;
-      limit += limit * 1e-9 + 1e-12;  // rounding must not discard a winner
-    }
-    ++result.cycle_searches;
-    const Result<double> cycle = planner::shortest_cycle(u.products, a, limit, ws.second);
-    cycle_held = planner::kNoState;
-    if (!cycle.ok()) {
-      if (cycle.status() == Status::kNotFound) continue;
-      return cycle.status();
-    }
-    const double total = p + alpha * *cycle;
-    if (!have || total < best_total) {
-      have = true;
-      best = a;
-      best_total = total;
-      cycle_held = a;
-    }
-  }
-  if (!have) return Status::kNotFound;
-  if (cycle_held != best) {
-    const Result<double> again =
-        planner::shortest_cycle(u.products, best, planner::kInfinity, ws.second);
-    if (!again.ok())
-      return again.status() == Status::kNotFound ? Status::kInternal : again.status();
-  }
-
-  const auto write = [&]() -> Status {
-    COUPLET_TRY(planner::extract_path(ws.first, best, out));
-    const std::uint32_t gamma = out.size() - 1;
-    COUPLET_TRY(out.resize(gamma));
-    COUPLET_TRY(planner::extract_cycle(ws.second, best, out));
-    return out.annotate_lasso(u.graph, gamma);
-  };
-  const Status written = write();
-  if (written != Status::kOk) {
-    out.clear();
-    return written == Status::kNotFound ? Status::kInternal : written;
-  }
+  // The lasso objective over the reached accepting states, every cycle searched in the
+  // bridge-less products so that it stays in the target part.
+  planner::LassoChoice choice;
+  COUPLET_TRY(planner::complete_lasso(u.graph, u.products, targets, alpha, ws, out, choice));
+  result.cycle_searches = choice.cycle_searches;
+  const StateId best = choice.accepting;
   result.prefix_cost = out.prefix_cost();
   result.suffix_cost = out.suffix_cost();
   result.cost = out.total_cost(alpha);

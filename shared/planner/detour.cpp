@@ -30,13 +30,11 @@ Result<Detour> find_detour(const GraphView& g, const GraphView& reverse, const D
   const std::span<const StateId> candidates(ws.scratch.data(), count);
 
   const Source from{q.from, 0.0};
-  const Result<SearchOutcome> there = dijkstra(
-      g, SearchRequest{{&from, 1}, candidates, StopWhen::kAllTargets, kInfinity}, ws.first);
-  if (!there.ok()) return there.status();
+  COUPLET_TRY(dijkstra(g, SearchRequest{{&from, 1}, candidates, StopWhen::kAllTargets, kInfinity},
+                       ws.first));
   const Source to{q.to, 0.0};
-  const Result<SearchOutcome> back = dijkstra(
-      reverse, SearchRequest{{&to, 1}, candidates, StopWhen::kAllTargets, kInfinity}, ws.second);
-  if (!back.ok()) return back.status();
+  COUPLET_TRY(dijkstra(
+      reverse, SearchRequest{{&to, 1}, candidates, StopWhen::kAllTargets, kInfinity}, ws.second));
 
   StateId via = kNoState;
   double best = kInfinity;

@@ -202,17 +202,17 @@ Status extract_cycle(const SearchSpace& space, StateId a, Path& out) {
 Result<SetPath> shortest_between(const GraphView& g, std::span<const Source> sources,
                                  std::span<const StateId> targets, const SearchSpace& space,
                                  Path& out) {
-  const Result<SearchOutcome> r =
-      dijkstra(g, SearchRequest{sources, targets, StopWhen::kFirstTarget, kInfinity}, space);
-  if (!r.ok()) return r.status();
-  if (!r->target) return Status::kNotFound;
+  COUPLET_TRY_ASSIGN(
+      const SearchOutcome r,
+      dijkstra(g, SearchRequest{sources, targets, StopWhen::kFirstTarget, kInfinity}, space));
+  if (!r.target) return Status::kNotFound;
   out.clear();
-  COUPLET_TRY(extract_path(space, *r->target, out));
+  COUPLET_TRY(extract_path(space, *r.target, out));
   COUPLET_TRY(out.annotate(g));
   SetPath result;
   result.source = out.state(0);
-  result.target = *r->target;
-  result.cost = space.dist[*r->target];
+  result.target = *r.target;
+  result.cost = space.dist[*r.target];
   result.path_cost = out.cost();
   return result;
 }

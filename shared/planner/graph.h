@@ -12,6 +12,7 @@
 #include <optional>
 #include <span>
 
+#include "shared/core/csr.h"
 #include "shared/core/status.h"
 
 namespace couplet::planner {
@@ -55,31 +56,48 @@ struct EdgeInput {
 [[nodiscard]] bool has_waiting_loop(const GraphView& g, StateId v);
 
 namespace detail {
-// Counting-sort scatter shared by the graph builders: out-degrees into offsets[from + 1], prefix
-// sums, then each edge into offsets[from]++ (which leaves offsets shifted by one), then a shift
-// back. Keeps input order per source and needs no cursor array.
-template <class EdgeSource, class Emit>
-void scatter_csr(std::uint32_t state_count, std::uint32_t* offsets, const EdgeSource& for_each_edge,
-                 const Emit& emit) {
-  for (std::uint32_t v = 0; v <= state_count; ++v) offsets[v] = 0;
-  for_each_edge([&](StateId from, StateId, float, std::uint8_t) { ++offsets[from + 1]; });
-  for (std::uint32_t v = 0; v < state_count; ++v) offsets[v + 1] += offsets[v];
-  // offsets[v] is now the start of v; use it as v's cursor.
-  for_each_edge(
-      [&](StateId from, StateId to, float w, std::uint8_t r) { emit(offsets[from]++, to, w, r); });
-  // offsets[v] is now the end of v = the start of v + 1.
-  for (std::uint32_t v = state_count; v > 0; --v) offsets[v] = offsets[v - 1];
-  offsets[0] = 0;
-}
+// The arrays of a fixed-capacity CSR graph and its view; StaticGraph and ReverseGraph fill them.
+template <std::size_t kV, std::size_t kE>
+class CsrArrays {
+ public:
+  [[nodiscard]] static constexpr std::size_t state_capacity() { return kV; }
+  [[nodiscard]] static constexpr std::size_t edge_capacity() { return kE; }
+
+  [[nodiscard]] GraphView view() const {
+    const std::uint32_t n = state_count_;
+    const std::uint32_t m = offsets_[n];
+    return {n, std::span<const std::uint32_t>(offsets_, n + 1),
+            std::span<const StateId>(targets_, m), std::span<const float>(weights_, m),
+            std::span<const std::uint8_t>(requirement_, m)};
+  }
+
+ protected:
+  // Counting-sorts the edges for_each(f) lists as f(from, to, weight, requirement) by source,
+  // keeping their order per source. The caller has checked that they fit.
+  template <class ForEach>
+  void scatter(std::uint32_t state_count, const ForEach& for_each) {
+    state_count_ = state_count;
+    scatter_csr(state_count, offsets_, for_each,
+                [&](std::uint32_t i, StateId to, float w, std::uint8_t r) {
+                  targets_[i] = to;
+                  weights_[i] = w;
+                  requirement_[i] = r;
+                });
+  }
+
+  std::uint32_t state_count_ = 0;
+  std::uint32_t offsets_[kV + 1] = {};
+  StateId targets_[kE] = {};
+  float weights_[kE] = {};
+  std::uint8_t requirement_[kE] = {};
+};
 }  // namespace detail
 
 // Fixed-capacity CSR storage. build() sorts nothing and allocates nothing: it counts out-degrees,
 // prefix-sums them and scatters the edges, keeping their input order per source.
 template <std::size_t kV, std::size_t kE>
-class StaticGraph {
+class StaticGraph : public detail::CsrArrays<kV, kE> {
  public:
-  [[nodiscard]] static constexpr std::size_t state_capacity() { return kV; }
-  [[nodiscard]] static constexpr std::size_t edge_capacity() { return kE; }
   [[nodiscard]] static constexpr std::size_t bytes() { return sizeof(StaticGraph); }
 
   // kCapacityExceeded when the states or edges do not fit; kInvalidArgument for an endpoint out
@@ -91,17 +109,9 @@ class StaticGraph {
       if (e.from >= state_count || e.to >= state_count || !(e.weight >= 0.0f) ||
           !(e.weight <= kMaxWeight))
         return Status::kInvalidArgument;
-    state_count_ = state_count;
-    detail::scatter_csr(
-        state_count, offsets_,
-        [&](const auto& f) {
-          for (const EdgeInput& e : edges) f(e.from, e.to, e.weight, e.requirement);
-        },
-        [&](std::uint32_t i, StateId to, float w, std::uint8_t r) {
-          targets_[i] = to;
-          weights_[i] = w;
-          requirement_[i] = r;
-        });
+    this->scatter(state_count, [&](const auto& f) {
+      for (const EdgeInput& e : edges) f(e.from, e.to, e.weight, e.requirement);
+    });
     return Status::kOk;
   }
 
@@ -114,87 +124,49 @@ class StaticGraph {
                                   const Target& target, const Weight& weight,
                                   const Requirement& requirement) {
     if (n > kV || m > kE) return Status::kCapacityExceeded;
-    state_count_ = 0;
-    offsets_[0] = 0;
+    this->state_count_ = 0;
+    this->offsets_[0] = 0;
     if (offset(0) != 0 || offset(n) != m) return Status::kCorrupt;
     for (std::uint32_t v = 0; v < n; ++v) {
       const std::uint32_t a = offset(v), b = offset(v + 1);
       if (b < a || b > m) return Status::kCorrupt;
-      offsets_[v] = a;
+      this->offsets_[v] = a;
     }
-    offsets_[n] = m;
+    this->offsets_[n] = m;
     for (std::uint32_t e = 0; e < m; ++e) {
       const StateId t = target(e);
       const float w = weight(e);
       if (t >= n || !(w >= 0.0f) || !(w <= kMaxWeight)) return Status::kInvalidArgument;
-      targets_[e] = t;
-      weights_[e] = w;
-      requirement_[e] = requirement(e);
+      this->targets_[e] = t;
+      this->weights_[e] = w;
+      this->requirement_[e] = requirement(e);
     }
-    state_count_ = n;
+    this->state_count_ = n;
     return Status::kOk;
-  }
-
-  [[nodiscard]] GraphView view() const {
-    const std::uint32_t n = state_count_;
-    const std::uint32_t m = offsets_[n];
-    return {n, std::span<const std::uint32_t>(offsets_, n + 1),
-            std::span<const StateId>(targets_, m), std::span<const float>(weights_, m),
-            std::span<const std::uint8_t>(requirement_, m)};
   }
 
  private:
   static constexpr float kMaxWeight = 3.0e38f;
-  std::uint32_t state_count_ = 0;
-  std::uint32_t offsets_[kV + 1] = {};
-  StateId targets_[kE] = {};
-  float weights_[kE] = {};
-  std::uint8_t requirement_[kE] = {};
 };
 
 // The transpose of a graph: the out-edges of v here are the in-edges of v there, with the same
 // weight and requirement, listed by ascending source (then the source's edge order). A search on
 // view() from t gives every state's cost *to* t. build() allocates nothing.
 template <std::size_t kV, std::size_t kE>
-class ReverseGraph {
+class ReverseGraph : public detail::CsrArrays<kV, kE> {
  public:
-  [[nodiscard]] static constexpr std::size_t state_capacity() { return kV; }
-  [[nodiscard]] static constexpr std::size_t edge_capacity() { return kE; }
   [[nodiscard]] static constexpr std::size_t bytes() { return sizeof(ReverseGraph); }
 
   // kCapacityExceeded when g does not fit. g must be valid (validate_graph).
   [[nodiscard]] Status build(const GraphView& g) {
     if (g.state_count > kV || g.edge_count() > kE) return Status::kCapacityExceeded;
-    state_count_ = g.state_count;
-    detail::scatter_csr(
-        g.state_count, offsets_,
-        [&](const auto& f) {
-          for (StateId u = 0; u < g.state_count; ++u)
-            for (std::uint32_t i = g.begin(u); i < g.end(u); ++i)
-              f(g.targets[i], u, g.weights[i], g.requirement[i]);
-        },
-        [&](std::uint32_t i, StateId to, float w, std::uint8_t r) {
-          targets_[i] = to;
-          weights_[i] = w;
-          requirement_[i] = r;
-        });
+    this->scatter(g.state_count, [&](const auto& f) {
+      for (StateId u = 0; u < g.state_count; ++u)
+        for (std::uint32_t i = g.begin(u); i < g.end(u); ++i)
+          f(g.targets[i], u, g.weights[i], g.requirement[i]);
+    });
     return Status::kOk;
   }
-
-  [[nodiscard]] GraphView view() const {
-    const std::uint32_t n = state_count_;
-    const std::uint32_t m = offsets_[n];
-    return {n, std::span<const std::uint32_t>(offsets_, n + 1),
-            std::span<const StateId>(targets_, m), std::span<const float>(weights_, m),
-            std::span<const std::uint8_t>(requirement_, m)};
-  }
-
- private:
-  std::uint32_t state_count_ = 0;
-  std::uint32_t offsets_[kV + 1] = {};
-  StateId targets_[kE] = {};
-  float weights_[kE] = {};
-  std::uint8_t requirement_[kE] = {};
 };
 
 }  // namespace couplet::planner

@@ -42,21 +42,13 @@ Status write_plan(const GraphView& g, const SearchSpace& prefix_space,
 
 }  // namespace
 
-Status plan_lasso(const GraphView& g, const LassoQuery& q, const PlannerWorkspace& ws, Plan& out,
-                  LassoReport& report) {
-  report = LassoReport{};
-  out.clear();
-  COUPLET_TRY(check_query(g, q, ws));
-
-  // Prefix costs of every accepting state: one forward search, over once all are settled.
-  const Source start{q.start, 0.0};
-  const Result<SearchOutcome> forward = dijkstra(
-      g, SearchRequest{{&start, 1}, q.accepting, StopWhen::kAllTargets, kInfinity}, ws.first);
-  if (!forward.ok()) return forward.status();
-
+Status complete_lasso(const GraphView& g, const GraphView& cycles,
+                      std::span<const StateId> accepting, double alpha, const PlannerWorkspace& ws,
+                      Plan& out, LassoChoice& choice) {
+  choice = LassoChoice{};
   const std::span<const double> prefix = ws.first.dist;
   std::uint32_t count = 0;
-  for (const StateId a : q.accepting)
+  for (const StateId a : accepting)
     if (ws.first.settled(a)) ws.scratch[count++] = a;
   const auto order = [&](StateId x, StateId y) {
     return prefix[x] < prefix[y] || (prefix[x] == prefix[y] && x < y);
@@ -64,11 +56,8 @@ Status plan_lasso(const GraphView& g, const LassoQuery& q, const PlannerWorkspac
   std::uint32_t* const first = ws.scratch.data();
   std::sort(first, first + count, order);
   count = static_cast<std::uint32_t>(std::unique(first, first + count) - first);
-  report.accepting_reachable = count;
-  if (count == 0) {
-    report.verdict = LassoVerdict::kNoAcceptingReachable;
-    return Status::kNotFound;
-  }
+  choice.reachable = count;
+  if (count == 0) return Status::kNotFound;
 
   bool have = false;
   StateId best = kNoState;
@@ -79,20 +68,20 @@ Status plan_lasso(const GraphView& g, const LassoQuery& q, const PlannerWorkspac
     const double p = prefix[a];
     if (have && p >= best_total) break;  // total ≥ prefix: a and every later state lose
     double limit = kInfinity;
-    if (have && q.alpha > 0.0) {
+    if (have && alpha > 0.0) {
       // Cycles dearer than this cannot beat best_total; the slack keeps rounding from
       // discarding a winner (the exact comparison below decides).
-      limit = (best_total - p) / q.alpha;
+      limit = (best_total - p) / alpha;
       limit += limit * 1e-9 + 1e-12;
     }
-    ++report.cycle_searches;
-    const Result<double> cycle = shortest_cycle(g, a, limit, ws.second);
+    ++choice.cycle_searches;
+    const Result<double> cycle = shortest_cycle(cycles, a, limit, ws.second);
     cycle_held = kNoState;
     if (!cycle.ok()) {
       if (cycle.status() == Status::kNotFound) continue;
       return cycle.status();
     }
-    const double total = p + q.alpha * *cycle;
+    const double total = p + alpha * *cycle;
     if (!have || total < best_total) {
       have = true;
       best = a;
@@ -100,13 +89,10 @@ Status plan_lasso(const GraphView& g, const LassoQuery& q, const PlannerWorkspac
       cycle_held = a;
     }
   }
-  if (!have) {
-    report.verdict = LassoVerdict::kNoAcceptingCycle;
-    return Status::kNotFound;
-  }
+  if (!have) return Status::kNotFound;
   if (cycle_held != best) {
     // Same pops up to `best` as the bounded search that found it, hence the same cycle.
-    const Result<double> again = shortest_cycle(g, best, kInfinity, ws.second);
+    const Result<double> again = shortest_cycle(cycles, best, kInfinity, ws.second);
     if (!again.ok())
       return again.status() == Status::kNotFound ? Status::kInternal : again.status();
   }
@@ -115,8 +101,30 @@ Status plan_lasso(const GraphView& g, const LassoQuery& q, const PlannerWorkspac
     out.clear();
     return written == Status::kNotFound ? Status::kInternal : written;
   }
-  report.verdict = LassoVerdict::kFound;
+  choice.accepting = best;
   return Status::kOk;
+}
+
+Status plan_lasso(const GraphView& g, const LassoQuery& q, const PlannerWorkspace& ws, Plan& out,
+                  LassoReport& report) {
+  report = LassoReport{};
+  out.clear();
+  COUPLET_TRY(check_query(g, q, ws));
+
+  // Prefix costs of every accepting state: one forward search, over once all are settled.
+  const Source start{q.start, 0.0};
+  COUPLET_TRY(dijkstra(g, SearchRequest{{&start, 1}, q.accepting, StopWhen::kAllTargets, kInfinity},
+                       ws.first));
+  LassoChoice choice;
+  const Status completed = complete_lasso(g, g, q.accepting, q.alpha, ws, out, choice);
+  report.accepting_reachable = choice.reachable;
+  report.cycle_searches = choice.cycle_searches;
+  if (completed == Status::kNotFound)
+    report.verdict = choice.reachable == 0 ? LassoVerdict::kNoAcceptingReachable
+                                           : LassoVerdict::kNoAcceptingCycle;
+  else if (completed == Status::kOk)
+    report.verdict = LassoVerdict::kFound;
+  return completed;
 }
 
 Status plan_lasso(const GraphView& g, const LassoQuery& query, const PlannerWorkspace& ws,

@@ -48,6 +48,24 @@ struct LassoReport {
 [[nodiscard]] Status plan_lasso(const GraphView& g, const LassoQuery& query,
                                 const PlannerWorkspace& ws, Plan& out);
 
+// What complete_lasso chose.
+struct LassoChoice {
+  std::uint32_t reachable = 0;       // distinct accepting states the prefix search reached
+  std::uint32_t cycle_searches = 0;  // accepting states whose cycle was searched
+  StateId accepting = kNoState;      // the accepting state of the plan
+};
+
+// The lasso objective (prefix + α · cycle) once ws.first holds a forward search from the start:
+// over the settled states of `accepting`, by ascending prefix cost, searches each one's cycle in
+// `cycles` (g itself, or a part of it the cycle must stay in) with a bound that skips cycles that
+// cannot win, and writes the prefix in g and the winner's cycle into out. kNotFound when no
+// accepting state is reachable (choice.reachable == 0) or none lies on a cycle; kInternal when
+// the winner's plan cannot be written back; kCapacityExceeded when it does not fit in out (out is
+// then cleared). Uses ws.second and ws.scratch.
+[[nodiscard]] Status complete_lasso(const GraphView& g, const GraphView& cycles,
+                                    std::span<const StateId> accepting, double alpha,
+                                    const PlannerWorkspace& ws, Plan& out, LassoChoice& choice);
+
 // Why a lasso exists or not, without costs: strongly connected components of the part reachable
 // from the start (iterative Tarjan), O(V + E). An accepting state is on a cycle when its
 // component has two or more states or it has a self-loop. Agrees with plan_lasso's verdict.

@@ -10,22 +10,19 @@ Result<std::size_t> encode_frame(const Key& key, std::uint16_t sender, std::uint
                                  std::span<std::uint8_t> out) {
   if (out.size() < kMinFrameSize) return Status::kCapacityExceeded;
   const std::size_t room = std::min(out.size() - kMinFrameSize, kMaxPayload);
-  const Result<std::size_t> n = encode(message, out.subspan(kHeaderSize, room));
-  if (!n.ok()) return n.status();
+  COUPLET_TRY_ASSIGN(const std::size_t n, encode(message, out.subspan(kHeaderSize, room)));
   Header h;
   h.type = static_cast<std::uint8_t>(type_of(message));
   h.sender = sender;
   h.sequence = sequence;
   h.tick = tick;
-  return seal_frame(key, h, out.subspan(kHeaderSize, *n), out);
+  return seal_frame(key, h, out.subspan(kHeaderSize, n), out);
 }
 
 Result<Received> decode_frame(const Key& key, std::span<const std::uint8_t> frame) {
-  const Result<FrameView> f = open_frame(key, frame);
-  if (!f.ok()) return f.status();
-  Result<Message> m = decode(f->header.type, f->payload);
-  if (!m.ok()) return m.status();
-  return Received{f->header, std::move(*m)};
+  COUPLET_TRY_ASSIGN(const FrameView f, open_frame(key, frame));
+  COUPLET_TRY_ASSIGN(Message m, decode(f.header.type, f.payload));
+  return Received{f.header, std::move(m)};
 }
 
 Result<std::size_t> FrameEncoder::encode(const Key& key, std::uint32_t tick, const Message& message,

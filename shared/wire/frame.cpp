@@ -61,9 +61,8 @@ Result<Header> parse_header(std::span<const std::uint8_t> bytes) {
 }
 
 Result<std::size_t> frame_size_from_header(std::span<const std::uint8_t> bytes) {
-  const Result<Header> h = parse_header(bytes);
-  if (!h.ok()) return h.status();
-  return kHeaderSize + std::size_t{h->payload_size} + kTagSize;
+  COUPLET_TRY_ASSIGN(const Header h, parse_header(bytes));
+  return kHeaderSize + std::size_t{h.payload_size} + kTagSize;
 }
 
 Result<std::size_t> seal_frame(const Key& key, const Header& header,
@@ -89,15 +88,14 @@ Result<std::size_t> seal_frame(const Key& key, const Header& header,
 }
 
 Result<FrameView> open_frame(const Key& key, std::span<const std::uint8_t> bytes) {
-  const Result<Header> h = parse_header(bytes);
-  if (!h.ok()) return h.status();
-  const std::size_t body = kHeaderSize + std::size_t{h->payload_size};
+  COUPLET_TRY_ASSIGN(const Header h, parse_header(bytes));
+  const std::size_t body = kHeaderSize + std::size_t{h.payload_size};
   if (bytes.size() < body + kTagSize) return Status::kTruncated;
   if (bytes.size() > body + kTagSize) return Status::kCorrupt;
   std::array<std::uint8_t, kTagSize> expected{};
   COUPLET_TRY(compute_tag(key, bytes.first(body), expected));
   if (crypto_verify_16(expected.data(), bytes.data() + body) != 0) return Status::kUnauthenticated;
-  return FrameView{*h, bytes.subspan(kHeaderSize, h->payload_size)};
+  return FrameView{h, bytes.subspan(kHeaderSize, h.payload_size)};
 }
 
 }  // namespace couplet::wire

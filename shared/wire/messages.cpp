@@ -492,8 +492,7 @@ Status validate(const Message& message) {
 Result<std::size_t> encode(const Message& message, std::span<std::uint8_t> out) {
   if (validate(message) != Status::kOk) return Status::kInvalidArgument;
   Writer w(out);
-  const Status s = std::visit([&w](const auto& m) { return fields(w, m); }, message);
-  if (s != Status::kOk) return s;
+  COUPLET_TRY(std::visit([&w](const auto& m) { return fields(w, m); }, message));
   if (w.overflow()) return Status::kCapacityExceeded;
   return w.size();
 }

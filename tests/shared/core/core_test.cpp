@@ -1,7 +1,12 @@
 #include <doctest/doctest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "shared/core/crc32.h"
@@ -23,6 +28,33 @@ TEST_CASE("FixedVector reports a full container instead of dropping the push") {
   CHECK(v[0] == 3);
 }
 
+#ifndef NDEBUG
+namespace {
+// Runs `f` in a child process; true when the child died of SIGABRT (a failed assert).
+template <class F>
+bool aborts(F f) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    f();
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT;
+}
+}  // namespace
+
+TEST_CASE("a debug build asserts FixedVector indices and back() on an empty vector") {
+  FixedVector<int, 4> v;
+  REQUIRE(v.push_back(7) == Status::kOk);
+  CHECK_FALSE(aborts([&] { (void)v[0]; }));
+  CHECK(aborts([&] { (void)v[1]; }));
+  CHECK(aborts([&] { (void)std::as_const(v)[3]; }));
+  v.pop_back();
+  CHECK(aborts([&] { (void)v.back(); }));
+}
+#endif
+
 TEST_CASE("crc32 matches the IEEE check value and continues across chunks") {
   const char* text = "123456789";
   std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(text), 9);
@@ -37,6 +69,48 @@ TEST_CASE("Result carries a value or a status") {
   CHECK(*ok == "x");
   CHECK_FALSE(bad.ok());
   CHECK(bad.status() == Status::kNotFound);
+}
+
+namespace {
+Result<int> half(int n) {
+  if (n % 2 != 0) return Status::kInvalidArgument;
+  return n / 2;
+}
+Result<int> quarter(int n, int& steps) {
+  COUPLET_TRY_ASSIGN(const int h, half(n));
+  ++steps;
+  int q = 0;
+  COUPLET_TRY_ASSIGN(q, half(h));
+  ++steps;
+  return q;
+}
+Status check_quarter(int n) {
+  COUPLET_TRY(n > 0 ? Status::kOk : Status::kOutOfRange);
+  int steps = 0;
+  COUPLET_TRY(quarter(n, steps));
+  return Status::kOk;
+}
+}  // namespace
+
+TEST_CASE("COUPLET_TRY_ASSIGN assigns the value or returns the first failing status") {
+  int steps = 0;
+  const Result<int> ok = quarter(12, steps);
+  REQUIRE(ok.ok());
+  CHECK(*ok == 3);
+  CHECK(steps == 2);
+  steps = 0;
+  const Result<int> second = quarter(6, steps);  // 6 / 2 = 3 is odd: the second step fails
+  CHECK(second.status() == Status::kInvalidArgument);
+  CHECK(steps == 1);
+  steps = 0;
+  CHECK(quarter(5, steps).status() == Status::kInvalidArgument);
+  CHECK(steps == 0);
+}
+
+TEST_CASE("COUPLET_TRY returns a failing Status or a failing Result's status") {
+  CHECK(check_quarter(8) == Status::kOk);
+  CHECK(check_quarter(-4) == Status::kOutOfRange);
+  CHECK(check_quarter(6) == Status::kInvalidArgument);
 }
 
 TEST_CASE("smallest_requirement picks the fewest remote propositions") {
