@@ -28,15 +28,15 @@ check() {  # NAME_IN_MODEL EXPECTED WHERE
 }
 int() { awk -v v="$1" 'BEGIN { if (v == "") exit; printf "%d", v }'; }
 
-check ELECTION_TIMEOUT_TICKS "$(int "$(code_value firmware/core/agent.cpp kElectionTimeoutTicks)")" \
-  "firmware/core/agent.cpp kElectionTimeoutTicks"
-check FAILOVER_TIMEOUT_TICKS "$(int "$(code_value firmware/core/failover.cpp kFailoverTimeoutTicks)")" \
-  "firmware/core/failover.cpp kFailoverTimeoutTicks"
-hb="$(code_value firmware/core/agent.h kHeartbeatSeconds)"
-check HEARTBEAT_MS "${hb:+$(ms "$hb")}" "firmware/core/agent.h kHeartbeatSeconds"
-check HEARTBEAT_MISSES "$(code_value firmware/core/agent.h kHeartbeatMisses)" \
-  "firmware/core/agent.h kHeartbeatMisses"
-check MAX_SERVED "$(code_value firmware/core/agent.h kMaxServed)" "firmware/core/agent.h kMaxServed"
+check ELECTION_TIMEOUT_TICKS "$(int "$(code_value firmware/core/elections.h kTimeoutTicks)")" \
+  "firmware/core/elections.h ElectionTable::kTimeoutTicks"
+check FAILOVER_TIMEOUT_TICKS "$(int "$(code_value firmware/core/failover.h kTimeoutTicks)")" \
+  "firmware/core/failover.h kTimeoutTicks"
+hb="$(code_value firmware/core/team.h kHeartbeatSeconds)"
+check HEARTBEAT_MS "${hb:+$(ms "$hb")}" "firmware/core/team.h kHeartbeatSeconds"
+check HEARTBEAT_MISSES "$(code_value firmware/core/team.h kHeartbeatMisses)" \
+  "firmware/core/team.h kHeartbeatMisses"
+check MAX_SERVED "$(code_value firmware/core/team.h kMaxServed)" "firmware/core/team.h kMaxServed"
 check MAX_CONFIRM_HELPERS "$(code_value shared/logic/guard.h kMaxPropositions)" \
   "shared/logic/guard.h kMaxPropositions (wire::kMaxConfirmHelpers)"
 grep -q "kMaxConfirmHelpers = kMaxPropositions" "$root/shared/wire/messages.h" || {

@@ -11,11 +11,11 @@
  */
 
 /* ---- constants of the code (checked by spec/check_constants.sh) ------------------------- */
-#define ELECTION_TIMEOUT_TICKS 4   /* kElectionTimeoutTicks, agent.cpp */
+#define ELECTION_TIMEOUT_TICKS 4   /* kTimeoutTicks, elections.h */
 #define FAILOVER_TIMEOUT_TICKS 4   /* kFailoverTimeoutTicks, failover.cpp */
-#define HEARTBEAT_MS 1000          /* kHeartbeatSeconds, agent.h */
-#define HEARTBEAT_MISSES 3         /* kHeartbeatMisses, agent.h */
-#define MAX_SERVED 32              /* kMaxServed, agent.h */
+#define HEARTBEAT_MS 1000          /* kHeartbeatSeconds, team.h */
+#define HEARTBEAT_MISSES 3         /* kHeartbeatMisses, team.h */
+#define MAX_SERVED 32              /* kMaxServed, team.h */
 #define MAX_CONFIRM_HELPERS 64     /* wire::kMaxConfirmHelpers = kMaxPropositions */
 /* The scenario defaults (host/scenario/scenario.h): run.tick and run.ultimate_time (T_u). */
 #define TICK_MS 500
