@@ -16,30 +16,6 @@ std::int32_t kind_value(wire::FailureKind kind) {
 
 }  // namespace
 
-const char* to_string(FaultSite site) {
-  switch (site) {
-    case FaultSite::kNone:
-      return "none";
-    case FaultSite::kOutbox:
-      return "outbox";
-    case FaultSite::kTraces:
-      return "traces";
-    case FaultSite::kServed:
-      return "served";
-    case FaultSite::kConfirm:
-      return "confirm";
-    case FaultSite::kDetour:
-      return "detour";
-    case FaultSite::kResume:
-      return "resume";
-    case FaultSite::kReturn:
-      return "return";
-    case FaultSite::kBridge:
-      return "bridge";
-  }
-  return "unknown";
-}
-
 void Effects::bind(std::uint16_t self, const Motion& motion, const ModelView& model,
                    const Liveness& liveness) {
   self_ = self;

@@ -17,20 +17,8 @@
 
 namespace couplet::firmware {
 
-// Where a step's first error arose: the `site` of a fault trace (docs/runtime.md). The numbers
-// are part of the trace format; new sites are appended.
-enum class FaultSite : std::uint8_t {
-  kNone = 0,
-  kOutbox = 1,   // more messages in one step than kMaxOutbox
-  kTraces = 2,   // more trace events in one step than kMaxTraces
-  kServed = 3,   // more requests served at once than kMaxServed
-  kConfirm = 4,  // more helpers in one Confirm than it holds
-  kDetour = 5,   // the detour elected on the way back does not fit
-  kResume = 6,   // no plan for the own task after a repair or a return
-  kReturn = 7,   // no way back from a returned owner's task
-  kBridge = 8,   // no plan from a bridge's entry state
-};
-[[nodiscard]] const char* to_string(FaultSite site);
+// Where a step's first error arose: the `site` of a fault trace (shared with the host).
+using wire::FaultSite;
 
 struct Fault {
   Status status = Status::kOk;

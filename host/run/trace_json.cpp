@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "host/trace/write.h"
+#include "shared/core/status.h"
 #include "shared/wire/run_stats.h"
 #include "shared/wire/trace_kinds.h"
 
@@ -128,6 +129,16 @@ wire::WaitReason wait_reason(std::int32_t v) {
   if (v == static_cast<std::int32_t>(wire::WaitReason::kElection))
     return wire::WaitReason::kElection;
   return wire::WaitReason::kReplies;
+}
+
+std::optional<wire::FaultSite> fault_site(const std::optional<std::uint16_t>& v) {
+  if (!v || *v >= static_cast<std::uint16_t>(wire::FaultSite::kCount)) return std::nullopt;
+  return static_cast<wire::FaultSite>(*v);
+}
+
+std::optional<Status> status_of(std::int32_t v) {
+  if (v < 0 || v > static_cast<std::int32_t>(Status::kInternal)) return std::nullopt;
+  return static_cast<Status>(v);
 }
 
 }  // namespace
@@ -303,6 +314,15 @@ std::optional<trace::Body> TraceConverter::failing(const wire::Trace& t) const {
       b.failure = t.request_id;
       b.kind = failure_kind(t);
       b.sent = t.event == E::kWarningSent;
+      return b;
+    }
+    case E::kFault: {
+      const auto site = fault_site(t.other);
+      const auto status = status_of(t.value);
+      if (!site || !status) return std::nullopt;  // not a code: nothing a reader could take
+      auto b = placed<trace::Fault>(t);
+      b.site = *site;
+      b.status = *status;
       return b;
     }
     default:

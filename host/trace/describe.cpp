@@ -62,7 +62,9 @@ std::vector<EnumInfo> enums() {
           enum_info<wire::FailureKind>(),
           enum_info<wire::ReturnRole>(),
           enum_info<PeerReason>(),
-          enum_info<wire::DropReason>()};
+          enum_info<wire::DropReason>(),
+          enum_info<wire::FaultSite>(),
+          enum_info<Status>()};
 }
 
 }  // namespace couplet::trace

@@ -359,6 +359,20 @@ struct Return {
   bool operator==(const Return&) const = default;
 };
 
+// `fault`: the agent core met its first error; the agent stops after this step.
+struct Fault {
+  static constexpr std::string_view kName = "fault";
+  std::string region;
+  std::uint32_t state = 0;
+  wire::FaultSite site{};
+  Status status{};
+  static constexpr auto fields() {
+    return std::tuple{required("region", &Fault::region), required("state", &Fault::state),
+                      required("site", &Fault::site), required("status", &Fault::status)};
+  }
+  bool operator==(const Fault&) const = default;
+};
+
 // `peer_up`: a link to a peer came up.
 struct PeerUp {
   static constexpr std::string_view kName = "peer_up";
@@ -421,10 +435,10 @@ struct Stats {
   bool operator==(const Stats&) const = default;
 };
 
-using Body =
-    std::variant<Boot, Plan, Arrive, Depart, Accept, Request, Bid, Elected, Reply, Replied, Wait,
-                 WaitEnd, Confirm, Confirmed, Unlock, ModeChange, Break, Repair, Warning,
-                 InheritBid, Inherit, ModelSwitch, Return, PeerUp, PeerLost, Dropped, Crash, Stats>;
+using Body = std::variant<Boot, Plan, Arrive, Depart, Accept, Request, Bid, Elected, Reply, Replied,
+                          Wait, WaitEnd, Confirm, Confirmed, Unlock, ModeChange, Break, Repair,
+                          Warning, InheritBid, Inherit, ModelSwitch, Return, Fault, PeerUp,
+                          PeerLost, Dropped, Crash, Stats>;
 
 // One line of trace.jsonl.
 struct Event {

@@ -12,6 +12,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "shared/core/status.h"
 #include "shared/wire/run_stats.h"
 #include "shared/wire/trace_kinds.h"
 
@@ -100,6 +101,17 @@ template <>
 struct EnumTraits<wire::DropReason> {
   static constexpr std::string_view kName = "DropReason";
   static constexpr std::size_t kCount = static_cast<std::size_t>(wire::DropReason::kCount);
+};
+
+template <>
+struct EnumTraits<wire::FaultSite> {
+  static constexpr std::string_view kName = "FaultSite";
+  static constexpr std::size_t kCount = static_cast<std::size_t>(wire::FaultSite::kCount);
+};
+template <>
+struct EnumTraits<Status> {
+  static constexpr std::string_view kName = "Status";
+  static constexpr std::size_t kCount = static_cast<std::size_t>(Status::kInternal) + 1;
 };
 
 template <class E>

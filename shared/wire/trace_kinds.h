@@ -1,8 +1,8 @@
-// The codes a wire::Trace carries in its `value` (and, for a foreign restart, `props`) field, one
-// enum per event that gives `value` a meaning. The numbers are on the wire and in recorded runs:
-// append only, never renumber. Each to_string gives the spelling trace.jsonl uses
-// (docs/trace-format.md); BootKind and Arrival have no JSON string of their own (trace.jsonl
-// writes them as the booleans `restart` and `accepting`).
+// The codes a wire::Trace carries in its `value` (and, for a foreign restart, `props`; for a
+// fault, `other`) field, one enum per event that gives `value` a meaning. The numbers are on the
+// wire and in recorded runs: append only, never renumber. Each to_string gives the spelling
+// trace.jsonl uses (docs/trace-format.md); BootKind and Arrival have no JSON string of their own
+// (trace.jsonl writes them as the booleans `restart` and `accepting`).
 #pragma once
 
 #include <cstdint>
@@ -54,6 +54,21 @@ enum class AgentMode : std::uint8_t {
   kBroken = 3,
   kInheriting = 4,
   kCount,  // not a mode: the number of modes
+};
+
+// kFault: where an agent core's first error of the run arose. The trace's `other` (its `value` is
+// the Status). JSON `fault.site`.
+enum class FaultSite : std::uint8_t {
+  kNone = 0,     // no fault (never on the wire)
+  kOutbox = 1,   // more messages in one step than kMaxOutbox
+  kTraces = 2,   // more trace events in one step than kMaxTraces
+  kServed = 3,   // more requests served at once than kMaxServed
+  kConfirm = 4,  // more helpers in one Confirm than it holds
+  kDetour = 5,   // the detour elected on the way back does not fit
+  kResume = 6,   // no plan for the own task after a repair or a return
+  kReturn = 7,   // no way back from a returned owner's task
+  kBridge = 8,   // no plan from a bridge's entry state
+  kCount,        // not a site: the number of sites
 };
 
 [[nodiscard]] constexpr const char* to_string(WaitReason r) {
@@ -126,6 +141,32 @@ enum class AgentMode : std::uint8_t {
     case AgentMode::kInheriting:
       return "inheriting";
     case AgentMode::kCount:
+      break;
+  }
+  return "unknown";
+}
+
+[[nodiscard]] constexpr const char* to_string(FaultSite site) {
+  switch (site) {
+    case FaultSite::kNone:
+      return "none";
+    case FaultSite::kOutbox:
+      return "outbox";
+    case FaultSite::kTraces:
+      return "traces";
+    case FaultSite::kServed:
+      return "served";
+    case FaultSite::kConfirm:
+      return "confirm";
+    case FaultSite::kDetour:
+      return "detour";
+    case FaultSite::kResume:
+      return "resume";
+    case FaultSite::kReturn:
+      return "return";
+    case FaultSite::kBridge:
+      return "bridge";
+    case FaultSite::kCount:
       break;
   }
   return "unknown";

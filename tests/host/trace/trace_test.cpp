@@ -81,6 +81,26 @@ TEST_CASE("typed events carry the values of their line") {
   CHECK(std::get<trace::Bid>(u.body).request == std::optional<std::uint32_t>(7));
 }
 
+TEST_CASE("a fault line reads into its site and status and writes back byte for byte") {
+  const std::string line =
+      R"({"tick":812,"t":406.0,"agent":"c2","event":"fault","region":"b","state":5,)"
+      R"("site":"traces","status":"capacity exceeded"})";
+  const trace::Event e = trace::parse_line(line, 1);
+  const auto* f = std::get_if<trace::Fault>(&e.body);
+  REQUIRE(f != nullptr);
+  CHECK(f->region == "b");
+  CHECK(f->state == 5);
+  CHECK(f->site == wire::FaultSite::kTraces);
+  CHECK(f->status == Status::kCapacityExceeded);
+  CHECK(trace::to_line(e) == line);
+  std::string bad = line;
+  bad.replace(bad.find(R"("site":"traces")"), 15, R"("site":"kitchen")");
+  CHECK(error_of(bad).rfind(R"(t.jsonl:1: fault/site: expected one of "none" "outbox")", 0) == 0);
+  bad = line;
+  bad.replace(bad.find(R"("status":"capacity exceeded")"), 28, R"("status":"CapacityExceeded")");
+  CHECK(error_of(bad).rfind(R"(t.jsonl:1: fault/status: expected one of "ok")", 0) == 0);
+}
+
 TEST_CASE("an unknown event is refused with its line number") {
   CHECK(error_of(kBoot + "\n" + R"({"tick":0,"t":0.0,"agent":"c1","event":"teleport"})" + "\n") ==
         R"(t.jsonl:2: unknown event "teleport")");

@@ -190,3 +190,21 @@ TEST_CASE("break, repair, warnings sent, unlock reasons and modes") {
   CHECK(convert(c, 51, wire_trace(2, E::kMode, 0, 4)).find(R"("previous":"normal")") !=
         std::string::npos);
 }
+
+TEST_CASE("an agent core's fault becomes a fault line naming its site and status") {
+  const Fixture f;
+  TraceConverter c(f.context());
+  (void)convert(c, 0, wire_trace(1, E::kBoot, 1));
+  const auto fault = [](std::uint16_t site, Status status) {
+    return with(wire_trace(1, E::kFault, 1, static_cast<std::int32_t>(status)), site);
+  };
+  CHECK(convert(c, 812, fault(2, Status::kCapacityExceeded)) ==
+        R"({"tick":812,"t":406.0,"agent":"c2","event":"fault","region":"b","state":1,)"
+        R"("site":"traces","status":"capacity exceeded"})");
+  CHECK(convert(c, 813, fault(6, Status::kNotFound))
+            .find(R"("site":"resume","status":"not found")") != std::string::npos);
+  // A code outside the enums has no spelling: no line rather than a wrong one.
+  CHECK_FALSE(c.convert(814, fault(200, Status::kNotFound)).has_value());
+  CHECK_FALSE(c.convert(814, with(wire_trace(1, E::kFault, 1, 99), 2)).has_value());
+  CHECK_FALSE(c.convert(814, wire_trace(1, E::kFault, 1, 3)).has_value());
+}
