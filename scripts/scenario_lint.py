@@ -110,7 +110,7 @@ class Model:
 
 
 # ---------------------------------------------------------------------------------------------
-# LTL: just enough to list propositions with their polarity (DESIGN.md Semantics 3).
+# LTL: just enough to list propositions with their polarity (docs/design.md §3.3).
 
 _TOKEN_RE = re.compile(r"\s*(<->|->|\[\]|<>|&&|\|\||[!&|()]|[A-Za-z_][A-Za-z0-9_]*|[01])")
 _UNARY = {"!", "X", "F", "G", "[]", "<>"}

@@ -1,4 +1,4 @@
-// The collaboration logic of one agent (paper Sec. V, DESIGN.md Semantics 8–9): it follows its
+// The collaboration logic of one agent (paper Sec. V, docs/design.md §3.8–3.9): it follows its
 // lasso plan, looks ahead over its receding horizon (Algorithm 2), asks for help before a
 // couple-edge, bids for other agents' requests with the balanced cost (Eq. 1), serves as a
 // locked helper (Algorithm 3) and confirms. It is a deterministic state machine over ticks:

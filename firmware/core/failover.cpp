@@ -1,4 +1,4 @@
-// Failures and task inheritance (paper Sec. VI, Algorithm 4; DESIGN.md Semantics 10): liveness
+// Failures and task inheritance (paper Sec. VI, Algorithm 4; docs/design.md §3.10): liveness
 // by heartbeats within a group, Warning (the broken agent itself, or the lowest-id live member of
 // a crashed agent's group), the inheritance election among the least important capable groups
 // with union-model bids, the walk over a bridge into the inherited product, and the way back

@@ -1,4 +1,4 @@
-// The agent's network shell (DESIGN.md, Wire protocol; STYLE.md, Networking without heap churn):
+// The agent's network shell (docs/protocol.md; docs/style.md §4):
 // one authenticated TCP connection per peer pair (the lower agent index dials the higher), the
 // control link to the host (the agent dials), a fixed pool of links with fixed receive and
 // transmit rings, handler memory for every asynchronous operation, reconnects with bounded

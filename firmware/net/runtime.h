@@ -1,4 +1,4 @@
-// The agent's main loop around its collaboration core (control-protocol.md): boot handshake
+// The agent's main loop around its collaboration core (docs/protocol.md): boot handshake
 // with the host (TickDone(0) and the boot traces once the mesh is complete), the lockstep loop
 // (act on Tick(t, n) once n peer messages stamped t-1 have arrived, in (sender, sequence)
 // order; send the outbox stamped t, the traces, TickDone), the realtime loop (step on the own

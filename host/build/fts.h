@@ -1,4 +1,4 @@
-// A group's finite transition system (paper Sec. III-A, DESIGN.md Semantics 2–3): its partial
+// A group's finite transition system (paper Sec. III-A, docs/design.md §3.2–3.3): its partial
 // workspace as a digraph with waiting self-loops, region labels over the task's propositions, and
 // the edges that leave the partial workspace (needed later for union models).
 #pragma once

@@ -1,4 +1,4 @@
-// The host's build pipeline (DESIGN.md, Data flow): for each group, the NBA of its task, its FTS,
+// The host's build pipeline (docs/design.md §2): for each group, the NBA of its task, its FTS,
 // its product C_n with couple-edges (Algorithm 1) and its model image; shared by `couplet build`,
 // `couplet plan`, `couplet deploy` and `couplet run`.
 #pragma once

@@ -1,4 +1,4 @@
-// Initial plans on the host (paper Sec. IV-B, DESIGN.md Semantics 7): the same shared planner the
+// Initial plans on the host (paper Sec. IV-B, docs/design.md §3.7): the same shared planner the
 // agents run, on a product held in host-sized static storage, so `couplet plan` and an agent
 // booting from the same model agree state for state.
 #pragma once

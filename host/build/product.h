@@ -1,4 +1,4 @@
-// A group's complete agent model C_n (paper Sec. IV-A, Algorithm 1; DESIGN.md Semantics 6): the
+// A group's complete agent model C_n (paper Sec. IV-A, Algorithm 1; docs/design.md §3.6): the
 // reachable part of FTS × NBA, with couple-edges where a guard needs remote propositions, and its
 // conversion to the content of a model image.
 #pragma once

@@ -1,4 +1,4 @@
-// Local and remote propositions of every task (DESIGN.md Semantics 3): local if it labels a
+// Local and remote propositions of every task (docs/design.md §3.3): local if it labels a
 // region of the group's partial workspace, remote if it labels only regions of other groups'
 // partial workspaces; one that labels nothing, or a remote one under a negation in NNF, is an
 // error naming the formula column.

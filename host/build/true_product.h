@@ -1,4 +1,4 @@
-// The true product (DESIGN.md Semantics 4 and 11): an agent's NBA read on the actual global label,
+// The true product (docs/design.md §3.4 and §3.11): an agent's NBA read on the actual global label,
 // with no couple-edges. The verifier checks executed runs against it; the centralized baseline
 // searches it jointly.
 #pragma once

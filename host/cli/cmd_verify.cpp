@@ -1,5 +1,5 @@
 // `couplet verify RUNDIR [--bound S] [--json]`: replays RUNDIR/trace.jsonl against the scenario the
-// run used, independent of the agents' own claims (DESIGN.md Semantics 11), and writes
+// run used, independent of the agents' own claims (docs/design.md §3.11), and writes
 // RUNDIR/verify.json.
 #include <cmath>
 #include <filesystem>

@@ -1,5 +1,5 @@
 // Writes per-agent executables: copies of the built couplet-agent with each agent's deployment
-// record patched into its reserved block (DESIGN.md, Data flow: couplet deploy).
+// record patched into its reserved block (docs/design.md §2: couplet deploy).
 #pragma once
 
 #include <string>

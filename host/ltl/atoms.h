@@ -1,6 +1,6 @@
 // Where each proposition occurs in the text and with which polarity once the formula is in
 // negation normal form: what `couplet check` needs to reject remote propositions that occur
-// negatively (DESIGN.md, Semantics 3) and to point at them.
+// negatively (docs/design.md §3.3) and to point at them.
 #pragma once
 
 #include <string>

@@ -260,7 +260,7 @@ class Simplifier {
       if (!now.empty() && eventual && !other) {
         const Formula before = neg(a_.make_and(now));
         // Only when it negates no proposition that occurs only positively: guards must stay
-        // monotone in those (remote propositions, DESIGN.md Semantics 3).
+        // monotone in those (remote propositions, docs/design.md §3.3).
         bool keeps_polarity = true;
         for (Formula s : subformulas(before))
           if (s.is(Op::kNot) && !negative_.count(s[0].id())) keeps_polarity = false;

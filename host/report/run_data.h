@@ -1,4 +1,4 @@
-// A run directory as the report reads it (docs: trace-format v1): the scenario as run, the trace,
+// A run directory as the report reads it (docs/trace-format.md): the scenario as run, the trace,
 // and verify.json / summary.json when present. Every problem is a UserError naming the file.
 #pragma once
 

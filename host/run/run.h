@@ -1,7 +1,7 @@
-// The orchestrator behind `couplet run` (DESIGN.md, Time in a run; control-protocol.md): starts
+// The orchestrator behind `couplet run` (docs/design.md §4; docs/protocol.md): starts
 // every deployed agent binary as its own process on loopback, serves the control link, keeps
 // lockstep time (Tick / TickDone) or starts and ends a realtime run, injects the scenario's
-// failures (Break / Repair, or SIGKILL and a restart; failures-contract.md), collects the agents'
+// failures (Break / Repair, or SIGKILL and a restart; docs/failures.md), collects the agents'
 // trace events into RUNDIR/trace.jsonl and writes RUNDIR/summary.json, and stops the agents
 // cleanly (Stop, then SIGKILL after a grace period). The agents talk to each other directly.
 #pragma once

@@ -1,4 +1,4 @@
-// Failure schedules of a run (issue 6, failures-contract.md): the scenario's `failures`, the
+// Failure schedules of a run (docs/failures.md): the scenario's `failures`, the
 // command line's --fail / --repair and a seeded --chaos schedule, merged into one sorted list,
 // validated against the run's length, and mapped to the ticks at which the host injects them.
 #pragma once
@@ -58,7 +58,7 @@ struct RunSpan {
 // One failure per started minute of the run, at least one.
 [[nodiscard]] std::size_t default_chaos_events(const RunSpan& span);
 
-// Chaos bounds (failures-contract.md): at most one agent per group and at most ⌊agents/4⌋
+// Chaos bounds (docs/failures.md): at most one agent per group and at most ⌊agents/4⌋
 // agents down at once, never an agent twice at once.
 [[nodiscard]] std::size_t chaos_max_down(const scenario::Scenario& s);
 

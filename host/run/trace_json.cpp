@@ -160,7 +160,7 @@ std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wi
       j = common(stamp, t, "depart");
       j["region"] = region_of(a, t.product_state, t.region);
       // `other` is the global region, right even when `next` is a state of the model this
-      // agent is about to switch to (a bridge, failures-contract.md).
+      // agent is about to switch to (a bridge, docs/failures.md).
       if (t.other)
         j["to"] = region_of(a, std::numeric_limits<std::uint32_t>::max(), *t.other);
       else if (t.request_id)
@@ -176,8 +176,8 @@ std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wi
     case E::kRequestSent:
     case E::kRequestResent:
       j = common(stamp, t, "request");
-      // trace-format's `region` of a request is the coupled region, which the event does not
-      // carry; the requester's own state is still useful.
+      // docs/trace-format.md's `region` of a request is the coupled region, which the event does
+      // not carry; the requester's own state is still useful.
       j["state"] = t.product_state;
       j["request"] = request();
       j["props"] = props(t.props);

@@ -1,9 +1,9 @@
 // Turns the agents' wire::Trace events into the JSON lines of RUNDIR/trace.jsonl
-// (control-protocol.md, "Trace conversion"; trace-format.md): product states become region ids
+// (docs/trace-format.md): product states become region ids
 // and Büchi states through each group's ModelData, proposition bits become names, agent indices
 // become ids; the end-of-run kStats counters fold into one `stats` event per agent. An agent's
 // states are read in the model it executes: its own group's, until a `model` event switches it
-// to another group's (an inherited task, failures-contract.md) and a `boot` switches it back.
+// to another group's (an inherited task, docs/failures.md) and a `boot` switches it back.
 #pragma once
 
 #include <cstdint>

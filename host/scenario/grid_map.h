@@ -1,5 +1,5 @@
 // MovingAI .map grid maps (the format of the multi-agent path-finding benchmarks) and their
-// import as a workspace: one region per free cell, 4- or 8-connected (DESIGN.md Semantics 1).
+// import as a workspace: one region per free cell, 4- or 8-connected (docs/design.md §3.1).
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 // A scenario in plain C++ types: the workspace, the groups with their tasks and agents, run
-// parameters and failure schedules (DESIGN.md Semantics 1–2). Loading lives in loader.h.
+// parameters and failure schedules (docs/design.md §3.1–3.2). Loading lives in loader.h.
 #pragma once
 
 #include <cstdint>

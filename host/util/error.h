@@ -1,4 +1,4 @@
-// Host-side error kinds that end a command: each maps to one exit code (DESIGN.md, CLI surface).
+// Host-side error kinds that end a command: each maps to one exit code (docs/design.md §6).
 #pragma once
 
 #include <stdexcept>

@@ -28,7 +28,7 @@ struct Occupancy {
   int region;
 };
 
-// How a segment of an agent's run began (DESIGN.md Semantics 10-11: a run is split by model
+// How a segment of an agent's run began (docs/design.md §3.10–3.11: a run is split by model
 // switches and restarts; each piece is a run of its model's true product).
 enum class SegmentStart { kBoot, kRestart, kModel };
 

@@ -1,4 +1,4 @@
-// Run verification (DESIGN.md Semantics 11): replays a run's trace against the scenario and checks
+// Run verification (docs/design.md §3.11): replays a run's trace against the scenario and checks
 // that every agent's executed sequence of product states is a run of its *true* product (no
 // couple-edges) on the actual global labels, independent of what the agents claim. With failures
 // (Semantics 10) a run is split into segments by model switches and restarts, each checked in its

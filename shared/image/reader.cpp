@@ -181,7 +181,7 @@ Status ImageView::check_workspace() const {
     if (region_global(r) >= workspace_regions_) return Status::kOutOfRange;
     const PropSet labels = region_labels(r);
     if ((labels & ~mask) != 0) return Status::kOutOfRange;
-    // A remote proposition labels no region of the partial workspace (DESIGN.md Semantics 3).
+    // A remote proposition labels no region of the partial workspace (docs/design.md §3.3).
     if ((labels & remote_) != 0) return Status::kCorrupt;
     if (!std::isfinite(region_x(r)) || !std::isfinite(region_y(r))) return Status::kCorrupt;
   }
@@ -220,7 +220,7 @@ Status ImageView::check_product() const {
   for (std::uint32_t s = 0; s < states; ++s) {
     if (state_region(s) >= region_count()) return Status::kOutOfRange;
     if (state_buchi(s) >= buchi_state_count()) return Status::kOutOfRange;
-    // State-based acceptance carries over from the NBA (DESIGN.md Semantics 6).
+    // State-based acceptance carries over from the NBA (docs/design.md §3.6).
     if (accepting(s) != buchi_accepting(state_buchi(s))) return Status::kCorrupt;
   }
   COUPLET_TRY(check_bit_padding(Section::kAccepting, states));

@@ -39,7 +39,7 @@ struct Cube {
 // The smallest set R of propositions from `remote` such that some cube holds on label ∪ R, or
 // nothing when no such R exists. Ties (equal size) go to the cube listed first, so the answer is
 // deterministic. Cubes needing a remote proposition to be false never count (remote propositions
-// occur only positively, DESIGN.md Semantics 3).
+// occur only positively, docs/design.md §3.3).
 struct Requirement {
   bool possible = false;
   PropSet props = 0;

@@ -7,7 +7,7 @@
 // own_states is state u − own_states of i's product (Part::kInherited). Regions are numbered the
 // same way (own regions first), so each union region belongs to one part.
 //
-// Bridges (Algorithm 4, lines 6-18, DESIGN.md Semantics 6 and 10). For every bordered position
+// Bridges (Algorithm 4, lines 6-18, docs/design.md §3.6 and §3.10). For every bordered position
 // pair (π_a, π_b), π_a a region of part A and π_b a region of the other part B — a border edge
 // π_a → π_b of A's FTS whose target is B's region with that global id, or one region shared by
 // both partial workspaces (then π_b = π_a, weight = B's waiting loop) — and every state ⟨π_a, q_a⟩
@@ -419,7 +419,7 @@ struct UnionPlan {
 // `from` (a union state in the own part: j's Büchi state no longer restricts it) to the broken
 // agent's accepting states, then the cheapest cycle from the accepting state reached within the
 // inherited product. Of all accepting states, the one minimising cost(prefix) + α·cost(cycle)
-// wins (DESIGN.md Semantics 7; ties: lower prefix cost, then lower state id), as the plain
+// wins (docs/design.md §3.7; ties: lower prefix cost, then lower state id), as the plain
 // nearest-target search of line 18 could pick one that lies on no cycle. Writes the lasso into
 // `out` (γ = the accepting state's index). Works in `ws` (first: prefix search, second: cycle
 // searches, scratch: target order); allocates nothing. Returns

@@ -1,4 +1,4 @@
-// Compile-time capacities of the agent runtime (DESIGN.md, Firmware rules). `couplet build`
+// Compile-time capacities of the agent runtime (docs/firmware-rules.md). `couplet build`
 // refuses a model that exceeds them, naming the limit and the size needed.
 #pragma once
 

@@ -1,4 +1,4 @@
-// A helper's detour R+ (Sec. V-B, notes/collaboration.md step 3): the cheapest path in its own
+// A helper's detour R+ (Sec. V-B, docs/design.md §3.9, step 3): the cheapest path in its own
 // product from its current state through a state at a providing region where it can wait
 // (an ordinary product self-loop, so waiting keeps its task) on to the next accepting state of
 // its plan; and Eq. 1, the balanced cost it bids.

@@ -1,6 +1,6 @@
 // The speed-matching receding horizon (Algorithm 2): how far along its plan an agent gets within
 // T_H, and the first state in that window whose leaving edge is a couple-edge, i.e. where it must
-// ask for collaboration and, one state before, wait for the replies (DESIGN.md Semantics 9).
+// ask for collaboration and, one state before, wait for the replies (docs/design.md §3.9).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// The optimal lasso plan of one agent (DESIGN.md Semantics 7, Sec. IV-B): a prefix from the start
+// The optimal lasso plan of one agent (docs/design.md §3.7, Sec. IV-B): a prefix from the start
 // state to an accepting state a and the cheapest cycle a → … → a, minimising
 // cost(prefix) + α·cost(suffix), reconstituted as one sequence with split index γ and `req` marks.
 //

@@ -66,7 +66,7 @@ class Path {
   std::uint32_t size_ = 0;
 };
 
-// A lasso plan (DESIGN.md Semantics 7): states [0, γ) are the prefix, [γ, size) the suffix; the
+// A lasso plan (docs/design.md §3.7): states [0, γ) are the prefix, [γ, size) the suffix; the
 // suffix starts at the accepting state and its last state's edge returns to states[γ], so the
 // suffix is a cycle of size − γ ≥ 1 edges.
 class Plan : public Path {

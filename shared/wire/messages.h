@@ -22,7 +22,7 @@ enum class MessageType : std::uint8_t {
   kHello = 1,
   kHelloAck = 2,
   kHelloProof = 3,
-  // Between agents (DESIGN.md Semantics 9-10), tagged with the session key.
+  // Between agents (docs/design.md §3.9–3.10), tagged with the session key.
   kHeartbeat = 4,
   kRequest = 5,
   kBid = 6,

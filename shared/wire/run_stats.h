@@ -1,5 +1,5 @@
 // How an agent reports its end-of-run counters to the host as kStats trace events
-// (control-protocol.md, kStats): `request_id` holds the StatsKind (absent means kSent), `other`
+// (docs/protocol.md §6.5): `request_id` holds the StatsKind (absent means kSent), `other`
 // the message type (kSent, kReceived) or the DropReason (kDropped), `value` the count. The same
 // DropReason codes name the reasons of kFrameDropped events during a run.
 #pragma once

@@ -1,4 +1,4 @@
-// Failures in a whole team (Sec. VI, DESIGN.md Semantics 10) on the in-process lockstep bus: a
+// Failures in a whole team (Sec. VI, docs/design.md §3.10) on the in-process lockstep bus: a
 // break and a crash of a collector, helpers failing while locked, several failures at once, a
 // failure during an election and an inheritor failing, each checked against the agents' own
 // view of who runs which task and against the trace.

@@ -125,7 +125,7 @@ TEST_CASE("labels are PropSets over the task's propositions, in their order") {
   CHECK(fts.labels == std::vector<PropSet>{0b100, 0b000, 0b010});
 }
 
-TEST_CASE("local and remote propositions follow DESIGN.md Semantics 3") {
+TEST_CASE("local and remote propositions follow docs/design.md §3.3") {
   const auto s = two_groups().build();
   const build::Fts collectors = build::build_fts(s, 0, std::vector<std::string>{"g", "d", "o"});
   CHECK(collectors.local == 0b011);

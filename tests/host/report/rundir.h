@@ -1,6 +1,6 @@
 // Test fixture: a run directory like `couplet run -o DIR` writes (scenario.json, trace.jsonl,
 // verify.json, summary.json), from the in-process simulator of tests/support/sim.h, with every
-// agent trace converted by the host's trace mapping (control-protocol v1) so the report sees the
+// agent trace converted by the host's trace mapping (docs/protocol.md) so the report sees the
 // fields a real run records (depart.to, elected.requester, replied.helper, stats...).
 #pragma once
 

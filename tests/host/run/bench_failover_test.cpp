@@ -31,7 +31,7 @@ TEST_CASE("bench failover crashes each collector and times the inheritance from 
   CHECK(r.out.find("scenario depot: 14 agent processes, 4 runs with one crash each") == 0);
   for (const char* c : {"\nc1 ", "\nc2 ", "\nc3 ", "\nc4 "})
     CHECK(r.out.find(c) != std::string::npos);
-  // Detection within 3 s + 1 tick (failures-contract.md), then an election, a move and the task.
+  // Detection within 3 s + 1 tick (docs/failures.md), then an election, a move and the task.
   const double warning = median_of(r.out, "crash -> Warning");
   CHECK(warning > 0.0);
   CHECK(warning <= 3.25);

@@ -1,4 +1,4 @@
-// Test helper: hand-written traces (trace-format v1 with the failure events of issue 6) on the
+// Test helper: hand-written traces (docs/trace-format.md, with the failure events) on the
 // door-small scenario with a second north holder, so one holder can inherit the collector's task
 // while the other keeps the north switch. Automaton states are chosen as a product run would:
 // the lowest Büchi successor whose guard holds on the label of the region left plus the remote

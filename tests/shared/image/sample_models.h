@@ -16,7 +16,7 @@ namespace couplet::image::testing {
 // Propositions: d (door, local), o and o2 (switches, remote), t (target, local).
 inline constexpr PropSet kD = 1u << 0, kO = 1u << 1, kO2 = 1u << 2, kT = 1u << 3;
 
-// A collector that must cross a door held open by two remote switches (DESIGN.md Semantics 6):
+// A collector that must cross a door held open by two remote switches (docs/design.md §3.6):
 // every edge leaving the door region is a couple-edge with τ = {o, o2}.
 inline ModelData small_model() {
   ModelData m;

@@ -55,7 +55,7 @@ Grid make_grid() {
     auto edge = [&](std::uint32_t qs, std::uint32_t qt, std::uint8_t req) {
       g.product.edges.push_back({state(from_cell, qs), state(to_cell, qt), w, req});
     };
-    // Guards read the label of the region being left (DESIGN.md Semantics 6).
+    // Guards read the label of the region being left (docs/design.md §3.6).
     edge(0, la ? 1 : 0, kNoRequirement);
     if (lb)
       edge(1, 2, 0);

@@ -1,5 +1,6 @@
-// Encoding, decoding, reassembly and the handshake must not touch the heap (DESIGN.md, Firmware
-// rules). This folder is its own executable because it replaces the global allocation functions.
+// Encoding, decoding, reassembly and the handshake must not touch the heap
+// (docs/firmware-rules.md). This folder is its own executable because it replaces the global
+// allocation functions.
 #include <doctest/doctest.h>
 
 #include "tests/support/counting_new.h"

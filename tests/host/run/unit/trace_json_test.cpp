@@ -1,5 +1,5 @@
 // The trace converter on hand-made wire::Trace sequences: the failure events of
-// failures-contract.md, the per-agent model switch (`model` events; `boot` resets it), unlock
+// docs/failures.md, the per-agent model switch (`model` events; `boot` resets it), unlock
 // reasons and the inheriting mode.
 #include <doctest/doctest.h>
 
