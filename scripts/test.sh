@@ -6,8 +6,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# Test-only tools: clang's libFuzzer runtime for the decoder fuzz run.
-test_packages=(clang-14 libclang-rt-14-dev)
+# Test-only tools: clang's libFuzzer runtime for the decoder fuzz run, Python 3 for the script
+# checks (citations).
+test_packages=(clang-14 libclang-rt-14-dev python3)
 missing=()
 for p in "${test_packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -36,3 +36,15 @@ endforeach()
 
 # Extra CTest entries (scripts, browser tests) live in tests/extra.cmake when present.
 include(${CMAKE_CURRENT_SOURCE_DIR}/extra.cmake OPTIONAL)
+
+# Every document the tree cites exists, with the sections cited (scripts/check_citations.py).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(COUPLET_PYTHON3 ${Python3_EXECUTABLE})
+else()
+  set(COUPLET_PYTHON3 python3)  # the test then fails, naming what is missing
+endif()
+add_test(NAME citations
+         COMMAND ${COUPLET_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_citations.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(citations PROPERTIES LABELS unit TIMEOUT 60)
