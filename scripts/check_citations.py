@@ -14,6 +14,7 @@ Checks every tracked text file (sources, scripts, build files, docs):
 per problem (file:line: what) otherwise.
 
 Usage: scripts/check_citations.py [ROOT]
+       scripts/check_citations.py --self-test   (the checker and the rewrite on made-up input)
 """
 
 import re
@@ -183,7 +184,70 @@ def check_file(root, docs, name, problems):
                             "the tree (scripts/fix_citations.py rewrites it)")
 
 
+SELF_TEST_DOC = """# Doc
+## 1. One
+### 1.2 Two
+## Plain heading
+"""
+SELF_TEST_BAD = {
+    "a.h": "// docs/doc.md §1.3\n",                     # no such section
+    "b.h": "// docs/doc.md §1–1.4\n",                   # the end of a range
+    "c.h": "// docs/doc.md §1 and §7\n",                # the second of a list
+    "d.h": "// docs/gone.md\n",                         # no such document
+    "e.h": "// DESIGN.md Semantics 3\n",                # a retired name
+    "f.h": "// (control-protocol v1)\n",                # a retired name without .md
+    "docs/g.md": "[x](doc.md#nope)\n",                 # no such anchor
+    "docs/h.md": "[x](../docs/none.md)\n",             # a link that does not resolve
+    "docs/i.md": "[x](doc.md) §2\n",                    # a section after a link
+}
+SELF_TEST_GOOD = ("// docs/doc.md §1, docs/doc.md §1.2 and §1, docs/doc.md §1–1.2\n"
+                  "// https://example.com/x/NOTES.md, docs/trace-format.md (pending)\n")
+SELF_TEST_GOOD_MD = "[a](doc.md#1-one) [b](doc.md#plain-heading) [c](doc.md#doc) [d](trace-format.md)\n"
+
+
+def self_test():
+    """Runs the checker on a made-up tree: every bad form is caught, the good ones pass."""
+    import tempfile
+    failures = []
+    with tempfile.TemporaryDirectory() as tmp:
+        root = Path(tmp).resolve()
+        (root / "docs").mkdir()
+        (root / "docs/doc.md").write_text(SELF_TEST_DOC, encoding="utf-8")
+        (root / "good.h").write_text(SELF_TEST_GOOD, encoding="utf-8")
+        (root / "docs/good.md").write_text(SELF_TEST_GOOD_MD, encoding="utf-8")
+        for name, text in SELF_TEST_BAD.items():
+            (root / name).write_text(text, encoding="utf-8")
+        docs = Docs(root)
+        for name in ["good.h", "docs/good.md", "docs/doc.md", *SELF_TEST_BAD]:
+            problems = []
+            check_file(root, docs, name, problems)
+            expected = 1 if name in SELF_TEST_BAD else 0
+            if len(problems) != expected:
+                failures.append(f"{name}: expected {expected} problem(s), got {problems}")
+    # The rewrite turns every old form into one this checker accepts, and is idempotent.
+    sys.dont_write_bytecode = True
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    import fix_citations
+    old = ("DESIGN.md Semantics 8–9; DESIGN.md, Firmware rules; STYLE.md, Networking without "
+           "heap churn; control-protocol.md, kStats; (trace-format v1); failures-contract.md; "
+           "notes/collaboration.md step 3; DESIGN.md Semantics 6 and 10")
+    new = fix_citations.rewrite(old)
+    want = ("docs/design.md §3.8–3.9; docs/firmware-rules.md; docs/style.md §4; "
+            "docs/protocol.md §6.5; (docs/trace-format.md); docs/failures.md; "
+            "docs/design.md §3.9, step 3; docs/design.md §3.6 and §3.10")
+    if new != want:
+        failures.append(f"fix_citations.rewrite gave {new!r}, expected {want!r}")
+    if fix_citations.rewrite(new) != new:
+        failures.append("fix_citations.rewrite is not idempotent")
+    for f in failures:
+        print(f"check_citations self-test: {f}")
+    print(f"check_citations self-test: {'FAILED' if failures else 'ok'}")
+    return 1 if failures else 0
+
+
 def main(argv):
+    if argv and argv[0] == "--self-test":
+        return self_test()
     root = Path(argv[0] if argv else Path(__file__).resolve().parent.parent).resolve()
     docs = Docs(root)
     problems = []

@@ -47,4 +47,6 @@ endif()
 add_test(NAME citations
          COMMAND ${COUPLET_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_citations.py
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(citations PROPERTIES LABELS unit TIMEOUT 60)
+add_test(NAME citations_selftest
+         COMMAND ${COUPLET_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_citations.py --self-test)
+set_tests_properties(citations citations_selftest PROPERTIES LABELS unit TIMEOUT 60)
