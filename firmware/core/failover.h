@@ -1,4 +1,4 @@
-// Failures and task inheritance (paper Sec. VI, Algorithm 4; Semantics 10): the inheritance
+// Failures and task inheritance (paper Sec. VI, Algorithm 4; docs/design.md §3.10): the inheritance
 // elections one agent keeps, the walk to a bridge into another group's product and back, and
 // what a break, a repair or a restart leaves to do. The AgentCore members that act on these
 // live in failover.cpp.

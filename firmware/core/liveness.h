@@ -1,5 +1,5 @@
-// Liveness (Semantics 10): what this agent knows of every agent — failed or not, whose task it
-// runs, when it was last heard — and the heartbeats within its group that tell a crash.
+// Liveness (docs/design.md §3.10): what this agent knows of every agent — failed or not, whose task
+// it runs, when it was last heard — and the heartbeats within its group that tell a crash.
 #pragma once
 
 #include <array>

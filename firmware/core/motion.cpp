@@ -173,7 +173,7 @@ bool Motion::may_leave(bool serving, std::optional<std::uint32_t> covered) const
   if (on_detour_) return !(index_ == detour_via_ && serving);
   if (detour_pending_) return true;
   // Leaving a req state crosses its couple-edge; entering one starts the coupled stay
-  // (Semantics 9: wait at the predecessor until every proposition is replied).
+  // (docs/design.md §3.9: wait at the predecessor until every proposition is replied).
   if (plan_.requirement(index_) != planner::kNoRequirement && covered != index_) return false;
   const std::uint32_t n = plan_.next(index_);
   if (plan_.requirement(n) != planner::kNoRequirement && covered != n) return false;

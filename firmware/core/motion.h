@@ -1,5 +1,6 @@
-// Where the agent walks (Semantics 8–9): its lasso plan, or a helper's detour R+ back into it,
-// and how far along the current edge it is. No messages, no traces: the core orders the rest.
+// Where the agent walks (docs/design.md §3.8–3.9): its lasso plan, or a helper's detour R+ back
+// into it, and how far along the current edge it is. No messages, no traces: the core orders the
+// rest.
 #pragma once
 
 #include <cstdint>

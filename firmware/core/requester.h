@@ -1,4 +1,4 @@
-// The requester role (Algorithm 2, Semantics 9): this agent's own request for the next
+// The requester role (Algorithm 2, docs/design.md §3.9): this agent's own request for the next
 // couple-edge within its horizon — who replied for which proposition, when to send it again,
 // and whom to confirm when it leaves the coupled region.
 #pragma once

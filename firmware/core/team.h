@@ -27,8 +27,8 @@ inline constexpr std::size_t kMaxElections = kMaxAgents;
 inline constexpr std::size_t kMaxServed = 32;     // requests a locked helper serves at once
 inline constexpr std::size_t kMaxFailovers = 16;  // inheritance elections remembered at once
 
-// Liveness (Semantics 10): every agent sends a Heartbeat to the members of its group once per
-// kHeartbeatSeconds; a member silent for kHeartbeatMisses periods has crashed.
+// Liveness (docs/design.md §3.10): every agent sends a Heartbeat to the members of its group once
+// per kHeartbeatSeconds; a member silent for kHeartbeatMisses periods has crashed.
 inline constexpr double kHeartbeatSeconds = 1.0;
 inline constexpr std::uint32_t kHeartbeatMisses = 3;
 

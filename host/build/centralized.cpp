@@ -217,7 +217,7 @@ class JointModel {
       bool dead = false;
       for (std::size_t i = 0; i < n && !dead; ++i) {
         const GroupModel& gm = groups_[agents_[i].group];
-        // Semantics 4: the global label of the state being left, restricted to i's task.
+        // docs/design.md §3.4: the global label of the state being left, restricted to i's task.
         PropSet label = 0;
         for (scenario::RegionId r : occupied) label |= gm.region_label[r];
         enabled[i].clear();

@@ -75,8 +75,8 @@ Fts build_fts(const Scenario& scenario, std::size_t group_index,
                       "/workspace: region index " + std::to_string(r) + " is not in the workspace");
   fts.props.assign(props.begin(), props.end());
 
-  // Semantics 3: local if it labels a region of this partial workspace, remote if only regions of
-  // other groups' partial workspaces; a proposition no agent can make true is an error.
+  // docs/design.md §3.3: local if it labels a region of this partial workspace, remote if only
+  // regions of other groups' partial workspaces; a proposition no agent can make true is an error.
   for (std::size_t bit = 0; bit < props.size(); ++bit) {
     const std::string& p = props[bit];
     bool local = false;

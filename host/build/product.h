@@ -1,4 +1,4 @@
-// A group's complete agent model C_n (paper Sec. IV-A, Algorithm 1; DESIGN.md Semantics 6): the
+// A group's complete agent model C_n (paper Sec. IV-A, Algorithm 1; docs/design.md §3.6): the
 // reachable part of FTS × NBA, with couple-edges where a guard needs remote propositions, and its
 // conversion to the content of a model image.
 #pragma once
@@ -53,9 +53,9 @@ struct Product {
   [[nodiscard]] std::optional<std::uint32_t> find(std::uint32_t region, std::uint32_t buchi) const;
 };
 
-// Algorithm 1 as fixed by Semantics 6: ⟨π_m, q_s⟩ → ⟨π_n, q_t⟩ when π_m → π_n in the FTS and the
-// guard of q_s → q_t holds on L(π_m); otherwise, when it holds on L(π_m) ∪ R for remote R, a
-// couple-edge with τ = smallest_requirement (Algorithm 1, lines 14–18). Only states reachable
+// Algorithm 1 as fixed by docs/design.md §3.6: ⟨π_m, q_s⟩ → ⟨π_n, q_t⟩ when π_m → π_n in the FTS
+// and the guard of q_s → q_t holds on L(π_m); otherwise, when it holds on L(π_m) ∪ R for remote R,
+// a couple-edge with τ = smallest_requirement (Algorithm 1, lines 14–18). Only states reachable
 // from ⟨start of each agent, initial NBA state⟩ are built. `nba.props` must be `fts.props`.
 // Throws UserError when there are more than kMaxRequirements distinct τ sets (naming the group),
 // std::invalid_argument when the automaton is malformed.

@@ -1,4 +1,4 @@
-// The true product (DESIGN.md Semantics 4 and 11): an agent's NBA read on the actual global label,
+// The true product (docs/design.md §3.4 and §3.11): an agent's NBA read on the actual global label,
 // with no couple-edges. The verifier checks executed runs against it; the centralized baseline
 // searches it jointly.
 #pragma once
@@ -30,8 +30,8 @@ void check_well_formed(const automata::Buchi& nba);
 [[nodiscard]] PropSet task_label(const automata::Buchi& nba,
                                  std::span<const std::string> true_props);
 
-// The propositions that hold while agents occupy `occupied` (Semantics 4: a proposition is true
-// iff some agent is in a region labelled with it), sorted and without duplicates.
+// The propositions that hold while agents occupy `occupied` (docs/design.md §3.4: a proposition is
+// true iff some agent is in a region labelled with it), sorted and without duplicates.
 [[nodiscard]] std::vector<std::string> true_propositions(
     const scenario::Workspace& workspace, std::span<const scenario::RegionId> occupied);
 

@@ -295,8 +295,8 @@ int run_check(const Args& args) {
   const bool graph = vm->count("graph") != 0;
   if (graph && !vm->count("json")) throw UserError("check: --graph needs --json");
   const sc::Scenario s = sc::load_scenario((*vm)["scenario"].as<std::string>());
-  // Semantics 3: every proposition local or remote, remote ones only positive (throws with the
-  // formula column otherwise).
+  // docs/design.md §3.3: every proposition local or remote, remote ones only positive (throws with
+  // the formula column otherwise).
   const auto classes = build::classify_propositions(s);
   std::vector<GroupFacts> facts;
   for (std::size_t i = 0; i < s.groups.size(); ++i) {

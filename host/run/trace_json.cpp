@@ -183,7 +183,7 @@ std::optional<trace::Body> TraceConverter::motion(const wire::Trace& t) {
     case E::kDepart: {
       auto b = placed<trace::Depart>(t);
       // `other` is the global region, right even when `next` is a state of the model this
-      // agent is about to switch to (a bridge, failures-contract.md).
+      // agent is about to switch to (a bridge, docs/failures.md).
       if (t.other)
         b.to = region_of(a, std::numeric_limits<std::uint32_t>::max(), *t.other);
       else if (t.request_id)
@@ -222,8 +222,8 @@ std::optional<trace::Body> TraceConverter::requesting(const wire::Trace& t) cons
   switch (t.event) {
     case E::kRequestSent:
     case E::kRequestResent:
-      // trace-format's `region` of a request is the coupled region, which the event does not
-      // carry; the requester's own state is still useful.
+      // docs/trace-format.md's `region` of a request is the coupled region, which the event does
+      // not carry; the requester's own state is still useful.
       return trace::Request{t.product_state, t.request_id, props(t.props), t.value / 1000.0,
                             t.event == E::kRequestResent ? 1 : 0};
     case E::kReplyReceived: {

@@ -109,7 +109,7 @@ void ProductChecker::check_start(std::size_t i, const Stay& s, bool first) {
 void ProductChecker::check_step(std::size_t i, const Stay& s, const Stay& n) {
   const AgentRun& a = replay_.agents[i];
   const GroupModel& m = model(a, s);
-  // The FTS edge (Semantics 2: induced subgraph plus waiting self-loops).
+  // The FTS edge (docs/design.md §3.2: induced subgraph plus waiting self-loops).
   bool fts_ok = m.in_workspace[s.region] && m.in_workspace[n.region];
   if (fts_ok && s.region != n.region) fts_ok = borders(s.region, n.region);
   if (!fts_ok) {

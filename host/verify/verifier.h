@@ -1,9 +1,9 @@
-// Run verification (DESIGN.md Semantics 11): replays a run's trace against the scenario and checks
+// Run verification (docs/design.md §3.11): replays a run's trace against the scenario and checks
 // that every agent's executed sequence of product states is a run of its *true* product (no
 // couple-edges) on the actual global labels, independent of what the agents claim. With failures
-// (Semantics 10) a run is split into segments by model switches and restarts, each checked in its
-// model's product; violations are attributed to injected failures or to the protocol, and the
-// progress of every task is counted across whoever ran it.
+// (docs/design.md §3.10) a run is split into segments by model switches and restarts, each checked
+// in its model's product; violations are attributed to injected failures or to the protocol, and
+// the progress of every task is counted across whoever ran it.
 //
 // The passes, in order: replay.h (stays, segments, locks, holds), labels.h (the global label),
 // product.h (start, step, bridge, guard), bounds.h (waits_forever, locked_forever, task_unheld);

@@ -23,7 +23,7 @@ enum class MessageType : std::uint8_t {
   kHello = 1,
   kHelloAck = 2,
   kHelloProof = 3,
-  // Between agents (DESIGN.md Semantics 9-10), tagged with the session key.
+  // Between agents (docs/design.md §3.9–3.10), tagged with the session key.
   kHeartbeat = 4,
   kRequest = 5,
   kBid = 6,
@@ -103,7 +103,8 @@ struct HelloProof {
   bool operator==(const HelloProof&) const = default;
 };
 
-// 10 bytes. Liveness and the last known state, which a crash Warning repeats (Semantics 10).
+// 10 bytes. Liveness and the last known state, which a crash Warning repeats (docs/design.md
+// §3.10).
 struct Heartbeat {
   static constexpr MessageType kType = MessageType::kHeartbeat;
   std::uint32_t product_state = 0;  // < kMaxProductStates, in the model of `group`

@@ -1,5 +1,5 @@
-// Crash detection within a group (Semantics 10): a member silent for kHeartbeatMisses heartbeat
-// periods is lost, and the lowest-id live member still heard reports it.
+// Crash detection within a group (docs/design.md §3.10): a member silent for kHeartbeatMisses
+// heartbeat periods is lost, and the lowest-id live member still heard reports it.
 #include "firmware/core/liveness.h"
 
 #include <doctest/doctest.h>

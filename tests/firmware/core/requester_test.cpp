@@ -1,5 +1,5 @@
-// The own request (Algorithm 2, Semantics 9): which Replies count, whom a Confirm names, and
-// what a re-send asks for.
+// The own request (Algorithm 2, docs/design.md §3.9): which Replies count, whom a Confirm names,
+// and what a re-send asks for.
 #include "firmware/core/requester.h"
 
 #include <doctest/doctest.h>

@@ -365,7 +365,8 @@ TEST_CASE("no joint lasso when the helper can never reach its region") {
   CHECK(build::to_json(r)["found"] == false);
 }
 
-TEST_CASE("agents of one group see each other's labels in the joint product (Semantics 4)") {
+TEST_CASE(
+    "agents of one group see each other's labels in the joint product (docs/design.md §3.4)") {
   // p1 can never reach a itself; in the joint product its task []<> a holds while p2 stands on a.
   const auto s = ScenarioBuilder()
                      .region("x0", 0, 0)
@@ -487,7 +488,7 @@ Random random_instance(std::mt19937& rng) {
           for (int bit = 0; bit < 2; ++bit) {
             const int lit = pick(0, 3);  // absent twice as often
             if (lit == 1) cube.pos |= PropSet{1} << bit;
-            // Remote propositions only positively (Semantics 3).
+            // Remote propositions only positively (docs/design.md §3.3).
             if (lit == 2 && bit == 0) cube.neg |= PropSet{1} << bit;
           }
           e.guard.push_back(cube);
