@@ -22,9 +22,9 @@ import subprocess
 import sys
 from pathlib import Path
 
-# Documents that may be cited before they land in the tree: accepted while absent, checked like
-# any other once present. None today.
-PENDING: set[str] = set()
+# Documents that are cited before they land in the tree: accepted while absent, checked like any
+# other once present.
+PENDING = {"docs/trace-format.md"}
 
 # These two spell the old names on purpose.
 SKIP = {"scripts/fix_citations.py", "scripts/check_citations.py"}
@@ -194,7 +194,7 @@ SELF_TEST_BAD = {
     "b.h": "// docs/doc.md §1–1.4\n",                   # the end of a range
     "c.h": "// docs/doc.md §1 and §7\n",                # the second of a list
     "d.h": "// docs/gone.md\n",                         # no such document
-    "e.h": "// DESIGN.md docs/design.md §3.3\n",                # a retired name
+    "e.h": "// DESIGN.md Semantics 3\n",                # a retired name
     "f.h": "// (control-protocol v1)\n",                # a retired name without .md
     "docs/g.md": "[x](doc.md#nope)\n",                 # no such anchor
     "docs/h.md": "[x](../docs/none.md)\n",             # a link that does not resolve
@@ -228,9 +228,9 @@ def self_test():
     sys.dont_write_bytecode = True
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     import fix_citations
-    old = ("DESIGN.md docs/design.md §3.8–3.9; DESIGN.md, Firmware rules; STYLE.md, Networking without "
+    old = ("DESIGN.md Semantics 8–9; DESIGN.md, Firmware rules; STYLE.md, Networking without "
            "heap churn; control-protocol.md, kStats; (trace-format v1); failures-contract.md; "
-           "notes/collaboration.md step 3; DESIGN.md docs/design.md §3.6 and 10")
+           "notes/collaboration.md step 3; DESIGN.md Semantics 6 and 10")
     new = fix_citations.rewrite(old)
     want = ("docs/design.md §3.8–3.9; docs/firmware-rules.md; docs/style.md §4; "
             "docs/protocol.md §6.5; (docs/trace-format.md); docs/failures.md; "

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Rewrites citations of the first design notes to the documents in docs/.
 
-Comments written against those notes cite them as `DESIGN.md docs/design.md §3.7`, `DESIGN.md, Firmware
+Comments written against those notes cite them as `DESIGN.md Semantics 7`, `DESIGN.md, Firmware
 rules`, `STYLE.md`, `control-protocol.md`, `trace-format v1` or `failures-contract.md`. This
 script points each at the page that now holds it (docs/design.md §7 has the table). It is
 idempotent: run it again after merging, and it changes only what still needs changing.
