@@ -48,6 +48,88 @@ AgentStorage storage() {
           std::span<GroupInfo, kMaxGroups>(g_groups)};
 }
 
+namespace {
+
+// Every image, the inheritable tasks' too: a damaged one must not wait for a failure to show.
+Status check_images(const deploy::DeploymentView& d, BootMessage& msg) {
+  for (std::size_t i = 0; i < d.image_count(); ++i) {
+    const Result<image::ImageView> img = image::ImageView::from_bytes(d.image(i));
+    if (img.ok()) continue;
+    const char* owner = nullptr;
+    for (std::size_t g = 0; g < d.group_count() && owner == nullptr; ++g)
+      if (d.group(g).image_index == i) owner = d.group(g).name;
+    if (owner != nullptr) {
+      say(msg, "embedded model image for group '%s' is invalid: %s", Name(owner).text,
+          to_string(img.status()));
+    } else {
+      say(msg, "embedded model image %zu is invalid: %s", i, to_string(img.status()));
+    }
+    return img.status();
+  }
+  return Status::kOk;
+}
+
+// The sizes of the agent's own image, for --info and the boot log.
+void describe(const image::ImageView& img, BootInfo& out) {
+  out.image_bytes = img.size_bytes();
+  out.product_states = img.product_state_count();
+  out.product_edges = img.product_edge_count();
+  out.regions = img.region_count();
+  out.buchi_states = img.buchi_state_count();
+  out.requirements = img.requirement_count();
+}
+
+// The team as the record describes it: groups, propositions' providers and the run parameters.
+void fill_team(const deploy::DeploymentView& d, const AgentStorage& s, TeamView& team) {
+  for (std::size_t a = 0; a < d.agent_count(); ++a) s.agent_group[a] = d.peer(a).group;
+  for (std::size_t p = 0; p < d.prop_count(); ++p) s.prop_providers[p] = d.prop(p).provider_groups;
+  const deploy::Header& h = d.header();
+  team.self = d.self();
+  team.agent_count = d.agent_count();
+  team.agent_group = s.agent_group.first(d.agent_count());
+  team.prop_providers = s.prop_providers.first(d.prop_count());
+  team.tick = h.tick;
+  team.horizon = h.horizon;
+  team.ultimate_time = h.ultimate_time;
+  team.alpha = h.suffix_weight;
+  team.beta = h.help_weight;
+}
+
+// Groups: the virtual order O, capacities and the carried images. An inheritable task's model
+// must fit the inheritance store, or the failure would only show when it happens.
+Status load_groups(const deploy::DeploymentView& d, std::size_t my_group, const AgentStorage& s,
+                   BootMessage& msg) {
+  if (d.group_count() > kMaxGroups) {
+    say(msg, "embedded deployment record is invalid: %zu groups (at most %zu)", d.group_count(),
+        kMaxGroups);
+    return Status::kCapacityExceeded;
+  }
+  for (std::size_t g = 0; g < d.group_count(); ++g) {
+    const deploy::GroupEntry& ge = d.group(g);
+    GroupInfo& gi = s.groups[g];
+    gi.importance = ge.importance;
+    gi.inherits = ge.inherits;
+    gi.image = {};
+    if (ge.image_index == deploy::kNoImage || ge.image_index >= d.image_count()) continue;
+    gi.image = d.image(ge.image_index);
+    if (g == my_group) continue;
+    const Result<image::ImageView> other = image::ImageView::from_bytes(gi.image);
+    if (other.ok() && (other->product_state_count() > model::kMaxUnionStates ||
+                       other->product_edge_count() > model::kMaxUnionEdges ||
+                       other->region_count() > kMaxRegions)) {
+      say(msg,
+          "model image for group '%s' (a task this agent may inherit) does not fit the "
+          "inheritance store: %u states, %u edges (at most %zu, %zu)",
+          Name(ge.name).text, other->product_state_count(), other->product_edge_count(),
+          model::kMaxUnionStates, model::kMaxUnionEdges);
+      return Status::kCapacityExceeded;
+    }
+  }
+  return Status::kOk;
+}
+
+}  // namespace
+
 Status boot_agent(std::span<const std::uint8_t> record, bool plan, BootInfo& out, BootMessage& msg,
                   const RestartInfo* restart) {
   bool any = false;
@@ -71,21 +153,7 @@ Status boot_agent(std::span<const std::uint8_t> record, bool plan, BootInfo& out
   const Name my_id(me.id);
   const Name my_group(d.group(me.group).name);
 
-  // Every image, the inheritable tasks' too: a damaged one must not wait for a failure to show.
-  for (std::size_t i = 0; i < d.image_count(); ++i) {
-    const Result<image::ImageView> img = image::ImageView::from_bytes(d.image(i));
-    if (img.ok()) continue;
-    const char* owner = nullptr;
-    for (std::size_t g = 0; g < d.group_count() && owner == nullptr; ++g)
-      if (d.group(g).image_index == i) owner = d.group(g).name;
-    if (owner != nullptr) {
-      say(msg, "embedded model image for group '%s' is invalid: %s", Name(owner).text,
-          to_string(img.status()));
-    } else {
-      say(msg, "embedded model image %zu is invalid: %s", i, to_string(img.status()));
-    }
-    return img.status();
-  }
+  if (const Status st = check_images(d, msg); st != Status::kOk) return st;
   const std::uint32_t image_index = d.group(me.group).image_index;
   if (image_index == deploy::kNoImage || image_index >= d.image_count()) {
     say(msg, "no model image for group '%s' in the deployment record", my_group.text);
@@ -115,55 +183,12 @@ Status boot_agent(std::span<const std::uint8_t> record, bool plan, BootInfo& out
   out.group = me.group;
   out.image_index = image_index;
   out.images = static_cast<std::uint32_t>(d.image_count());
-  out.image_bytes = img.size_bytes();
-  out.product_states = img.product_state_count();
-  out.product_edges = img.product_edge_count();
-  out.regions = img.region_count();
-  out.buchi_states = img.buchi_state_count();
-  out.requirements = img.requirement_count();
+  describe(img, out);
 
   const AgentStorage s = storage();
-  for (std::size_t a = 0; a < d.agent_count(); ++a) s.agent_group[a] = d.peer(a).group;
-  for (std::size_t p = 0; p < d.prop_count(); ++p) s.prop_providers[p] = d.prop(p).provider_groups;
-  const deploy::Header& h = d.header();
   TeamView& team = out.team;
-  team.self = d.self();
-  team.agent_count = d.agent_count();
-  team.agent_group = s.agent_group.first(d.agent_count());
-  team.prop_providers = s.prop_providers.first(d.prop_count());
-  team.tick = h.tick;
-  team.horizon = h.horizon;
-  team.ultimate_time = h.ultimate_time;
-  team.alpha = h.suffix_weight;
-  team.beta = h.help_weight;
-  // Groups: the virtual order O, capacities and the carried images. An inheritable task's model
-  // must fit the inheritance store, or the failure would only show when it happens.
-  if (d.group_count() > kMaxGroups) {
-    say(msg, "embedded deployment record is invalid: %zu groups (at most %zu)", d.group_count(),
-        kMaxGroups);
-    return Status::kCapacityExceeded;
-  }
-  for (std::size_t g = 0; g < d.group_count(); ++g) {
-    const deploy::GroupEntry& ge = d.group(g);
-    GroupInfo& gi = s.groups[g];
-    gi.importance = ge.importance;
-    gi.inherits = ge.inherits;
-    gi.image = {};
-    if (ge.image_index == deploy::kNoImage || ge.image_index >= d.image_count()) continue;
-    gi.image = d.image(ge.image_index);
-    if (g == me.group) continue;
-    const Result<image::ImageView> other = image::ImageView::from_bytes(gi.image);
-    if (other.ok() && (other->product_state_count() > model::kMaxUnionStates ||
-                       other->product_edge_count() > model::kMaxUnionEdges ||
-                       other->region_count() > kMaxRegions)) {
-      say(msg,
-          "model image for group '%s' (a task this agent may inherit) does not fit the "
-          "inheritance store: %u states, %u edges (at most %zu, %zu)",
-          Name(ge.name).text, other->product_state_count(), other->product_edge_count(),
-          model::kMaxUnionStates, model::kMaxUnionEdges);
-      return Status::kCapacityExceeded;
-    }
-  }
+  fill_team(d, s, team);
+  if (const Status st = load_groups(d, me.group, s, msg); st != Status::kOk) return st;
   team.groups = s.groups.first(d.group_count());
   if (!plan) return Status::kOk;
 
