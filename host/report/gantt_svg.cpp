@@ -29,10 +29,6 @@ double nice_step(double min) {
   return 10.0 * p;
 }
 
-std::string seconds(double t) {
-  return format_number(t, 2) + " s";
-}
-
 }  // namespace
 
 double gantt_scale(double duration) {
@@ -118,8 +114,8 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
     for (const auto& sg : a.segments) {
       const bool normal = sg.state == AgentState::kNormal;
       const double x0 = x_of(sg.t0), w = std::max((sg.t1 - sg.t0) * pps, 0.0);
-      std::string tip =
-          a.id + " " + to_string(sg.state) + " " + format_number(sg.t0, 2) + "–" + seconds(sg.t1);
+      std::string tip = a.id + " " + to_string(sg.state) + " " + format_number(sg.t0, 2) + "–" +
+                        format_seconds(sg.t1);
       if (!sg.partners.empty())
         tip += (sg.state == AgentState::kLocked ? " serving " : " helped by ") +
                join(sg.partners, ", ");
@@ -198,7 +194,7 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
     o << "<line class=\"tie\" data-requester=\"" << xml_escape(g.requester) << "\" data-helper=\""
       << xml_escape(g.helper) << "\" x1=\"" << num(x) << "\" x2=\"" << num(x) << "\" y1=\""
       << num(y1) << "\" y2=\"" << num(y2) << "\"><title>" << xml_escape(g.helper) << " replies to "
-      << xml_escape(g.requester) << " at " << seconds(g.t_reply) << "</title></line>\n";
+      << xml_escape(g.requester) << " at " << format_seconds(g.t_reply) << "</title></line>\n";
   }
   o << "</g>\n";
 
@@ -208,8 +204,8 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
     for (const auto& m : tl.agents[i].marks) {
       const double x = x_of(m.t), cy = row_y[i] + kBarTop + kBar / 2;
       o << "<g class=\"mark\" data-kind=\"" << m.kind << "\" data-agent=\""
-        << xml_escape(tl.agents[i].id) << "\" data-t=\"" << num(m.t) << "\"><title>" << seconds(m.t)
-        << ": " << xml_escape(m.text) << "</title>";
+        << xml_escape(tl.agents[i].id) << "\" data-t=\"" << num(m.t) << "\"><title>"
+        << format_seconds(m.t) << ": " << xml_escape(m.text) << "</title>";
       if (m.kind == "break" || m.kind == "crash") {
         const char* c = m.kind == "crash" ? kCrashedColor : kBrokenColor;
         o << "<path d=\"M" << num(x - 6) << " " << num(cy - 6) << "l12 12m0 -12l-12 12\" stroke=\""

@@ -3,21 +3,12 @@
 #include <limits>
 
 #include "host/trace/write.h"
+#include "host/util/text.h"
 #include "shared/core/status.h"
 #include "shared/wire/run_stats.h"
 #include "shared/wire/trace_kinds.h"
 
 namespace couplet::run {
-namespace {
-
-// "p" + std::to_string(n) trips a GCC 12 -Wrestrict false positive; appending does not.
-std::string numbered(const char* prefix, std::size_t n) {
-  std::string s = prefix;
-  s += std::to_string(n);
-  return s;
-}
-
-}  // namespace
 
 std::vector<std::string> global_prop_names(const std::vector<image::ModelData>& models) {
   std::vector<std::string> names;

@@ -105,10 +105,10 @@ void task_unheld(const scenario::Scenario& sc, double bound, const Downtime& fai
       candidate = std::find(inherits.begin(), inherits.end(), group) != inherits.end();
     }
     const std::string held =
-        "held by nobody for " + seconds(u.to - u.from) + (u.open ? " (until the end)" : "");
+        "held by nobody for " + format_seconds(u.to - u.from) + (u.open ? " (until the end)" : "");
     if (!candidate) {
-      report.notes.push_back(agents[owner].id + "'s task " + held + " from t=" + seconds(u.from) +
-                             ": no live agent may inherit it");
+      report.notes.push_back(agents[owner].id + "'s task " + held + " from t=" +
+                             format_seconds(u.from) + ": no live agent may inherit it");
       continue;
     }
     replay.record(report, Violation::task_unheld(u.from, agents[owner].id, bound, held));

@@ -170,7 +170,7 @@ class Replayer {
     rec.rep.kind = kind;
     rec.rep.t = t;
     rec.rep.id = id;
-    rec.rep.cause = kind + " of " + out_.agents[a].id + " at " + seconds(t);
+    rec.rep.cause = kind + " of " + out_.agents[a].id + " at " + format_seconds(t);
     const auto& stays = out_.agents[a].stays;
     rec.region = stays.empty() ? kDead : static_cast<int>(stays.back().region);
     out_.failures.push_back(std::move(rec));

@@ -183,7 +183,7 @@ Report from_json(const Json& j) {
 namespace {
 
 std::string at(const std::optional<double>& t) {
-  return t ? "t=" + seconds(*t) : "never";
+  return t ? "t=" + format_seconds(*t) : "never";
 }
 
 std::string failure_block(const FailureReport& f) {

@@ -4,16 +4,6 @@
 
 namespace couplet::verify {
 
-std::string numbered(const char* prefix, std::size_t n) {
-  std::string s = prefix;
-  s += std::to_string(n);
-  return s;
-}
-
-std::string seconds(double t) {
-  return format_number(t, 2) + " s";
-}
-
 std::string state_text(const scenario::Scenario& s, scenario::RegionId r, std::uint32_t q) {
   return s.workspace.regions[r].id + ":q" + std::to_string(q);
 }
@@ -22,7 +12,7 @@ std::string props_text(PropSet set, const std::vector<std::string>& names) {
   std::vector<std::string> out;
   for (std::size_t i = 0; i < names.size(); ++i)
     if (set & (PropSet{1} << i)) out.push_back(names[i]);
-  std::string text = "{";  // appended: see numbered()
+  std::string text = "{";  // appended: see couplet::numbered()
   text += join(out, ", ");
   text += "}";
   return text;

@@ -6,14 +6,11 @@
 #include <vector>
 
 #include "host/scenario/scenario.h"
+#include "host/util/text.h"  // numbered, format_seconds
 #include "shared/logic/guard.h"
 
 namespace couplet::verify {
 
-// "q" + std::to_string(n) trips a GCC 12 -Wrestrict false positive; appending does not.
-[[nodiscard]] std::string numbered(const char* prefix, std::size_t n);
-// "12.5 s": two decimals at most.
-[[nodiscard]] std::string seconds(double t);
 // "region:q3".
 [[nodiscard]] std::string state_text(const scenario::Scenario& s, scenario::RegionId r,
                                      std::uint32_t q);

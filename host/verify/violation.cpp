@@ -107,27 +107,29 @@ Violation Violation::moved_while_broken(double t, std::string agent, std::string
 Violation Violation::waits_forever(double t, std::string agent, double bound, double waited,
                                    bool open) {
   return make(t, std::move(agent), ViolationKind::kWaitsForever, "", "",
-              "replies within " + seconds(bound),
-              "waited " + seconds(waited) + (open ? " (still waiting at the end)" : ""), kProtocol);
+              "replies within " + format_seconds(bound),
+              "waited " + format_seconds(waited) + (open ? " (still waiting at the end)" : ""),
+              kProtocol);
 }
 
 Violation Violation::locked_forever(double t, std::string agent, double bound, double locked,
                                     const std::vector<std::string>& requesters, bool open) {
   return make(t, std::move(agent), ViolationKind::kLockedForever, "", "",
-              "unlock within " + seconds(bound) + " of its requester's failure",
-              "locked " + seconds(locked) + " for " + join(requesters, ", ") + " (down)" +
+              "unlock within " + format_seconds(bound) + " of its requester's failure",
+              "locked " + format_seconds(locked) + " for " + join(requesters, ", ") + " (down)" +
                   (open ? ", still locked at the end" : ""),
               kProtocol);
 }
 
 Violation Violation::task_unheld(double t, std::string agent, double bound, std::string held) {
   return make(t, std::move(agent), ViolationKind::kTaskUnheld, "", "",
-              "an inheritor or a repair within " + seconds(bound), std::move(held), kProtocol);
+              "an inheritor or a repair within " + format_seconds(bound), std::move(held),
+              kProtocol);
 }
 
 Violation Violation::failure_missing(double t, std::string agent, const std::string& failure) {
   return make(t, std::move(agent), ViolationKind::kFailureMissing, "", "",
-              "a " + failure + " event near t=" + seconds(t), "none in the trace", kTrace);
+              "a " + failure + " event near t=" + format_seconds(t), "none in the trace", kTrace);
 }
 
 }  // namespace couplet::verify
