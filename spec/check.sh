@@ -30,7 +30,8 @@ run() {  # NAME SPIN_DEFINES CC_DEFINES PAN_ARGS
   depth="$(sed -n 's/.*depth reached \([0-9]*\),.*/\1/p' <<<"$out")"
   errors="$(sed -n 's/.*errors: \([0-9]*\).*/\1/p' <<<"$out")"
   printf '%-9s states %s  depth %s  memory %s MB  time %.1f s  errors %s\n' "$name" \
-    "${states:-?}" "${depth:-?}" "${mem:-?}" "$(echo "$end - $start" | bc)" "${errors:-?}"
+    "${states:-?}" "${depth:-?}" "${mem:-?}" "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" \
+    "${errors:-?}"
   if [ "${errors:-1}" != "0" ]; then
     echo "$out" | grep -E "assertion violated|acceptance cycle|invalid end state" || true
     [ -f protocol.pml.trail ] && "$here/trail.sh" "$work" | head -n 200
