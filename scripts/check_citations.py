@@ -50,14 +50,9 @@ RETIRED = [
 
 
 def text_files(root):
-    try:
-        out = subprocess.run(["git", "-C", str(root), "ls-files", "-co", "--exclude-standard"],
-                             check=True, capture_output=True, text=True).stdout
-        names = [n for n in out.splitlines() if n]
-    except (OSError, subprocess.CalledProcessError):
-        names = [str(p.relative_to(root)) for p in root.rglob("*")
-                 if p.is_file() and not any(part.startswith((".git", "build", "runs"))
-                                            for part in p.relative_to(root).parts)]
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from fix_citations import repo_files
+    names = repo_files(root)
     return sorted(n for n in names
                   if n not in SKIP and (root / n).is_file()
                   and (Path(n).suffix in TEXT_SUFFIXES or Path(n).name in TEXT_NAMES))

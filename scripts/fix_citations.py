@@ -68,16 +68,20 @@ TEXT_SUFFIXES = {".h", ".hpp", ".cpp", ".cc", ".c", ".py", ".sh", ".md", ".txt",
                  ".js", ".html", ".css", ".json", ".yml", ".yaml", ".tsv"}
 
 
-def tracked_files(root):
+def repo_files(root):
+    """Every file git tracks or would track below root (all files, outside a checkout)."""
     try:
         out = subprocess.run(["git", "-C", str(root), "ls-files", "-co", "--exclude-standard"],
                              check=True, capture_output=True, text=True).stdout
-        names = [n for n in out.splitlines() if n]
+        return [n for n in out.splitlines() if n]
     except (OSError, subprocess.CalledProcessError):
-        names = [str(p.relative_to(root)) for p in root.rglob("*")
-                 if p.is_file() and not any(part.startswith((".git", "build", "runs"))
-                                            for part in p.relative_to(root).parts)]
-    return sorted(n for n in names
+        return [str(p.relative_to(root)) for p in root.rglob("*")
+                if p.is_file() and not any(part.startswith((".git", "build", "runs"))
+                                           for part in p.relative_to(root).parts)]
+
+
+def tracked_files(root):
+    return sorted(n for n in repo_files(root)
                   if n not in SKIP and (Path(n).suffix in TEXT_SUFFIXES
                                         or Path(n).name in ("CMakeLists.txt", "LABEL", "run")))
 
