@@ -64,12 +64,16 @@ void print_usage() {
       "  --at REGION  the global region index the robot stands at (with --restart)\n"
       "  --dead LIST  comma-separated agent indices that are down; the mesh is complete\n"
       "             without them\n"
+      "  --boot-timeout SECONDS  exit (code 6) when the mesh and the host link are not complete\n"
+      "             within this time (default 30 s + 0.1 s per agent; `couplet run` passes its "
+      "own)\n"
       "  --version  the version of this runtime\n"
       "  --help     this text\n"
       "\n"
       "exit codes: 0 stopped by the host, 2 refused at boot (invalid record or image, bad usage),\n"
       "3 lost the host during the run, 4 cannot listen on its port, 5 the agent core failed\n"
-      "during the run (the log and a fault trace say what and where)\n");
+      "during the run (the log and a fault trace say what and where), 6 no complete boot within\n"
+      "the boot bound\n");
 }
 
 int refuse(const BootMessage& msg) {
@@ -138,6 +142,7 @@ struct Options {
   bool restart = false;
   std::optional<std::uint16_t> at;
   std::bitset<kMaxAgents> dead;
+  std::int64_t boot_timeout_ms = 0;  // 0: the runtime's default bound
 };
 
 // A decimal number below `limit`, the whole string.
@@ -218,6 +223,7 @@ int run_agent(const Options& opt) {
                info.start, storage().core.plan().size());
 
   g_io.emplace(1);
+  g_runtime.set_boot_timeout_ms(opt.boot_timeout_ms);
   const auto tick_ms = static_cast<std::uint32_t>(h.tick * 1000.0f + 0.5f);
   if (g_runtime.start(*g_io, g_node, config, storage().core, storage().core.model(), tick_ms,
                       opt.restart) != Status::kOk) {
@@ -262,6 +268,17 @@ int main(int argc, char** argv) {
                      kMaxAgents, v);
         return 2;
       }
+      continue;
+    }
+    if (std::strcmp(argv[i], "--boot-timeout") == 0) {
+      const auto r = i + 1 < argc ? number(argv[i + 1], 86401) : std::nullopt;
+      if (!r || *r == 0) {
+        std::fprintf(stderr,
+                     "couplet-agent: --boot-timeout expects whole seconds from 1 to 86400\n");
+        return 2;
+      }
+      opt.boot_timeout_ms = static_cast<std::int64_t>(*r) * 1000;
+      ++i;
       continue;
     }
     if (std::strcmp(argv[i], "--version") == 0) {

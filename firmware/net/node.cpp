@@ -36,6 +36,14 @@ bool is_peer_type(std::uint8_t type) {
          type <= static_cast<std::uint8_t>(wire::MessageType::kReturn);
 }
 
+// IPv4 as it is; IPv6 folded (FNV-1a) into the same width. No allocation.
+std::uint32_t source_of(const asio::ip::address& a) {
+  if (a.is_v4()) return a.to_v4().to_uint();
+  std::uint32_t h = 2166136261u;
+  for (const std::uint8_t b : a.to_v6().to_bytes()) h = (h ^ b) * 16777619u;
+  return h;
+}
+
 }  // namespace
 
 std::int64_t steady_ms() {
@@ -94,13 +102,6 @@ std::uint16_t Node::free_link() const {
     if (pool_[i].state == Link::State::kIdle && !pool_[i].reading && !pool_[i].writing)
       return static_cast<std::uint16_t>(i);
   return kNoLink;
-}
-
-std::size_t Node::pending_accepts() const {
-  std::size_t n = 0;
-  for (const auto& l : pool_)
-    if (!l.initiator && l.state == Link::State::kHandshake) ++n;
-  return n;
 }
 
 bool Node::peer_open(std::uint16_t peer) const {
@@ -186,9 +187,38 @@ void Node::on_connect(std::uint16_t li, const boost::system::error_code& ec) {
   begin_link(li, true);
 }
 
+bool Node::is_stranger(std::size_t i) const {
+  const Link& l = pool_[i];
+  return !l.initiator && l.state == Link::State::kHandshake && !l.vouched;
+}
+
+void Node::enforce_pending_caps(std::uint16_t li) {
+  const std::uint32_t source = pool_[li].source;
+  std::size_t pending = 0, from_source = 0;
+  std::uint16_t oldest = kNoLink, oldest_here = kNoLink;
+  for (std::uint16_t i = 0; i < pool_.size(); ++i) {
+    const Link& l = pool_[i];
+    if (l.initiator || l.state != Link::State::kHandshake) continue;
+    ++pending;
+    if (l.source == source && !l.vouched) ++from_source;
+    if (i == li || !is_stranger(i)) continue;
+    if (oldest == kNoLink || l.accepted_ms < pool_[oldest].accepted_ms) oldest = i;
+    if (l.source == source &&
+        (oldest_here == kNoLink || l.accepted_ms < pool_[oldest_here].accepted_ms))
+      oldest_here = i;
+  }
+  std::uint16_t evict = kNoLink;
+  if (from_source > kMaxPendingPerSource) evict = oldest_here;
+  if (evict == kNoLink && pending > kMaxPending) evict = oldest;
+  // Every other slot holds a dialler that knows the key: the newcomer waits for a redial.
+  if (evict == kNoLink && (pending > kMaxPending || from_source > kMaxPendingPerSource)) evict = li;
+  if (evict == kNoLink) return;
+  bump(stats_.evicted);
+  close_link(evict);
+}
+
 void Node::start_accept() {
   if (stopping_ || accepting_ || !acceptor_) return;
-  if (pending_accepts() >= kMaxPending) return;  // retried by housekeeping
   const std::uint16_t li = free_link();
   if (li == kNoLink) return;
   Link& l = pool_[li];
@@ -215,7 +245,16 @@ void Node::on_accept(std::uint16_t li, const boost::system::error_code& ec) {
     if (!stopping_) arm_timer();  // accept again after a pause (e.g. out of descriptors)
     return;
   }
+  boost::system::error_code ignored;
+  const Tcp::endpoint from = l.socket->remote_endpoint(ignored);
+  l.source = source_of(from.address());
+  l.accepted_ms = steady_ms();
+  l.vouched = false;
   begin_link(li, false);
+  if (l.state == Link::State::kHandshake) {
+    l.deadline_ms = l.accepted_ms + kHelloTimeoutMs;  // a stranger's first word comes quickly
+    enforce_pending_caps(li);
+  }
   start_accept();
 }
 
@@ -302,7 +341,14 @@ void Node::on_read(std::uint16_t li, const boost::system::error_code& ec, std::s
 
 bool Node::dispatch(std::uint16_t li, const wire::Received& m) {
   Link& l = link(li);
-  if (l.state == Link::State::kHandshake) return handshake_step(li, m);
+  if (l.state == Link::State::kHandshake) {
+    const bool more = handshake_step(li, m);
+    if (more && !l.initiator && !l.vouched && l.state == Link::State::kHandshake) {
+      l.vouched = true;  // its first message was valid: the rest of the handshake's time is its
+      l.deadline_ms = l.accepted_ms + kHandshakeTimeoutMs;
+    }
+    return more;
+  }
   bump(stats_.received[m.header.type & 63u]);
   if (l.host) {
     events_->on_host_message(m);

@@ -38,14 +38,25 @@ using Acceptor = asio::basic_socket_acceptor<Tcp, Executor>;
 using SteadyClock = std::chrono::steady_clock;
 using Timer = asio::basic_waitable_timer<SteadyClock, asio::wait_traits<SteadyClock>, Executor>;
 
-inline constexpr std::size_t kMaxPending = 8;  // handshakes in progress on accepted sockets
+// Accepted sockets (docs/protocol.md §8). The listener never stops accepting: when kMaxPending
+// handshakes are in progress, or kMaxPendingPerSource from one address, the oldest *stranger*
+// (accepted, no valid first handshake message yet) is closed for the newcomer. A stranger gets
+// kHelloTimeoutMs to send that message, then kHandshakeTimeoutMs in all. Bound: a dialler whose
+// first message arrives with its connection (as every agent's does) is read in the reactor turn
+// that accepts it, is no longer a stranger, and finishes its handshake one round trip later,
+// however many silent or slow sockets arrive around it; an unlucky one is evicted at worst and
+// redials within kBackoffMaxMs.
+inline constexpr std::size_t kMaxPending = 8;
+inline constexpr std::size_t kMaxPendingPerSource = 6;
+inline constexpr std::int64_t kHelloTimeoutMs = 1000;
 // Links: one per peer, the pending handshakes, and slack for links still closing.
 inline constexpr std::size_t kPoolLinks = kMaxAgents + 2 * kMaxPending;
 inline constexpr std::size_t kRxBytes = 2048;      // >= one largest frame (wire::kMaxFrameSize)
 inline constexpr std::size_t kPeerTxBytes = 4096;  // a tick's frames to one peer, many times over
 inline constexpr std::size_t kHostTxBytes = 64 * 1024;  // a tick's traces (kMaxTraces frames) x 4
 inline constexpr std::uint32_t kMaxDropsPerLink = 64;   // refused frames before an open link closes
-inline constexpr std::int64_t kHandshakeTimeoutMs = 3000;  // an accepted stranger must be quick
+inline constexpr std::int64_t kHandshakeTimeoutMs =
+    3000;  // a whole handshake on an accepted socket
 // A peer we dialled may sit in a busy responder's accept backlog for a while (200 agents booting
 // on two cores); giving up early only costs a redial and another wait.
 inline constexpr std::int64_t kDialHandshakeTimeoutMs = 10000;
@@ -73,6 +84,7 @@ struct NodeConfig {
 struct NetStats {
   wire::DropCounters drops;              // every link's refused frames, summed when it closes
   std::uint32_t handshake_failures = 0;  // a bad Hello, ack or proof, or the timeout ran out
+  std::uint32_t evicted = 0;             // strangers closed to make room for a newer connection
   std::uint32_t refused = 0;             // authenticated, but not a peer this end accepts
   std::uint32_t closed_for_drops = 0;    // an open link closed after kMaxDropsPerLink
   std::uint32_t connect_failures = 0;
@@ -125,6 +137,11 @@ class Link {
   bool close_when_flushed = false;
   std::uint16_t peer = 0;  // whom we dialled, then who authenticated
   std::int64_t deadline_ms = 0;
+  // Accepted links: when, from which address (IPv4, or a hash of IPv6), and whether its first
+  // handshake message was valid (then it is no stranger and is not evicted).
+  std::int64_t accepted_ms = 0;
+  std::uint32_t source = 0;
+  bool vouched = false;
 };
 
 template <std::size_t kTx>
@@ -222,7 +239,9 @@ class Node {
     return li == kHostLink ? static_cast<const Link&>(host_) : static_cast<const Link&>(pool_[li]);
   }
   [[nodiscard]] std::uint16_t free_link() const;
-  [[nodiscard]] std::size_t pending_accepts() const;
+  // Keeps the accepted handshakes within kMaxPending and kMaxPendingPerSource after `li` joined.
+  void enforce_pending_caps(std::uint16_t li);
+  [[nodiscard]] bool is_stranger(std::size_t i) const;
 
   void dial(std::uint16_t li, std::uint16_t peer, const Tcp::endpoint& to);
   void dial_due(std::int64_t now);

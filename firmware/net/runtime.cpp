@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
+#include <span>
 
 #include "firmware/info/allocations.h"
 #include "firmware/net/handler_memory.h"
@@ -43,6 +45,9 @@ Status Runtime::start(asio::io_context& io, Node& node, const NodeConfig& config
   COUPLET_TRY(node.start(io, config, *this));
   std::fprintf(stderr, "couplet-agent: listening on port %u (unix ms %lld)\n", node.listen_port(),
                static_cast<long long>(unix_ms()));
+  if (boot_timeout_ms_ <= 0)
+    boot_timeout_ms_ = kBootTimeoutMs + kBootTimeoutPerAgentMs * std::int64_t{agent_count_};
+  node.wake_at(started_ms_ + boot_timeout_ms_);  // on_wakeup ends a boot that never completes
   if (agent_count_ == 1 && !have_host_) become_ready();
   return Status::kOk;
 }
@@ -54,14 +59,31 @@ void Runtime::on_link_up(std::uint16_t peer) {
     if (node_->mesh_complete()) become_ready();
     return;
   }
-  if (phase_ == Phase::kStopping || peer == wire::kHostSender) return;
+  if (phase_ == Phase::kStopping) return;
+  if (peer == wire::kHostSender) {
+    if (host_lost_ms_ >= 0)
+      std::fprintf(stderr, "couplet-agent: the host link is back after %lld ms\n",
+                   static_cast<long long>(steady_ms() - host_lost_ms_));
+    host_lost_ms_ = -1;
+    return;
+  }
   if (link_events_.push_back({peer, true}) != Status::kOk) ++stats_.ignored;
+  if (clock_ == wire::ClockMode::kLockstep && peer < kMaxAgents) {
+    // A replaced link: what the old one carried both ways may be lost. Both ends send their
+    // last two steps' frames again; each skips the copies of what it already has.
+    skip_[peer] = received_[peer];
+    resend_to(peer);
+  }
 }
 
 void Runtime::on_link_down(std::uint16_t peer) {
   if (phase_ == Phase::kStopping) return;
   if (peer == wire::kHostSender) {
     if (phase_ == Phase::kBooting) return;  // the node dials again
+    if (clock_ == wire::ClockMode::kRealtime && phase_ == Phase::kRunning) {
+      on_host_link_lost();
+      return;
+    }
     std::fprintf(stderr, "couplet-agent: lost the host link at tick %u; stopping\n", last_tick_);
     exit_code_ = kExitHostLost;
     phase_ = Phase::kStopping;
@@ -73,6 +95,15 @@ void Runtime::on_link_down(std::uint16_t peer) {
   // Realtime: a lost link is a crash to suspect now. Lockstep keeps to the heartbeat bound, which
   // every agent applies at the same tick.
   if (clock_ == wire::ClockMode::kRealtime) core_->peer_link_lost(peer);
+}
+
+void Runtime::on_host_link_lost() {
+  if (host_lost_ms_ >= 0) return;
+  host_lost_ms_ = steady_ms();
+  std::fprintf(stderr,
+               "couplet-agent: lost the host link at step %u; redialling for %lld ms before "
+               "stopping\n",
+               next_step_, static_cast<long long>(kHostGraceMs));
 }
 
 void Runtime::become_ready() {
@@ -100,6 +131,7 @@ void Runtime::on_peer_message(std::uint16_t peer, const wire::Received& m) {
                   std::is_same_v<T, wire::Reply> || std::is_same_v<T, wire::Confirm> ||
                   std::is_same_v<T, wire::Heartbeat> || std::is_same_v<T, wire::Warning> ||
                   std::is_same_v<T, wire::Inherit> || std::is_same_v<T, wire::Return>) {
+      if (!admit(peer, m.header.tick, m.header.type)) return true;
       // Counted even when it does not fit, so the lockstep count still adds up.
       if (clock_ == wire::ClockMode::kLockstep) count_arrival(m.header.tick);
       if (inbox_.full()) {
@@ -164,6 +196,88 @@ void Runtime::on_host_message(const wire::Received& m) {
     return;
   }
   ++stats_.ignored;
+}
+
+bool Runtime::admit(std::uint16_t peer, std::uint32_t stamp, std::uint8_t type) {
+  if (clock_ == wire::ClockMode::kLockstep) {
+    // An honest peer is at most one step ahead: the host's next Tick waits for this agent's
+    // TickDone. (A restarted agent learns where the run is from its first Tick.)
+    const bool bounded = phase_ == Phase::kRunning && !(restarted_ && stats_.steps == 0);
+    if (bounded && stamp > last_tick_ + 1) {
+      ++stats_.future_stamp;
+      return false;
+    }
+    StampCount& skip = skip_[peer][stamp % 2];
+    if (skip.stamp == stamp && skip.count > 0) {
+      --skip.count;
+      ++stats_.duplicates;
+      ++duplicates_[type & 63u];
+      return false;
+    }
+    StampCount& got = received_[peer][stamp % 2];
+    if (got.stamp != stamp) got = StampCount{stamp, 0};
+    ++got.count;
+    return true;
+  }
+  if (phase_ != Phase::kRunning) return true;
+  const double now_ms =
+      static_cast<double>(steady_ms() - origin_ms_) / period_ms_ * static_cast<double>(tick_ms_);
+  const bool too_far = static_cast<double>(stamp) > now_ms + kMaxAheadTicks * tick_ms_;
+  const bool early = stamp / tick_ms_ > next_step_;
+  if (too_far || (early && inbox_.size() >= kMaxEarlyInbox)) {
+    ++stats_.future_stamp;
+    return false;
+  }
+  return true;
+}
+
+void Runtime::retain(std::uint16_t to, std::uint32_t stamp, const wire::Message& m) {
+  constexpr std::size_t kHead = 9;
+  std::array<std::uint8_t, wire::kMaxFrameSize> payload;
+  const Result<std::size_t> n = wire::encode(m, payload);
+  if (!n.ok() || retained_size_ + kHead + *n > retained_.size()) {
+    ++stats_.retain_full;
+    return;
+  }
+  std::uint8_t* at = retained_.data() + retained_size_;
+  at[0] = static_cast<std::uint8_t>(to & 0xFF);
+  at[1] = static_cast<std::uint8_t>(to >> 8);
+  for (int b = 0; b < 4; ++b) at[2 + b] = static_cast<std::uint8_t>(stamp >> (8 * b));
+  at[6] = static_cast<std::uint8_t>(wire::type_of(m));
+  at[7] = static_cast<std::uint8_t>(*n & 0xFF);
+  at[8] = static_cast<std::uint8_t>(*n >> 8);
+  std::copy(payload.begin(), payload.begin() + static_cast<std::ptrdiff_t>(*n), at + kHead);
+  retained_size_ += kHead + *n;
+}
+
+namespace {
+
+// Calls f(to, stamp, type, payload, offset of the record) for every retained frame, in order.
+template <class F>
+void for_each_retained(std::span<const std::uint8_t> bytes, F f) {
+  constexpr std::size_t kHead = 9;
+  for (std::size_t at = 0; at + kHead <= bytes.size();) {
+    const std::uint8_t* r = bytes.data() + at;
+    const auto to = static_cast<std::uint16_t>(r[0] | (r[1] << 8));
+    std::uint32_t stamp = 0;
+    for (int b = 0; b < 4; ++b) stamp |= static_cast<std::uint32_t>(r[2 + b]) << (8 * b);
+    const std::size_t len = static_cast<std::size_t>(r[7] | (r[8] << 8));
+    f(to, stamp, r[6], bytes.subspan(at + kHead, len), at);
+    at += kHead + len;
+  }
+}
+
+}  // namespace
+
+void Runtime::resend_to(std::uint16_t peer) {
+  for_each_retained(std::span<const std::uint8_t>(retained_.data(), retained_size_),
+                    [&](std::uint16_t to, std::uint32_t stamp, std::uint8_t type,
+                        std::span<const std::uint8_t> payload, std::size_t) {
+                      if (to != peer) return;
+                      const Result<wire::Message> m = wire::decode(type, payload);
+                      if (m.ok() && node_->send_peer(peer, stamp, *m) == Status::kOk)
+                        ++stats_.resent;
+                    });
 }
 
 std::uint32_t Runtime::arrived(std::uint32_t tick) const {
@@ -248,17 +362,26 @@ void Runtime::step(std::uint32_t tick, std::uint32_t stamp) {
   // Lockstep: the messages stamped t-1. Realtime: those stamped up to now on the sender's clock;
   // one from a sender whose clock runs ahead waits, so no agent acts on a message before the
   // simulated time it was sent at, however late its own steps run.
-  const std::size_t n = collect_inbox(lockstep ? tick : tick + 1);
+  std::size_t n = collect_inbox(lockstep ? tick : tick + 1);
+  if (lockstep && restarted_ && stats_.steps == 0) {
+    // Sent again to this index on a new link, but meant for the process that crashed.
+    stats_.stale += static_cast<std::uint32_t>(n);
+    drop_front(n);
+    n = 0;
+  }
   last_tick_ = tick;
   report_network_events(stamp);
   const Status st = core_->step(tick, inbox_.span().first(n));
   drop_front(n);
   sent_to_.fill(0);
+  if (lockstep) forget_retained(stamp);
   for (const Outgoing& o : core_->outbox()) {
     const wire::Message msg = std::visit([](const auto& x) { return wire::Message(x); }, o.message);
     ++asked_[static_cast<std::uint8_t>(wire::type_of(msg)) & 63u];
-    if (node_->send_peer(o.to, stamp, msg) == Status::kOk && o.to < sent_to_.size())
+    if (node_->send_peer(o.to, stamp, msg) == Status::kOk && o.to < sent_to_.size()) {
       ++sent_to_[o.to];
+      if (lockstep) retain(o.to, stamp, msg);
+    }
   }
   for (const wire::Trace& t : core_->traces()) send_trace(stamp, t);
   const auto ns = static_cast<std::uint64_t>(
@@ -268,6 +391,20 @@ void Runtime::step(std::uint32_t tick, std::uint32_t stamp) {
   stats_.step_ns_max = std::max(stats_.step_ns_max, ns);
   // The step's messages and traces (its fault event among them) are out; nothing more is.
   if (st != Status::kOk) halt(st);
+}
+
+void Runtime::forget_retained(std::uint32_t stamp) {
+  std::size_t kept = 0;
+  for_each_retained(std::span<const std::uint8_t>(retained_.data(), retained_size_),
+                    [&](std::uint16_t, std::uint32_t s, std::uint8_t,
+                        std::span<const std::uint8_t> payload, std::size_t at) {
+                      const std::size_t len = 9 + payload.size();
+                      if (s + 1 < stamp) return;  // older than the step before this one
+                      if (kept != at)
+                        std::memmove(retained_.data() + kept, retained_.data() + at, len);
+                      kept += len;
+                    });
+  retained_size_ = kept;
 }
 
 void Runtime::send_trace(std::uint32_t stamp, wire::Trace t) {
@@ -306,12 +443,13 @@ std::array<std::uint32_t, static_cast<std::size_t>(wire::DropReason::kCount)> Ru
   at(R::kReplay) = c.replay;
   at(R::kWrongSender) = c.wrong_sender;
   at(R::kUnexpected) = c.unexpected;
-  at(R::kHandshake) = s.handshake_failures;
+  at(R::kHandshake) = s.handshake_failures + s.evicted;
   at(R::kRefused) = s.refused;
   at(R::kClosedForDrops) = s.closed_for_drops;
   at(R::kTxOverflow) = s.tx_overflow;
   at(R::kNotConnected) = s.not_connected;
   at(R::kInboxFull) = stats_.inbox_full;
+  at(R::kFutureStamp) = stats_.future_stamp;
   return d;
 }
 
@@ -345,8 +483,24 @@ void Runtime::report_network_events(std::uint32_t stamp) {
 }
 
 void Runtime::on_wakeup() {
-  if (phase_ != Phase::kRunning || clock_ != wire::ClockMode::kRealtime) return;
   const std::int64_t now = steady_ms();
+  if (phase_ == Phase::kBooting && now - started_ms_ >= boot_timeout_ms_) {
+    std::fprintf(stderr,
+                 "couplet-agent: no complete mesh and host link within %lld ms (%zu of %u peers, "
+                 "host link %s); exiting\n",
+                 static_cast<long long>(boot_timeout_ms_), node_->open_peers(), agent_count_ - 1u,
+                 node_->host_open() ? "open" : "not open");
+    stop(kExitBootTimeout);
+    return;
+  }
+  if (phase_ != Phase::kRunning || clock_ != wire::ClockMode::kRealtime) return;
+  if (host_lost_ms_ >= 0 && now - host_lost_ms_ >= kHostGraceMs) {
+    std::fprintf(stderr,
+                 "couplet-agent: the host link did not come back within %lld ms; stopping\n",
+                 static_cast<long long>(kHostGraceMs));
+    stop(kExitHostLost);
+    return;
+  }
   const auto due = [&](std::uint32_t k) {
     return origin_ms_ + static_cast<std::int64_t>(std::llround(period_ms_ * k));
   };
@@ -411,7 +565,10 @@ void Runtime::send_stats(std::uint32_t stamp) {
     // Lockstep: what the core sent (a frame to a dead link counts, as it would on a real network).
     const std::uint32_t sent = clock_ == wire::ClockMode::kLockstep ? asked_[type] : s.sent[type];
     if (sent > 0) emit(wire::StatsKind::kSent, type, sent);
-    if (s.received[type] > 0) emit(wire::StatsKind::kReceived, type, s.received[type]);
+    // Lockstep: a copy sent again over a new link is not received twice.
+    const std::uint32_t received =
+        s.received[type] - (clock_ == wire::ClockMode::kLockstep ? duplicates_[type] : 0);
+    if (received > 0) emit(wire::StatsKind::kReceived, type, received);
   }
   const auto drops = drop_totals();
   for (std::size_t r = 0; r < drops.size(); ++r) {

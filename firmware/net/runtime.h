@@ -20,13 +20,28 @@ namespace couplet::firmware::net {
 
 inline constexpr std::size_t kMaxInbox = 4096;        // peer messages buffered between steps
 inline constexpr std::uint32_t kMaxCatchUpSteps = 8;  // realtime: steps run back to back when late
+// Frames stamped for a later step than the next may take at most this much of the inbox; the
+// rest is kept for frames a step can consume (docs/protocol.md §8).
+inline constexpr std::size_t kMaxEarlyInbox = kMaxInbox / 2;
+// Realtime: a frame stamped more than this many ticks ahead of the own clock is dropped.
+inline constexpr std::uint32_t kMaxAheadTicks = 4;
+// Lockstep: the frames of the last two steps, kept (encoded, kRetainBytes in all) to be sent
+// again when a link to their peer is replaced, so that the counts in TickDone stay true.
+inline constexpr std::size_t kRetainBytes = 32 * 1024;
+// An agent that has not completed its mesh and host link within this bound exits
+// (kExitBootTimeout). `couplet run` passes its own boot timeout plus a margin instead.
+inline constexpr std::int64_t kBootTimeoutMs = 30000;
+inline constexpr std::int64_t kBootTimeoutPerAgentMs = 100;
+// Realtime: after losing the host link the agent redials and keeps stepping for this long.
+inline constexpr std::int64_t kHostGraceMs = 2000;
 
 // Exit codes of couplet-agent.
-inline constexpr int kExitStopped = 0;    // Stop from the host
-inline constexpr int kExitBadImage = 2;   // refused at boot (record, image, start state)
-inline constexpr int kExitHostLost = 3;   // the control link died during the run
-inline constexpr int kExitNetwork = 4;    // cannot listen
-inline constexpr int kExitCoreFault = 5;  // the agent core failed during the run (a fault trace)
+inline constexpr int kExitStopped = 0;      // Stop from the host
+inline constexpr int kExitBadImage = 2;     // refused at boot (record, image, start state)
+inline constexpr int kExitHostLost = 3;     // the control link died during the run
+inline constexpr int kExitNetwork = 4;      // cannot listen
+inline constexpr int kExitCoreFault = 5;    // the agent core failed during the run (a fault trace)
+inline constexpr int kExitBootTimeout = 6;  // no complete mesh and host link within the boot bound
 
 enum class Phase : std::uint8_t { kBooting, kReady, kRunning, kStopping };
 
@@ -35,6 +50,11 @@ struct RuntimeStats {
   std::uint64_t step_ns_total = 0;
   std::uint64_t step_ns_max = 0;
   std::uint32_t inbox_full = 0;
+  std::uint32_t future_stamp = 0;  // stamped too far ahead, or no room left for early frames
+  std::uint32_t duplicates = 0;    // lockstep: frames sent again on a new link that were in
+  std::uint32_t stale = 0;         // a restarted agent: frames meant for its previous process
+  std::uint32_t resent = 0;        // lockstep: frames sent again after a link was replaced
+  std::uint32_t retain_full = 0;   // frames that could not be kept for sending again
   std::uint32_t ignored = 0;  // peer messages the core does not handle (Warning, ...) and strays
   std::uint64_t boot_allocations = 0;
   std::int64_t mesh_ms = 0;  // from start() to a complete mesh
@@ -51,6 +71,9 @@ class Runtime final : public NodeEvents {
   [[nodiscard]] Status start(asio::io_context& io, Node& node, const NodeConfig& config,
                              AgentCore& core, const ModelView& model, std::uint32_t tick_ms,
                              bool restarted = false);
+
+  // Replaces the boot bound (kBootTimeoutMs + kBootTimeoutPerAgentMs per agent); before start().
+  void set_boot_timeout_ms(std::int64_t ms) { boot_timeout_ms_ = ms; }
 
   [[nodiscard]] int exit_code() const { return exit_code_; }
   [[nodiscard]] Phase phase() const { return phase_; }
@@ -74,7 +97,22 @@ class Runtime final : public NodeEvents {
     bool up = false;
   };
 
+  // Per (peer, stamp) frame counts of the last two stamps (slot: stamp % 2).
+  struct StampCount {
+    std::uint32_t stamp = 0xFFFFFFFFu;
+    std::uint32_t count = 0;
+  };
+  using PeerCounts = std::array<std::array<StampCount, 2>, kMaxAgents>;
+
   void become_ready();
+  // false when the frame stamped `stamp` from `peer` is to be dropped: too far ahead, no room
+  // for early frames, or (lockstep) a copy sent again on a new link of one already here.
+  [[nodiscard]] bool admit(std::uint16_t peer, std::uint32_t stamp, std::uint8_t type);
+  void retain(std::uint16_t to, std::uint32_t stamp, const wire::Message& m);
+  void resend_to(std::uint16_t peer);
+  // Lockstep, before step `stamp` sends: keeps only the frames of the step before it.
+  void forget_retained(std::uint32_t stamp);
+  void on_host_link_lost();
   void try_step();
   void step(std::uint32_t tick, std::uint32_t stamp);
   // Puts the messages of this step (stamped before `before_tick`) at the front of inbox_ in
@@ -110,6 +148,8 @@ class Runtime final : public NodeEvents {
   Phase phase_ = Phase::kBooting;
   int exit_code_ = kExitStopped;
   std::int64_t started_ms_ = 0;
+  std::int64_t boot_timeout_ms_ = 0;  // 0: the default bound
+  std::int64_t host_lost_ms_ = -1;    // realtime: when the host link went down, -1 while it is up
   wire::ClockMode clock_ = wire::ClockMode::kLockstep;
 
   // Lockstep.
@@ -119,6 +159,12 @@ class Runtime final : public NodeEvents {
   std::uint32_t last_tick_ = 0;
   std::array<std::uint16_t, kMaxAgents> sent_to_{};
   std::array<std::uint32_t, 64> asked_{};  // peer frames the core sent, by type
+  PeerCounts received_{};                  // frames from each peer by stamp
+  PeerCounts skip_{};                      // of those, how many a new link's first frames repeat
+  std::array<std::uint32_t, 64> duplicates_{};  // such copies, by type
+  // Retained frames: (to u16, stamp u32, type u8, length u16, payload) back to back.
+  std::array<std::uint8_t, kRetainBytes> retained_{};
+  std::size_t retained_size_ = 0;
 
   // Realtime.
   std::int64_t origin_ms_ = 0;  // steady clock reading at simulated time 0

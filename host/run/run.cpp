@@ -12,6 +12,7 @@
 #include <memory>
 #include <set>
 
+#include "host/run/control_port.h"
 #include "host/run/deployment_info.h"
 #include "host/run/process.h"
 #include "host/run/trace_json.h"
@@ -29,7 +30,6 @@ namespace asio = boost::asio;
 using Tcp = asio::ip::tcp;
 using Clock = std::chrono::steady_clock;
 
-constexpr std::size_t kHostRxBytes = 1 << 16;
 constexpr auto kPollPeriod = std::chrono::milliseconds(20);
 constexpr auto kProgressPeriod = std::chrono::milliseconds(200);
 constexpr std::int64_t kRealtimeLeadMs = 300;  // Start → simulated time 0
@@ -71,25 +71,10 @@ struct FailureEvent {
   double at = 0.0;  // seconds (realtime)
 };
 
-// One agent's control connection on the host side.
-struct Connection {
-  explicit Connection(asio::io_context& io) : socket(io) {}
-  Tcp::socket socket;
-  std::unique_ptr<wire::PeerSessionBuffer<kHostRxBytes>> rx =
-      std::make_unique<wire::PeerSessionBuffer<kHostRxBytes>>();
-  wire::Handshake handshake;
-  wire::Key tx_key;
-  std::optional<std::uint16_t> agent;  // once authenticated
-  std::vector<std::uint8_t> pending;   // frames waiting for the socket
-  std::vector<std::uint8_t> in_flight;
-  bool writing = false;
-  bool closed = false;
-};
-
 struct AgentState {
   AgentProcess process;
   AgentOutcome outcome;
-  Connection* connection = nullptr;
+  ControlLink* connection = nullptr;
   bool eof = false;  // its control connection ended
   std::optional<Clock::time_point> ended_at;
   std::uint32_t done_tick = 0;  // last TickDone
@@ -111,7 +96,11 @@ class Orchestrator {
         options_(options),
         ticks_(ticks),
         duration_(duration),
-        acceptor_(io_),
+        control_(
+            io_, info_.key, info_.agents.size(),
+            {[this](ControlLink* c) { on_link(c); },
+             [this](ControlLink* c, const wire::Received& m) { on_agent_message(*c->agent, m); },
+             [this](ControlLink* c) { on_link_closed(c); }}),
         poll_timer_(io_),
         signals_(io_, SIGINT, SIGTERM),
         encoder_(wire::kHostSender) {
@@ -154,13 +143,16 @@ class Orchestrator {
 
  private:
   void listen();
-  void start_accept();
   void spawn_all();
-  void start_read(Connection* c);
-  void on_frame(Connection* c, const wire::Received& m);
-  void send(Connection* c, std::uint32_t tick, const wire::Message& m);
-  void start_write(Connection* c);
-  void close(Connection* c);
+  void on_link(ControlLink* c);
+  void on_link_closed(ControlLink* c);
+  // An agent gives up booting a little after the host would: no orphan outlives a dead host.
+  [[nodiscard]] std::vector<std::string> boot_bound_args() const {
+    return {"--boot-timeout", std::to_string(static_cast<long>(std::ceil(boot_timeout_)) + 5)};
+  }
+  void send(ControlLink* c, std::uint32_t tick, const wire::Message& m) {
+    control_.send(c, tick, m);
+  }
   void on_agent_message(std::uint16_t agent, const wire::Received& m);
   void all_booted();
   void send_tick();
@@ -187,11 +179,10 @@ class Orchestrator {
   double duration_;
 
   asio::io_context io_;
-  Tcp::acceptor acceptor_;
+  ControlPort control_;
   asio::steady_timer poll_timer_;
   asio::signal_set signals_;
   wire::FrameEncoder encoder_;
-  std::vector<std::unique_ptr<Connection>> connections_;
   std::vector<AgentState> agents_;
   std::vector<FailureEvent> failure_events_;  // sorted by (tick, failures first, agent)
   std::size_t next_failure_ = 0;
@@ -227,33 +218,7 @@ void Orchestrator::listen() {
       asio::ip::make_address(info_.control_host.empty() ? "127.0.0.1" : info_.control_host, ec),
       info_.control_port);
   if (ec) throw UserError("control host '" + info_.control_host + "' is not a numeric address");
-  acceptor_.open(at.protocol(), ec);
-  if (!ec) acceptor_.set_option(Tcp::acceptor::reuse_address(true), ec);
-  if (!ec) acceptor_.bind(at, ec);
-  if (!ec) acceptor_.listen(asio::socket_base::max_listen_connections, ec);
-  if (ec)
-    throw UserError("cannot listen for the agents on " + at.address().to_string() + ":" +
-                    std::to_string(at.port()) + ": " + ec.message());
-  start_accept();
-}
-
-void Orchestrator::start_accept() {
-  auto c = std::make_unique<Connection>(io_);
-  Connection* raw = c.get();
-  connections_.push_back(std::move(c));
-  acceptor_.async_accept(raw->socket, [this, raw](const boost::system::error_code& ec) {
-    if (ec) {
-      raw->closed = true;
-      return;
-    }
-    boost::system::error_code ignored;
-    raw->socket.set_option(Tcp::no_delay(true), ignored);
-    raw->rx->reset(info_.key);
-    raw->tx_key = info_.key;
-    raw->handshake.start_responder(info_.key, wire::kHostSender, wire::random_nonce());
-    start_read(raw);
-    if (phase_ != Phase::kDone) start_accept();
-  });
+  control_.listen(at);
 }
 
 void Orchestrator::spawn_all() {
@@ -263,117 +228,22 @@ void Orchestrator::spawn_all() {
   for (std::size_t i = agents_.size(); i-- > 0;) {
     AgentState& a = agents_[i];
     a.outcome.log_path = (logs / (a.outcome.id + ".log")).string();
-    a.process.spawn(info_.agents[i].path, a.outcome.log_path);
+    a.process.spawn(info_.agents[i].path, a.outcome.log_path, boot_bound_args());
     a.outcome.pid = a.process.pid();
     a.outcome.exit = "running";
   }
 }
 
-void Orchestrator::start_read(Connection* c) {
-  const auto space = c->rx->writable();
-  if (space.empty()) {
-    close(c);
-    return;
-  }
-  c->socket.async_read_some(
-      asio::buffer(space.data(), space.size()),
-      [this, c](const boost::system::error_code& ec, std::size_t n) {
-        if (c->closed) return;
-        if (ec) {
-          c->rx->end_of_stream();
-          close(c);
-          return;
-        }
-        c->rx->commit(n);
-        wire::Received m;
-        for (;;) {
-          const std::uint64_t before = c->rx->drops().frames();
-          const wire::StreamEvent ev = c->rx->poll(m);
-          if (ev == wire::StreamEvent::kClose || (!c->agent && c->rx->drops().frames() != before)) {
-            close(c);  // a stranger or a broken stream on the control port
-            return;
-          }
-          if (ev == wire::StreamEvent::kNeedMore) break;
-          on_frame(c, m);
-          if (c->closed) return;
-        }
-        start_read(c);
-      });
+void Orchestrator::on_link(ControlLink* c) {
+  AgentState& a = agents_[*c->agent];
+  a.connection = c;  // the port closes the link it replaces
+  a.eof = false;
+  a.outcome.connected = true;
 }
 
-void Orchestrator::on_frame(Connection* c, const wire::Received& m) {
-  if (c->agent) {
-    on_agent_message(*c->agent, m);
-    return;
-  }
-  const std::uint16_t sender = m.header.sender;
-  if (const auto* hello = std::get_if<wire::Hello>(&m.message)) {
-    const auto ack = c->handshake.on_hello(sender, *hello);
-    if (!ack.ok() || hello->agent >= agents_.size()) {
-      close(c);
-      return;
-    }
-    send(c, 0, *ack);
-    return;
-  }
-  if (const auto* proof = std::get_if<wire::HelloProof>(&m.message)) {
-    if (c->handshake.on_proof(sender, *proof) != Status::kOk) {
-      close(c);
-      return;
-    }
-    const std::uint16_t agent = *c->handshake.peer();
-    AgentState& a = agents_[agent];
-    if (a.connection != nullptr && !a.connection->closed) {
-      close(c);  // one control link per agent
-      return;
-    }
-    c->agent = agent;
-    c->rx->set_session_key(c->handshake.session_key());
-    c->tx_key = c->handshake.session_key();
-    a.connection = c;
-    a.outcome.connected = true;
-    return;
-  }
-  close(c);
-}
-
-void Orchestrator::send(Connection* c, std::uint32_t tick, const wire::Message& m) {
-  if (c == nullptr || c->closed) return;
-  std::array<std::uint8_t, wire::kMaxFrameSize> frame;
-  const auto n = encoder_.encode(c->tx_key, tick, m, frame);
-  if (!n.ok())
-    throw std::logic_error(std::string("cannot encode a control frame: ") + to_string(n.status()));
-  c->pending.insert(c->pending.end(), frame.begin(), frame.begin() + static_cast<long>(*n));
-  start_write(c);
-}
-
-void Orchestrator::start_write(Connection* c) {
-  if (c->writing || c->pending.empty() || c->closed) return;
-  c->in_flight.swap(c->pending);
-  c->pending.clear();
-  c->writing = true;
-  asio::async_write(c->socket, asio::buffer(c->in_flight),
-                    [this, c](const boost::system::error_code& ec, std::size_t) {
-                      c->writing = false;
-                      c->in_flight.clear();
-                      if (c->closed) return;
-                      if (ec) {
-                        close(c);
-                        return;
-                      }
-                      start_write(c);
-                    });
-}
-
-void Orchestrator::close(Connection* c) {
-  if (c->closed) return;
-  c->closed = true;
-  boost::system::error_code ignored;
-  c->socket.close(ignored);
-  if (c->agent) {
-    AgentState& a = agents_[*c->agent];
-    if (a.connection == c) a.eof = true;
-  }
+void Orchestrator::on_link_closed(ControlLink* c) {
+  AgentState& a = agents_[*c->agent];
+  if (a.connection == c) a.eof = true;
 }
 
 void Orchestrator::on_agent_message(std::uint16_t agent, const wire::Received& m) {
@@ -535,7 +405,7 @@ void Orchestrator::crash(std::uint16_t agent, std::uint32_t stamp, std::uint32_t
   a.outcome.exit = "crashed (injected)";
   a.outcome.exit_code = st.code;
   a.outcome.exit_signal = st.signal;
-  if (a.connection != nullptr) close(a.connection);
+  if (a.connection != nullptr) control_.close(a.connection);
   a.connection = nullptr;
   a.eof = false;
   a.down = true;
@@ -559,6 +429,7 @@ void Orchestrator::restart(std::uint16_t agent, std::uint32_t tick) {
     args.push_back("--dead");
     args.push_back(dead);
   }
+  for (const auto& x : boot_bound_args()) args.push_back(x);
   {
     std::ofstream log(a.outcome.log_path, std::ios::app);
     log << "--- couplet run: restarted before tick " << tick << ":";
@@ -709,6 +580,7 @@ void Orchestrator::on_poll() {
     });
     if (all_done) {
       phase_ = Phase::kDone;
+      control_.stop_accepting();
       io_.stop();
       return;
     }

@@ -42,6 +42,7 @@ enum class DropReason : std::uint8_t {
   kTxOverflow,      // an outgoing frame did not fit its ring (not sent)
   kNotConnected,    // an outgoing frame for a peer with no open link (not sent)
   kInboxFull,       // an incoming message did not fit the inbox
+  kFutureStamp,     // stamped further ahead than an honest peer can be (or no room left for it)
   kCount
 };
 
@@ -79,6 +80,8 @@ enum class DropReason : std::uint8_t {
       return "not_connected";
     case DropReason::kInboxFull:
       return "inbox_full";
+    case DropReason::kFutureStamp:
+      return "future_stamp";
     case DropReason::kCount:
       break;
   }
