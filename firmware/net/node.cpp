@@ -245,6 +245,7 @@ void Node::on_accept(std::uint16_t li, const boost::system::error_code& ec) {
     if (!stopping_) arm_timer();  // accept again after a pause (e.g. out of descriptors)
     return;
   }
+  bump(stats_.accepted);
   boost::system::error_code ignored;
   const Tcp::endpoint from = l.socket->remote_endpoint(ignored);
   l.source = source_of(from.address());

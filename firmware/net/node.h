@@ -85,6 +85,7 @@ struct NetStats {
   wire::DropCounters drops;              // every link's refused frames, summed when it closes
   std::uint32_t handshake_failures = 0;  // a bad Hello, ack or proof, or the timeout ran out
   std::uint32_t evicted = 0;             // strangers closed to make room for a newer connection
+  std::uint32_t accepted = 0;            // connections accepted on the listener
   std::uint32_t refused = 0;             // authenticated, but not a peer this end accepts
   std::uint32_t closed_for_drops = 0;    // an open link closed after kMaxDropsPerLink
   std::uint32_t connect_failures = 0;

@@ -77,8 +77,13 @@ struct KeyHolder {
     wire::Handshake hs;
     const wire::Hello hello = hs.start_initiator(key, self, responder, wire::random_nonce());
     socket.send(testing::frame(key, self, seq++, hello));
-    const auto bytes = socket.read_for(300);
     const std::size_t ack_size = wire::kHeaderSize + 34 + wire::kTagSize;
+    std::vector<std::uint8_t> bytes;
+    // The ack, however busy the machine: up to 3 s, in short reads.
+    for (int waited = 0; bytes.size() < ack_size && waited < 3000; waited += 20) {
+      const auto more = socket.read_for(20);
+      bytes.insert(bytes.end(), more.begin(), more.end());
+    }
     if (bytes.size() < ack_size) return;
     const auto ack = wire::decode_frame(key, std::span(bytes.data(), ack_size));
     if (!ack.ok() || !std::holds_alternative<wire::HelloAck>(ack->message)) return;
@@ -228,7 +233,7 @@ TEST_CASE("an authenticated peer loses replays and is cut off after too many ref
   io.run_for(std::chrono::milliseconds(100));
 }
 
-TEST_CASE("a connection that never says Hello is closed after the handshake timeout") {
+TEST_CASE("a connection that never says Hello is closed after the stranger's timeout") {
   const auto ports = run::pick_free_ports(2);
   asio::io_context io;
   Recorder rec;
@@ -239,7 +244,7 @@ TEST_CASE("a connection that never says Hello is closed after the handshake time
   std::thread idle([&] {
     testing::RawClient s(ports[1]);
     const auto t0 = std::chrono::steady_clock::now();
-    closed = s.closed_within(static_cast<int>(kHandshakeTimeoutMs) + 2000);
+    closed = s.closed_within(static_cast<int>(kHelloTimeoutMs) + 2000);
     waited =
         std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0)
             .count();
@@ -249,7 +254,8 @@ TEST_CASE("a connection that never says Hello is closed after the handshake time
       io, [&] { return done.load(); }, 8000));
   idle.join();
   CHECK(closed);
-  CHECK(waited >= kHandshakeTimeoutMs - 200);
+  CHECK(waited >= kHelloTimeoutMs - 200);
+  CHECK(waited < kHandshakeTimeoutMs);
   CHECK(node.stats().handshake_failures == 1);
   node.shutdown();
   io.restart();
