@@ -151,6 +151,10 @@ TEST_CASE(
         }
       });
     }
+    // However fast the run: all 3000 are connected (queued at the host if need be) before m1's
+    // restart, and all 500 at m1 before the end.
+    if (tick == 20 && host_flood.joinable()) host_flood.join();
+    if (tick == 40 && agent_flood.joinable()) agent_flood.join();
     if (tick == 23) restart_begin = Clock::now();
     if (tick == 24) restart_end = Clock::now();
     if (tick == 55) rss_after = rss_kib();
