@@ -101,6 +101,43 @@ bool process_gone(int pid) {
   return pid > 0 && ::kill(pid, 0) == -1 && errno == ESRCH;
 }
 
+// The processes whose parent is `parent` (from /proc).
+std::vector<int> children_of(pid_t parent) {
+  std::vector<int> pids;
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    const auto close_paren = text.rfind(')');
+    if (close_paren == std::string::npos) continue;
+    std::istringstream rest(text.substr(close_paren + 2));
+    char state = 0;
+    int ppid = 0;
+    rest >> state >> ppid;
+    if (ppid == parent) pids.push_back(std::stoi(name));
+  }
+  return pids;
+}
+
+// Reaps every child (orphans are reparented here) until none is left or `limit_s` has passed
+// since `from`; their exit codes by pid.
+std::map<int, int> reap_all(Clock::time_point from, double limit_s) {
+  std::map<int, int> codes;
+  for (;;) {
+    int st = 0;
+    const pid_t p = ::waitpid(-1, &st, WNOHANG);
+    if (p > 0) {
+      codes[p] = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+      continue;
+    }
+    if (p < 0 && errno == ECHILD) break;
+    if (std::chrono::duration<double>(Clock::now() - from).count() > limit_s) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return codes;
+}
+
 void print_errors(const run::RunResult& r) {
   for (const auto& e : r.errors) MESSAGE(e);
 }
@@ -281,23 +318,7 @@ TEST_CASE("couplet run killed during boot: every agent exits within the boot bou
     ::_exit(127);
   }
   // The agents are the host's children; kill the host as soon as they are there.
-  const auto children = [&] {
-    std::vector<int> pids;
-    for (const auto& e : std::filesystem::directory_iterator("/proc")) {
-      const std::string name = e.path().filename().string();
-      if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-      std::ifstream stat(e.path() / "stat");
-      std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
-      const auto close_paren = text.rfind(')');
-      if (close_paren == std::string::npos) continue;
-      std::istringstream rest(text.substr(close_paren + 2));
-      char state = 0;
-      int ppid = 0;
-      rest >> state >> ppid;
-      if (ppid == host) pids.push_back(std::stoi(name));
-    }
-    return pids;
-  };
+  const auto children = [&] { return children_of(host); };
   std::vector<int> agents;
   const auto until = Clock::now() + std::chrono::seconds(120);
   while (Clock::now() < until) {
@@ -317,18 +338,7 @@ TEST_CASE("couplet run killed during boot: every agent exits within the boot bou
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(out + "/agents"))
     ++deployed;
   const double bound = std::ceil(10.0 + 0.1 * static_cast<double>(deployed)) + 5.0;
-  std::map<int, int> codes;  // every orphan reaped here, also those spawned after the scan
-  for (;;) {
-    int st = 0;
-    const pid_t p = ::waitpid(-1, &st, WNOHANG);
-    if (p > 0) {
-      codes[p] = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-      continue;
-    }
-    if (p < 0 && errno == ECHILD) break;
-    if (std::chrono::duration<double>(Clock::now() - killed).count() > bound + 5.0) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  const std::map<int, int> codes = reap_all(killed, bound + 5.0);  // also those spawned late
   const double took = std::chrono::duration<double>(Clock::now() - killed).count();
   MESSAGE(codes.size() << " agents had started; the last exited " << took
                        << " s after the host was killed (bound " << bound << " s)");
@@ -343,4 +353,56 @@ TEST_CASE("couplet run killed during boot: every agent exits within the boot bou
     CHECK(process_gone(pid));
     CHECK(codes.count(pid) == 1);  // booting: exit 6 (the boot bound); booted: 3 (host lost)
   }
+}
+
+TEST_CASE("couplet run killed during a realtime run: every agent stops after the short grace") {
+  REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);
+  const std::string dir = fresh_dir("killed-realtime");
+  const std::string out = dir + "/run";
+  const pid_t host = ::fork();
+  REQUIRE(host >= 0);
+  if (host == 0) {
+    ::execl(COUPLET_CLI, COUPLET_CLI, "run", "configs/warehouse.json", "-o", out.c_str(), "--clock",
+            "realtime", "--duration", "120", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Running: every agent's log says its mesh is complete, and Start has had time to arrive.
+  const auto booted = [&] {
+    std::size_t logs = 0, complete = 0;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(out + "/logs", ec)) {
+      ++logs;
+      complete += testing::read_file(e.path().string()).find("mesh complete") != std::string::npos;
+    }
+    return logs > 0 && complete == logs;
+  };
+  const auto until = Clock::now() + std::chrono::seconds(120);
+  while (Clock::now() < until && !booted())
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  REQUIRE(booted());
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const std::vector<int> agents = children_of(host);
+  REQUIRE(!agents.empty());
+  ::kill(host, SIGKILL);
+  const auto killed = Clock::now();
+  int status = 0;
+  REQUIRE(::waitpid(host, &status, 0) == host);
+  // The grace, one step (0.5 s at scale 1) and the stop itself.
+  const double bound = static_cast<double>(firmware::net::kHostGraceMs) / 1000.0 + 0.5 + 1.0;
+  const std::map<int, int> codes = reap_all(killed, bound + 10.0);
+  const double took = std::chrono::duration<double>(Clock::now() - killed).count();
+  MESSAGE(codes.size() << " agents; the last stopped " << took << " s after the host was killed");
+  CHECK(codes.size() == agents.size());
+  CHECK(took <= bound);
+  for (const int pid : agents) {
+    INFO("agent pid " << pid);
+    REQUIRE(codes.count(pid) == 1);
+    CHECK(codes.at(pid) == firmware::net::kExitHostLost);
+  }
+  // They kept stepping through the grace and said why they stopped.
+  const std::string log = testing::read_file(
+      out + "/logs/" +
+      std::filesystem::directory_iterator(out + "/logs")->path().filename().string());
+  CHECK(log.find("redialling for 2000 ms") != std::string::npos);
+  CHECK(log.find("did not come back within 2000 ms") != std::string::npos);
 }
