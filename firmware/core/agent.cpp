@@ -100,6 +100,11 @@ Status AgentCore::step(std::uint32_t tick, std::span<const Incoming> inbox) {
 }
 
 void AgentCore::handle(const Incoming& in) {
+  if (const std::optional<Forgery> f = forgery(team_, requester_, in)) {
+    ++fx_.stats().forged;
+    fx_.trace_forged(in.sender, f->claimed, f->reason, type_of(in.message));
+    return;
+  }
   ++fx_.stats().received;
   liveness_.heard(in.sender, in.tick);
   if (const auto* hb = std::get_if<wire::Heartbeat>(&in.message)) {

@@ -22,6 +22,7 @@
 #include "firmware/core/liveness.h"
 #include "firmware/core/motion.h"
 #include "firmware/core/requester.h"
+#include "firmware/core/senders.h"
 #include "firmware/core/team.h"
 #include "shared/core/status.h"
 #include "shared/model/union_model.h"

@@ -28,6 +28,7 @@ void Effects::begin_step(double now) {
   now_ = now;
   outbox_.clear();
   traces_.clear();
+  forged_traced_ = 0;
 }
 
 void Effects::send(std::uint16_t to, const PeerMessage& m) {
@@ -183,6 +184,13 @@ void Effects::trace_restart() {
 
 void Effects::trace_mode(AgentMode mode) {
   emit(E::kMode, {}, {}, 0, static_cast<std::int32_t>(mode));
+}
+
+void Effects::trace_forged(std::uint16_t sender, std::uint16_t claimed, wire::ForgedReason reason,
+                           wire::MessageType type) {
+  if (forged_traced_ >= kMaxForgedTraces) return;
+  ++forged_traced_;
+  emit(E::kForged, claimed, sender, static_cast<PropSet>(reason), static_cast<std::int32_t>(type));
 }
 
 }  // namespace couplet::firmware

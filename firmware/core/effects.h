@@ -90,6 +90,10 @@ class Effects {
   void trace_repair(std::uint32_t failure);
   void trace_restart();
   void trace_mode(AgentMode mode);
+  // A refused peer message from `sender` of type `type`, naming `claimed`; traced only for the
+  // first kMaxForgedTraces of a step.
+  void trace_forged(std::uint16_t sender, std::uint16_t claimed, wire::ForgedReason reason,
+                    wire::MessageType type);
 
  private:
   [[nodiscard]] wire::Trace stamp(wire::TraceEvent ev) const;
@@ -104,6 +108,7 @@ class Effects {
   double now_ = 0.0;
   FixedVector<Outgoing, kMaxOutbox> outbox_;
   FixedVector<wire::Trace, kMaxTraces> traces_;
+  std::size_t forged_traced_ = 0;  // this step's
   AgentStats stats_{};
   std::uint32_t errors_ = 0;
   std::optional<Fault> fault_;

@@ -42,6 +42,8 @@ class Requester {
   void restart_ids(std::uint32_t first) { next_id_ = first; }
 
   [[nodiscard]] const Outstanding& outstanding() const { return out_; }
+  // The id the next request gets: every id this agent has used is below it.
+  [[nodiscard]] std::uint32_t next_id() const { return next_id_; }
   [[nodiscard]] bool active() const { return out_.active; }
   [[nodiscard]] bool inside() const { return out_.inside; }
   [[nodiscard]] PropSet missing() const { return out_.chi & ~out_.replied; }

@@ -21,6 +21,9 @@ using model::ModelView;
 
 inline constexpr std::size_t kMaxOutbox = 1024;  // messages one tick may send
 inline constexpr std::size_t kMaxTraces = 256;   // trace events one tick may record
+// `forged` events one tick records at most (the counter counts every refused message): a flood
+// of refused messages must not fill the trace buffer, whose overflow stops the agent.
+inline constexpr std::size_t kMaxForgedTraces = 8;
 // Elections an agent takes part in at once: one per requester and proposition in the worst
 // case (a 57-collector depot opens that many for one switch within a tick).
 inline constexpr std::size_t kMaxElections = kMaxAgents;
@@ -108,6 +111,7 @@ struct AgentStats {
   std::uint32_t resent_request = 0;
   std::uint32_t received = 0;
   std::uint32_t ignored = 0;  // well-formed but not for us / stale
+  std::uint32_t forged = 0;   // refused: naming another agent than its sender, or lying (senders.h)
   std::uint32_t accepting_visits = 0;
 };
 

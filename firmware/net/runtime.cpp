@@ -422,6 +422,9 @@ void Runtime::send_stats(std::uint32_t stamp) {
     if (drops[r] > 0) emit(wire::StatsKind::kDropped, static_cast<std::uint16_t>(r), drops[r]);
   }
   emit(wire::StatsKind::kResent, std::nullopt, core_->stats().resent_request);
+  // Only when there were any: an honest run's trace stays as it was.
+  if (core_->stats().forged > 0)
+    emit(wire::StatsKind::kForged, std::nullopt, core_->stats().forged);
   emit(wire::StatsKind::kHandlerFallbacks, std::nullopt, handler_memory_stats().fallbacks);
   emit(wire::StatsKind::kHandlerBytes, std::nullopt, handler_memory_stats().largest_request);
   emit(wire::StatsKind::kStepMicros, std::nullopt, stats_.step_ns_total / 1000);

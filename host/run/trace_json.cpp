@@ -365,9 +365,25 @@ std::optional<trace::Body> TraceConverter::linking(const wire::Trace& t) const {
         return std::nullopt;  // not a reason: nothing a reader could take
       return trace::Dropped{agent_id(t.other), static_cast<wire::DropReason>(t.value),
                             t.request_id.value_or(1)};
+    case E::kForged:
+      return forged(t);
     default:
       return std::nullopt;
   }
+}
+
+// other = the agent the message names, request_id = its sender, value = its type, props = why.
+std::optional<trace::Body> TraceConverter::forged(const wire::Trace& t) const {
+  if (t.value < 0 || t.value > 0xFF || !wire::is_known_type(static_cast<std::uint8_t>(t.value)) ||
+      t.props >= static_cast<PropSet>(wire::ForgedReason::kCount))
+    return std::nullopt;  // not a type or a reason: nothing a reader could take
+  auto b = placed<trace::Forged>(t);
+  if (t.request_id && *t.request_id <= 0xFFFF)
+    b.from = agent_name(static_cast<std::uint16_t>(*t.request_id));
+  b.claimed = agent_id(t.other);
+  b.message = wire::to_string(static_cast<wire::MessageType>(t.value));
+  b.reason = static_cast<wire::ForgedReason>(t.props);
+  return b;
 }
 
 std::optional<trace::Event> TraceConverter::convert_event(std::uint32_t stamp,
@@ -459,6 +475,9 @@ void TraceConverter::absorb_stats(std::uint32_t stamp, const wire::Trace& t) {
       break;
     case K::kLinksLost:
       c.links_lost = v;
+      break;
+    case K::kForged:
+      c.dropped["forged"] = v;  // refused by the agent core, a `forged` event each
       break;
     case K::kCount:
       break;

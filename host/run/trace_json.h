@@ -103,6 +103,7 @@ class TraceConverter {
   [[nodiscard]] std::optional<trace::Body> failing(const wire::Trace& t) const;
   [[nodiscard]] std::optional<trace::Body> inheriting(const wire::Trace& t) const;
   [[nodiscard]] std::optional<trace::Body> linking(const wire::Trace& t) const;
+  [[nodiscard]] std::optional<trace::Body> forged(const wire::Trace& t) const;
   // A body of type B with the region and product state the agent stands at.
   template <class B>
   [[nodiscard]] B placed(const wire::Trace& t) const;

@@ -435,10 +435,28 @@ struct Stats {
   bool operator==(const Stats&) const = default;
 };
 
+// `forged`: the agent refused a peer message naming another agent than its sender, or claiming
+// what the protocol never lets its sender claim (docs/failures.md, "Refused messages").
+struct Forged {
+  static constexpr std::string_view kName = "forged";
+  std::string region;
+  std::uint32_t state = 0;
+  std::optional<std::string> from;
+  std::optional<std::string> claimed;
+  std::string message;
+  wire::ForgedReason reason{};
+  static constexpr auto fields() {
+    return std::tuple{required("region", &Forged::region),   required("state", &Forged::state),
+                      nullable("from", &Forged::from),       nullable("claimed", &Forged::claimed),
+                      required("message", &Forged::message), required("reason", &Forged::reason)};
+  }
+  bool operator==(const Forged&) const = default;
+};
+
 using Body = std::variant<Boot, Plan, Arrive, Depart, Accept, Request, Bid, Elected, Reply, Replied,
                           Wait, WaitEnd, Confirm, Confirmed, Unlock, ModeChange, Break, Repair,
                           Warning, InheritBid, Inherit, ModelSwitch, Return, Fault, PeerUp,
-                          PeerLost, Dropped, Crash, Stats>;
+                          PeerLost, Dropped, Crash, Stats, Forged>;
 
 // One line of trace.jsonl.
 struct Event {

@@ -109,6 +109,11 @@ struct EnumTraits<wire::FaultSite> {
   static constexpr std::size_t kCount = static_cast<std::size_t>(wire::FaultSite::kCount);
 };
 template <>
+struct EnumTraits<wire::ForgedReason> {
+  static constexpr std::string_view kName = "ForgedReason";
+  static constexpr std::size_t kCount = static_cast<std::size_t>(wire::ForgedReason::kCount);
+};
+template <>
 struct EnumTraits<Status> {
   static constexpr std::string_view kName = "Status";
   static constexpr std::size_t kCount = static_cast<std::size_t>(Status::kInternal) + 1;

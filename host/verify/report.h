@@ -80,6 +80,7 @@ struct Report {
   std::map<std::string, TaskProgress> tasks;    // by owner id
   std::map<std::string, std::size_t> messages;  // by type, all agents
   std::size_t locked_at_end = 0;                // helpers still locked when the run ended
+  std::map<std::string, std::size_t> forged;    // peer messages refused (`forged`), by sender
   std::vector<std::string> notes;
 };
 

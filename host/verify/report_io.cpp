@@ -94,6 +94,7 @@ Json to_json(const Report& r) {
     j["tasks"][owner] = {{"group", t.group}, {"visits", t.visits}, {"by", t.by}};
   j["messages"] = r.messages;
   j["locked_at_end"] = r.locked_at_end;
+  if (!r.forged.empty()) j["forged"] = r.forged;  // an honest run's report stays as it was
   j["notes"] = r.notes;
   return j;
 }
@@ -176,6 +177,7 @@ Report from_json(const Json& j) {
   }
   r.messages = j.value("messages", std::map<std::string, std::size_t>{});
   r.locked_at_end = j.value("locked_at_end", std::size_t{0});
+  r.forged = j.value("forged", std::map<std::string, std::size_t>{});
   r.notes = j.value("notes", std::vector<std::string>{});
   return r;
 }
@@ -225,6 +227,19 @@ std::string failure_block(const FailureReport& f) {
   return o.str();
 }
 
+// "forged messages refused: 7 (from c2 7)": beside the violations, since a refused message is
+// the protocol holding, not failing.
+std::string forged_line(const std::map<std::string, std::size_t>& by_sender) {
+  std::size_t total = 0;
+  std::vector<std::string> parts;
+  for (const auto& [from, n] : by_sender) {
+    total += n;
+    parts.push_back(from + " " + std::to_string(n));
+  }
+  return "forged messages refused: " + std::to_string(total) + " (from " + join(parts, ", ") +
+         ")\n";
+}
+
 }  // namespace
 
 std::string to_text(const Report& r) {
@@ -237,6 +252,7 @@ std::string to_text(const Report& r) {
     o << "  t=" << format_number(v.t, 2) << " " << v.agent << " " << v.kind << " " << v.from
       << " -> " << v.to << ": needs " << v.required << ", held " << v.held << " [" << v.cause
       << "]\n";
+  if (!r.forged.empty()) o << forged_line(r.forged);
   if (!r.failures.empty()) {
     o << "failures (bound " << format_number(r.bound, 1) << " s):\n";
     for (const auto& f : r.failures) o << failure_block(f);

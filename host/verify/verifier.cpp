@@ -100,6 +100,8 @@ Report verify_trace(const Scenario& sc, const std::vector<automata::Buchi>& auto
   if (!(bound > 0.0) || !std::isfinite(bound))
     throw UserError("verify: the bound must be a positive number of seconds");
   Report report;
+  for (const auto& e : events)
+    if (const auto* f = std::get_if<trace::Forged>(&e.body)) ++report.forged[f->from.value_or("?")];
   Replay replay = verify::replay(sc, events, report);
   const GlobalLabel label(replay.agents, props.region_bits);
   const std::vector<Visit> visits = check_products({sc, props, label, bound}, replay, report);

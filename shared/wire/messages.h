@@ -282,6 +282,8 @@ enum class TraceEvent : std::uint8_t {
   kInheritBid,  // sent an Inherit bid: other = failed agent, request_id = failure, value = cost
   kModel,       // now executes group `props`'s model as the task of `other` (before the kArrive)
   kFault,       // the agent's first error: other = site (wire::FaultSite), value = Status
+  kForged,      // a peer message refused: other = the agent it names, request_id = its sender,
+                // value = its MessageType, props = why (wire::ForgedReason)
   kCount,       // not an event: the number of kinds
 };
 // The wire kind's own name (one per enumerator, e.g. "request_sent"). trace.jsonl names its

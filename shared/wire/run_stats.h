@@ -22,6 +22,7 @@ enum class StatsKind : std::uint32_t {
   kConnectFailures = 10,  // dial attempts that failed (peers not listening yet, ...)
   kLinksLost = 11,
   kHandlerBytes = 12,  // the largest operation the handler memory was asked for, bytes
+  kForged = 13,        // peer messages the agent core refused (a `forged` event each)
   kCount
 };
 

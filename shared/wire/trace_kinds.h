@@ -71,6 +71,18 @@ enum class FaultSite : std::uint8_t {
   kCount,        // not a site: the number of sites
 };
 
+// kForged: which rule an authenticated peer's message broke (docs/failures.md, "Refused
+// messages"). The trace's `props`. JSON `forged.reason`.
+enum class ForgedReason : std::uint8_t {
+  kSender = 0,    // the field naming the sender (bidder, helper, reporter, ...) names another agent
+  kCost = 1,      // a Bid or Inherit cost no plan can have (e.g. INT32_MIN)
+  kReporter = 2,  // a crash Warning from outside the failed agent's group
+  kRole = 3,      // from an agent the protocol never gives that role (a bidder or helper whose
+                  // group does not provide the proposition, a Heartbeat from another group)
+  kRequest = 4,   // about a request this agent never made, or a Confirm not naming it
+  kCount,         // not a reason: the number of reasons
+};
+
 [[nodiscard]] constexpr const char* to_string(WaitReason r) {
   switch (r) {
     case WaitReason::kReplies:
@@ -167,6 +179,24 @@ enum class FaultSite : std::uint8_t {
     case FaultSite::kBridge:
       return "bridge";
     case FaultSite::kCount:
+      break;
+  }
+  return "unknown";
+}
+
+[[nodiscard]] constexpr const char* to_string(ForgedReason r) {
+  switch (r) {
+    case ForgedReason::kSender:
+      return "sender";
+    case ForgedReason::kCost:
+      return "cost";
+    case ForgedReason::kReporter:
+      return "reporter";
+    case ForgedReason::kRole:
+      return "role";
+    case ForgedReason::kRequest:
+      return "request";
+    case ForgedReason::kCount:
       break;
   }
   return "unknown";

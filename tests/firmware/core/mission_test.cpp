@@ -38,6 +38,7 @@ TEST_CASE("the depot mission in one process: collectors deliver through the door
     INFO(r.agents[i].id);
     CHECK(r.agents[i].accepting_visits >= 3);
     CHECK(sim->agent(i).status_errors() == 0);
+    CHECK(sim->agent(i).stats().forged == 0);  // the sender checks refuse nothing honest
   }
   std::size_t answered = 0, sent = 0;
   for (const auto& a : r.agents) {
