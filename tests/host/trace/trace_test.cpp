@@ -101,6 +101,32 @@ TEST_CASE("a fault line reads into its site and status and writes back byte for 
   CHECK(error_of(bad).rfind(R"(t.jsonl:1: fault/status: expected one of "ok")", 0) == 0);
 }
 
+TEST_CASE("a forged line reads into its sender, claim, type and reason and writes back") {
+  const std::string line =
+      R"({"tick":40,"t":20.0,"agent":"c1","event":"forged","region":"p","state":3,)"
+      R"("from":"bt2","claimed":"bt1","message":"reply","reason":"sender"})";
+  const trace::Event e = trace::parse_line(line, 1);
+  const auto* f = std::get_if<trace::Forged>(&e.body);
+  REQUIRE(f != nullptr);
+  CHECK(f->region == "p");
+  CHECK(f->state == 3);
+  CHECK(f->from == "bt2");
+  CHECK(f->claimed == "bt1");
+  CHECK(f->message == "reply");
+  CHECK(f->reason == wire::ForgedReason::kSender);
+  CHECK(trace::to_line(e) == line);
+  // Every reason reads back as itself.
+  for (std::size_t v = 0; v < static_cast<std::size_t>(wire::ForgedReason::kCount); ++v) {
+    trace::Event x = e;
+    std::get<trace::Forged>(x.body).reason = static_cast<wire::ForgedReason>(v);
+    CHECK(trace::parse_line(trace::to_line(x), 1) == x);
+  }
+  std::string bad = line;
+  bad.replace(bad.find(R"("reason":"sender")"), 17, R"("reason":"spite")");
+  CHECK(error_of(bad).rfind(R"(t.jsonl:1: forged/reason: expected one of "sender" "cost")", 0) ==
+        0);
+}
+
 TEST_CASE("an unknown event is refused with its line number") {
   CHECK(error_of(kBoot + "\n" + R"({"tick":0,"t":0.0,"agent":"c1","event":"teleport"})" + "\n") ==
         R"(t.jsonl:2: unknown event "teleport")");

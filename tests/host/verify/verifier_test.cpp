@@ -208,3 +208,40 @@ TEST_CASE("a JSON line that is no event of the format is an error naming its lin
     CHECK(e.line == 2);
   }
 }
+
+TEST_CASE("refused messages are reported by sender beside the violations, and fail nothing") {
+  const auto s = door_scenario();
+  const std::vector<automata::Buchi> nbas = {door_nba(), always_true("o"), always_true("o2")};
+  auto events = crossing(5.0);
+  std::stable_sort(events.begin(), events.end(), [](const json& a, const json& b) {
+    return a["t"].get<double>() < b["t"].get<double>();
+  });
+  const auto honest = verify_lines(s, nbas, events);
+  CHECK(honest.forged.empty());
+  CHECK(verify::to_text(honest).find("forged") == std::string::npos);
+  CHECK_FALSE(verify::to_json(honest).contains("forged"));
+  // m1 twice sent c1 a Reply in b1's name; b1 once a Bid below any cost.
+  auto forged = [](double t, const std::string& from, const std::string& reason) {
+    json j = ev(t, "c1", "forged", "p");
+    j.erase("q");
+    j["from"] = from;
+    j["claimed"] = "b1";
+    j["message"] = "reply";
+    j["reason"] = reason;
+    return j;
+  };
+  events.insert(events.begin() + 3, forged(0.5, "m1", "sender"));
+  events.insert(events.begin() + 4, forged(0.5, "m1", "sender"));
+  events.insert(events.begin() + 5, forged(0.5, "b1", "cost"));
+  const auto r = verify_lines(s, nbas, events);
+  CHECK(r.ok);
+  CHECK(r.violations.empty());
+  CHECK(r.forged == std::map<std::string, std::size_t>{{"b1", 1}, {"m1", 2}});
+  const std::string text = verify::to_text(r);
+  const auto line = text.find("forged messages refused: 3 (from b1 1, m1 2)\n");
+  REQUIRE(line != std::string::npos);
+  CHECK(line == text.find('\n') + 1);  // right after the verdict, where violations are listed
+  const auto j = verify::to_json(r);
+  CHECK(j["forged"] == json{{"b1", 1}, {"m1", 2}});
+  CHECK(verify::from_json(j).forged == r.forged);
+}

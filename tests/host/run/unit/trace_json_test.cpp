@@ -208,3 +208,26 @@ TEST_CASE("an agent core's fault becomes a fault line naming its site and status
   CHECK_FALSE(c.convert(814, with(wire_trace(1, E::kFault, 1, 99), 2)).has_value());
   CHECK_FALSE(c.convert(814, wire_trace(1, E::kFault, 1, 3)).has_value());
 }
+
+TEST_CASE("a refused peer message becomes a forged line; its count joins the stats' drops") {
+  const Fixture f;
+  TraceConverter c(f.context());
+  (void)convert(c, 0, wire_trace(2, E::kBoot, 0));
+  // bt1 refused a Reply from c1 that named c2 as the helper (reason 0: sender).
+  const auto forged = [](std::int32_t type, PropSet reason) {
+    return with(wire_trace(2, E::kForged, 0, type), 1, 0, reason);
+  };
+  CHECK(convert(c, 30, forged(static_cast<std::int32_t>(wire::MessageType::kReply), 0)) ==
+        R"({"tick":30,"t":15.0,"agent":"bt1","event":"forged","region":"c","state":0,)"
+        R"("from":"c1","claimed":"c2","message":"reply","reason":"sender"})");
+  CHECK(convert(c, 31, forged(static_cast<std::int32_t>(wire::MessageType::kBid), 1))
+            .find(R"("message":"bid","reason":"cost")") != std::string::npos);
+  // A type or a reason outside the codes: no line rather than a wrong one.
+  CHECK_FALSE(c.convert(32, forged(200, 0)).has_value());
+  CHECK_FALSE(
+      c.convert(32, forged(static_cast<std::int32_t>(wire::MessageType::kBid), 5)).has_value());
+  wire::Trace count = with(wire_trace(2, E::kStats, 0, 7), std::nullopt,
+                           static_cast<std::uint32_t>(wire::StatsKind::kForged));
+  CHECK_FALSE(c.convert(2400, count).has_value());
+  CHECK(c.stats_event(2).dump().find(R"("dropped":{"forged":7})") != std::string::npos);
+}
