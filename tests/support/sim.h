@@ -123,6 +123,9 @@ class Sim {
   [[nodiscard]] long step_allocations() const { return step_allocations_; }
   // Called before each tick's steps (failure injection points).
   std::function<void(std::uint32_t)> before_tick;
+  // Adds `in` to agent `to`'s inbox of the coming tick (from before_tick: of this tick), as a
+  // peer holding in.sender's link would send it.
+  void inject(std::size_t to, const firmware::Incoming& in) { inbox_.at(to).push_back(in); }
   // Failure injection, effective from the next tick.
   void break_agent(std::size_t i) { agents_[i]->request_break(); }
   void repair_agent(std::size_t i) { agents_[i]->request_repair(); }
