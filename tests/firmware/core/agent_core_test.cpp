@@ -4,16 +4,10 @@
 // the real error with a fault event.
 #include <doctest/doctest.h>
 
-#include <map>
-#include <memory>
 #include <vector>
 
 #include "firmware/core/agent.h"
-#include "host/image/image_writer.h"
-#include "shared/image/reader.h"
-#include "shared/model/model_store.h"
-#include "shared/planner/storage.h"
-#include "tests/support/door.h"
+#include "tests/firmware/core/door_agent.h"
 
 using namespace couplet;
 using namespace couplet::firmware;
@@ -22,70 +16,31 @@ namespace {
 
 constexpr std::uint16_t kHelper = 1;  // b1, of group belt_t (provides o)
 constexpr std::uint16_t kRival = 3;   // another belt_t member
-constexpr std::uint8_t kSwitch = 1;   // global proposition o
-constexpr std::uint8_t kCollectors = 0, kBelt = 1, kOther = 2;
+using testing::kBelt;
+using testing::kCollectors;
+using testing::kOther;
+using testing::kSwitch;  // global proposition o
 
-// b1's model (belt_t: the switch o and its parking spot x) booted on a team of `n` agents:
-// agent 1 is b1, agent 3 (when there) another belt_t member, the rest collectors.
-struct Helper {
-  std::vector<std::uint8_t> image;
-  std::unique_ptr<model::ModelStore<>> store = std::make_unique<model::ModelStore<>>();
-  std::unique_ptr<planner::PlannerStorage<kMaxProductStates>> work =
-      std::make_unique<planner::PlannerStorage<kMaxProductStates>>();
-  std::vector<std::uint8_t> groups;
-  std::vector<std::uint64_t> providers{1u << kCollectors, 1u << kBelt, 1u << kOther,
-                                       1u << kCollectors, 1u << kCollectors};
-  std::unique_ptr<AgentCore> core = std::make_unique<AgentCore>();
-  scenario::Scenario s = testing::door_scenario();
+// A team of `n` agents: agent 1 is b1, agent 2 (when there) m1, agent 3 (when there) another
+// belt_t member, the rest collectors.
+std::vector<std::uint8_t> helper_team(std::uint16_t n, bool rival) {
+  std::vector<std::uint8_t> groups(n, kCollectors);
+  groups[kHelper] = kBelt;
+  if (n > 2) groups[2] = kOther;
+  if (rival && n > kRival) groups[kRival] = kBelt;
+  return groups;
+}
 
-  explicit Helper(std::uint16_t n, bool rival = true) {
-    const std::map<std::string, std::uint32_t> index{{"c1", 0}, {"b1", kHelper}, {"m1", 2}};
-    const image::ModelData m =
-        testing::build_model(s, kBelt, testing::always_true(), {"d", "o", "o2", "n", "p"}, index);
-    image = image::write_image(m);
-    const auto view = image::ImageView::from_bytes(image);
-    REQUIRE(view.ok());
-    REQUIRE(store->load(*view, kBelt) == Status::kOk);
-    groups.assign(n, kCollectors);
-    groups[kHelper] = kBelt;
-    if (n > 2) groups[2] = kOther;
-    if (rival && n > kRival) groups[kRival] = kBelt;
-    TeamView team;
-    team.self = kHelper;
-    team.agent_count = n;
-    team.agent_group = groups;
-    team.prop_providers = providers;
-    team.tick = s.run.tick;
-    team.horizon = s.run.horizon;
-    team.ultimate_time = s.run.ultimate_time;
-    REQUIRE(core->boot(team, store->view(), m.starts[0].state, work->workspace()) == Status::kOk);
-    core->trace_boot(0);
-  }
-
-  Status step(std::uint32_t tick, const std::vector<Incoming>& inbox) {
-    return core->step(tick, inbox);
-  }
+// b1's model (belt_t: the switch o and its parking spot x) booted on that team.
+struct Helper : testing::DoorAgent {
+  explicit Helper(std::uint16_t n, bool rival = true) : DoorAgent(kHelper, helper_team(n, rival)) {}
   // The Bid this agent sent in the last step to `to`.
-  const wire::Bid* bid_to(std::uint16_t to) const {
-    for (const Outgoing& o : core->outbox())
-      if (const auto* b = std::get_if<wire::Bid>(&o.message); b && o.to == to) return b;
-    return nullptr;
-  }
-  bool replied_to(std::uint16_t to) const {
-    for (const Outgoing& o : core->outbox())
-      if (std::holds_alternative<wire::Reply>(o.message) && o.to == to) return true;
-    return false;
-  }
+  const wire::Bid* bid_to(std::uint16_t to) const { return sent_to<wire::Bid>(to); }
+  bool replied_to(std::uint16_t to) const { return sent_to<wire::Reply>(to) != nullptr; }
 };
 
 Incoming request(std::uint16_t from, std::uint32_t tick, std::uint32_t id) {
-  wire::Request r;
-  r.request_id = id;
-  r.requester = from;
-  r.chi = PropSet{1} << kSwitch;
-  r.region = 1;  // the door
-  r.t_e_ms = 4000;
-  return {from, tick, r};
+  return {from, tick, testing::switch_request(from, id)};
 }
 
 Incoming rival_bid(std::uint16_t requester, std::uint32_t tick, std::uint32_t id,

@@ -5,17 +5,10 @@
 #include <doctest/doctest.h>
 
 #include <limits>
-#include <map>
-#include <memory>
-#include <string>
 #include <vector>
 
 #include "firmware/core/agent.h"
-#include "host/image/image_writer.h"
-#include "shared/image/reader.h"
-#include "shared/model/model_store.h"
-#include "shared/planner/storage.h"
-#include "tests/support/door.h"
+#include "tests/firmware/core/door_agent.h"
 
 using namespace couplet;
 using namespace couplet::firmware;
@@ -26,71 +19,20 @@ namespace {
 // (group 2, provides o2).
 constexpr std::uint16_t kCollector = 0, kHelper = 1, kOtherBelt = 2, kRival = 3, kPeer = 4;
 constexpr std::uint16_t kTeam = 6;
-constexpr std::uint8_t kSwitch = 1, kSwitch2 = 2;  // global propositions o, o2
-constexpr std::uint8_t kCollectors = 0, kBelt = 1, kOther = 2;
+using testing::kBelt;
+using testing::kCollectors;
+using testing::kOther;
+using testing::kSwitch;   // global proposition o
+using testing::kSwitch2;  // o2
 
-// One agent of the team booted on its group's model: `self` 0 is a collector (the door task),
-// 1 the belt_t helper.
-struct Agent {
-  std::vector<std::uint8_t> image;
-  std::unique_ptr<model::ModelStore<>> store = std::make_unique<model::ModelStore<>>();
-  std::unique_ptr<planner::PlannerStorage<kMaxProductStates>> work =
-      std::make_unique<planner::PlannerStorage<kMaxProductStates>>();
-  std::vector<std::uint8_t> groups{kCollectors, kBelt, kOther, kBelt, kCollectors, kCollectors};
-  std::vector<std::uint64_t> providers{1u << kCollectors, 1u << kBelt, 1u << kOther,
-                                       1u << kCollectors, 1u << kCollectors};
-  std::unique_ptr<AgentCore> core = std::make_unique<AgentCore>();
-  scenario::Scenario s = testing::door_scenario();
-
-  explicit Agent(std::uint16_t self) {
-    const std::map<std::string, std::uint32_t> index{
-        {"c1", kCollector}, {"b1", kHelper}, {"m1", kOtherBelt}};
-    const std::uint8_t g = groups[self];
-    const image::ModelData m =
-        testing::build_model(s, g, g == kCollectors ? testing::door_nba() : testing::always_true(),
-                             {"d", "o", "o2", "n", "p"}, index);
-    image = image::write_image(m);
-    const auto view = image::ImageView::from_bytes(image);
-    REQUIRE(view.ok());
-    REQUIRE(store->load(*view, g) == Status::kOk);
-    TeamView team;
-    team.self = self;
-    team.agent_count = kTeam;
-    team.agent_group = groups;
-    team.prop_providers = providers;
-    team.tick = s.run.tick;
-    team.horizon = s.run.horizon;
-    team.ultimate_time = s.run.ultimate_time;
-    REQUIRE(core->boot(team, store->view(), m.starts[0].state, work->workspace()) == Status::kOk);
-    core->trace_boot(0);
-  }
-
+// One agent of that team, steps that must succeed.
+struct Agent : testing::DoorAgent {
+  explicit Agent(std::uint16_t self)
+      : DoorAgent(self, {kCollectors, kBelt, kOther, kBelt, kCollectors, kCollectors}) {}
   void step(std::uint32_t tick, const std::vector<Incoming>& inbox) {
     REQUIRE(core->step(tick, inbox) == Status::kOk);
   }
-  [[nodiscard]] std::vector<wire::Trace> traced(wire::TraceEvent ev) const {
-    std::vector<wire::Trace> out;
-    for (const wire::Trace& t : core->traces())
-      if (t.event == ev) out.push_back(t);
-    return out;
-  }
-  template <class M>
-  [[nodiscard]] const M* sent_to(std::uint16_t to) const {
-    for (const Outgoing& o : core->outbox())
-      if (const auto* m = std::get_if<M>(&o.message); m && o.to == to) return m;
-    return nullptr;
-  }
 };
-
-wire::Request request_from(std::uint16_t requester, std::uint32_t id) {
-  wire::Request r;
-  r.request_id = id;
-  r.requester = requester;
-  r.chi = PropSet{1} << kSwitch;
-  r.region = 1;  // the door
-  r.t_e_ms = 4000;
-  return r;
-}
 
 wire::Warning crash_of(std::uint16_t failed, std::uint16_t reporter) {
   wire::Warning w;
@@ -147,7 +89,7 @@ TEST_CASE("the helper refuses every peer message whose agent fields or claims it
   wire::Confirm to_rival = confirm_of(kCollector, kRival);
   const std::vector<ForgedRow> rows = {
       {"a Request naming another requester",
-       {kCollector, 0, request_from(kPeer, 1)},
+       {kCollector, 0, testing::switch_request(kPeer, 1)},
        R::kSender,
        kPeer},
       {"a Bid naming another bidder",
@@ -215,7 +157,7 @@ TEST_CASE("the honest messages of the same shapes are not refused") {
   Agent helper(kHelper);
   wire::Heartbeat own;
   own.task = kRival;
-  helper.step(1, {{kCollector, 0, request_from(kCollector, 1)},
+  helper.step(1, {{kCollector, 0, testing::switch_request(kCollector, 1)},
                   {kRival, 0, wire::Bid{1, kCollector, kSwitch, 0, kRival, 0}},
                   {kRival, 0, own},
                   {kCollector, 0, crash_of(kPeer, kCollector)},
@@ -230,7 +172,7 @@ TEST_CASE("the honest messages of the same shapes are not refused") {
 
 TEST_CASE("a bid of INT32_MIN wins nothing: the honest helper is elected after the timeout") {
   Agent helper(kHelper);
-  helper.step(1, {{kCollector, 0, request_from(kCollector, 1)}});
+  helper.step(1, {{kCollector, 0, testing::switch_request(kCollector, 1)}});
   const wire::Bid* mine = helper.sent_to<wire::Bid>(kRival);
   REQUIRE(mine != nullptr);
   REQUIRE(mine->cost != kDecline);
@@ -252,7 +194,7 @@ TEST_CASE("a forged crash Warning fails nobody, a forged Confirm releases no hel
   CHECK(helper.traced(wire::TraceEvent::kWarningReceived).empty());
   // Elected for collector 0 (the rival declines); a Confirm from collector 4 in 0's name does
   // not release it, 0's own does.
-  helper.step(2, {{kCollector, 1, request_from(kCollector, 1)}});
+  helper.step(2, {{kCollector, 1, testing::switch_request(kCollector, 1)}});
   helper.step(3, {{kRival, 2, wire::Bid{1, kCollector, kSwitch, kDecline, kRival, 0}}});
   REQUIRE(helper.core->serves(kCollector));
   helper.step(4, {{kPeer, 3, confirm_of(kCollector, kHelper)}});
@@ -311,7 +253,7 @@ TEST_CASE("the requester takes Replies only from a provider, for a request it ma
 
 TEST_CASE("a flood of refused messages is counted whole but traced only up to the step's limit") {
   Agent helper(kHelper);
-  std::vector<Incoming> flood(kMaxTraces + 10, {kCollector, 0, request_from(kPeer, 1)});
+  std::vector<Incoming> flood(kMaxTraces + 10, {kCollector, 0, testing::switch_request(kPeer, 1)});
   helper.step(1, flood);
   CHECK(helper.core->stats().forged == flood.size());
   CHECK(helper.traced(wire::TraceEvent::kForged).size() == kMaxForgedTraces);
