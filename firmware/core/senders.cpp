@@ -39,7 +39,7 @@ struct Rules {
     if (b.requester == sender || !team.provides(sender, b.proposition))
       return refuse(ForgedReason::kRole, sender);
     const bool serving = (b.flags & wire::kBidAlreadyServing) != 0;
-    if (serving ? b.cost != 0 : b.cost < kMinBid) return refuse(ForgedReason::kCost, sender);
+    if (serving ? b.cost != 0 : b.cost < kMinCost) return refuse(ForgedReason::kCost, sender);
     return {};
   }
 
@@ -83,10 +83,9 @@ struct Rules {
     return {};
   }
 
-  // An inheritance cost is a union plan's (prefix + α·suffix of non-negative weights).
   Verdict operator()(const wire::Inherit& b) const {
     if (b.inheritor != sender) return refuse(ForgedReason::kSender, b.inheritor);
-    if (b.cost < 0) return refuse(ForgedReason::kCost, sender);
+    if (b.cost < kMinCost) return refuse(ForgedReason::kCost, sender);
     return {};
   }
 

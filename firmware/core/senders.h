@@ -20,10 +20,11 @@ struct Forgery {
   std::uint16_t claimed = 0;  // the agent the message names (the sender, for a lie about itself)
 };
 
-// No honest bid is below this. Eq. 1 is |T_arrive − T_e| + β·(cost(R+) − cost(R−)), and R− is
-// the plan's own walk to the target R+ leads to: a piece of a cheapest lasso, so never dearer
-// than R+ but for rounding.
-inline constexpr std::int32_t kMinBid = -wire::kCostScale;
+// No honest cost is below this. A Bid is Eq. 1, |T_arrive − T_e| + β·(cost(R+) − cost(R−)), where
+// R− is the plan's own walk to the target R+ leads to: a piece of a cheapest lasso, so never
+// dearer than R+. An Inherit bid is a union plan's cost plus the rest of the current edge, sums
+// of non-negative weights. Either is negative only by rounding.
+inline constexpr std::int32_t kMinCost = -wire::kCostScale;
 
 // The first rule `in` breaks (docs/failures.md lists them per message type), or nothing.
 // `requester` is this agent's own request: a Reply must be for one it made.
