@@ -86,6 +86,8 @@ class AgentCore {
   [[nodiscard]] bool on_detour() const { return motion_.on_detour(); }
   [[nodiscard]] std::uint32_t position_index() const { return motion_.index(); }
   [[nodiscard]] std::uint32_t status_errors() const { return fx_.errors(); }
+  [[nodiscard]] std::uint32_t lost_messages() const { return fx_.lost_messages(); }
+  [[nodiscard]] std::uint32_t lost_traces() const { return fx_.lost_traces(); }
   [[nodiscard]] bool serves(std::uint16_t requester) const { return helping_.serves(requester); }
   [[nodiscard]] std::size_t served_count() const { return helping_.size(); }
   [[nodiscard]] std::uint16_t task() const { return task_; }  // whose task it runs

@@ -32,7 +32,9 @@ void Effects::begin_step(double now) {
 
 void Effects::send(std::uint16_t to, const PeerMessage& m) {
   if (liveness_->unreachable(to)) return;
-  fail(outbox_.push_back({to, m}), FaultSite::kOutbox);
+  const Status st = outbox_.push_back({to, m});
+  if (st != Status::kOk) ++lost_messages_;
+  fail(st, FaultSite::kOutbox);
 }
 
 void Effects::send_reply(std::uint16_t requester, std::uint32_t id, std::uint8_t prop,
@@ -51,7 +53,10 @@ void Effects::fail(Status s, FaultSite site) {
   t.other = static_cast<std::uint16_t>(site);
   t.value = static_cast<std::int32_t>(s);
   // The fault is the one event that must reach the host: it takes the last slot when full.
-  if (traces_.push_back(t) != Status::kOk) traces_.back() = t;
+  if (traces_.push_back(t) != Status::kOk) {
+    traces_.back() = t;
+    ++lost_traces_;
+  }
 }
 
 wire::Trace Effects::stamp(wire::TraceEvent ev) const {
@@ -66,7 +71,9 @@ wire::Trace Effects::stamp(wire::TraceEvent ev) const {
 }
 
 void Effects::record(const wire::Trace& t) {
-  fail(traces_.push_back(t), FaultSite::kTraces);
+  const Status st = traces_.push_back(t);
+  if (st != Status::kOk) ++lost_traces_;
+  fail(st, FaultSite::kTraces);
 }
 
 void Effects::emit(wire::TraceEvent ev, std::optional<std::uint16_t> other,

@@ -48,6 +48,9 @@ class Effects {
   [[nodiscard]] AgentStats& stats() { return stats_; }
   [[nodiscard]] const AgentStats& stats() const { return stats_; }
   [[nodiscard]] std::uint32_t errors() const { return errors_; }
+  // Since boot: messages a full outbox refused, trace events a full step's traces refused.
+  [[nodiscard]] std::uint32_t lost_messages() const { return lost_messages_; }
+  [[nodiscard]] std::uint32_t lost_traces() const { return lost_traces_; }
   // The first error since boot, if any.
   [[nodiscard]] const std::optional<Fault>& fault() const { return fault_; }
 
@@ -106,6 +109,8 @@ class Effects {
   FixedVector<wire::Trace, kMaxTraces> traces_;
   AgentStats stats_{};
   std::uint32_t errors_ = 0;
+  std::uint32_t lost_messages_ = 0;
+  std::uint32_t lost_traces_ = 0;
   std::optional<Fault> fault_;
 };
 

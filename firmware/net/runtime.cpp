@@ -261,6 +261,7 @@ void Runtime::step(std::uint32_t tick, std::uint32_t stamp) {
       ++sent_to_[o.to];
   }
   for (const wire::Trace& t : core_->traces()) send_trace(stamp, t);
+  report_losses(stamp);
   const auto ns = static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::nanoseconds>(SteadyClock::now() - t0).count());
   ++stats_.steps;
@@ -342,6 +343,19 @@ void Runtime::report_network_events(std::uint32_t stamp) {
     send_trace(stamp, t);
   }
   reported_drops_ = now;
+}
+
+void Runtime::report_losses(std::uint32_t stamp) {
+  const auto report = [&](wire::LossKind kind, std::uint32_t now, std::uint32_t& reported) {
+    if (now == reported) return;
+    wire::Trace t = event_trace(wire::TraceEvent::kLoss, stamp);
+    t.other = static_cast<std::uint16_t>(kind);
+    t.request_id = now - reported;
+    send_trace(stamp, t);
+    reported = now;
+  };
+  report(wire::LossKind::kOutbox, core_->lost_messages(), reported_lost_messages_);
+  report(wire::LossKind::kTraces, core_->lost_traces(), reported_lost_traces_);
 }
 
 void Runtime::on_wakeup() {

@@ -82,6 +82,8 @@ class Runtime final : public NodeEvents {
   [[nodiscard]] std::size_t collect_inbox(std::uint32_t before_tick);
   void drop_front(std::size_t n);
   void report_network_events(std::uint32_t stamp);
+  // One kLoss trace per kind of loss (wire::LossKind) whose count moved in this step.
+  void report_losses(std::uint32_t stamp);
   void send_trace(std::uint32_t stamp, wire::Trace t);
   [[nodiscard]] wire::Trace event_trace(wire::TraceEvent ev, std::uint32_t stamp) const;
   // Stop from the host: the final counters, then exit code 0.
@@ -134,6 +136,8 @@ class Runtime final : public NodeEvents {
   // Network events reported with the next step's traces.
   FixedVector<PendingLink, 2 * kMaxAgents> link_events_;
   std::array<std::uint32_t, static_cast<std::size_t>(wire::DropReason::kCount)> reported_drops_{};
+  std::uint32_t reported_lost_messages_ = 0;
+  std::uint32_t reported_lost_traces_ = 0;
 
   RuntimeStats stats_{};
 };

@@ -12,6 +12,7 @@
 #include "host/deploy/deploy.h"
 #include "host/report/report.h"
 #include "host/run/run.h"
+#include "host/run/rundir.h"
 #include "host/run/schedule.h"
 #include "host/scenario/loader.h"
 #include "host/util/error.h"
@@ -41,9 +42,7 @@ void write_scenario_copy(const std::string& from, const std::string& to,
     j.erase("failures");
   else
     j["failures"] = run::failures_json(failures);
-  std::ofstream out(to, std::ios::trunc);
-  out << j.dump(2) << "\n";
-  if (!out) throw UserError(to + ": cannot write the scenario copy");
+  run::write_file_atomically(to, run::json_text(j, 2) + "\n");
 }
 
 int run_run(const Args& args) {
@@ -65,7 +64,10 @@ int run_run(const Args& args) {
       "chaos", po::value<unsigned long long>(),
       "SEED: random failures of random agents, each repaired 20-120 s later (or at the end)")(
       "chaos-events", po::value<long long>(),
-      "N: how many failures --chaos injects (default one per started minute of the run)");
+      "N: how many failures --chaos injects (default one per started minute of the run)")(
+      "trace-bound", po::value<long long>(),
+      "N: trace events the host takes from one agent in one tick (default 1024); the rest are "
+      "lost, each tick's count in a `loss` line");
   po::positional_options_description positional;
   positional.add("scenario", 1);
   const auto vm = parse_args(
@@ -113,6 +115,11 @@ int run_run(const Args& args) {
     o.duration = d;
   }
   if (!(o.scale > 0.0) || o.scale > 1e6) throw UserError("--scale must be positive");
+  if (vm->count("trace-bound")) {
+    const long long n = (*vm)["trace-bound"].as<long long>();
+    if (n < 1 || n > 1000000) throw UserError("--trace-bound must be between 1 and 1000000");
+    o.trace_bound = static_cast<std::uint32_t>(n);
+  }
 
   run::ScheduleInput schedule;
   if (vm->count("fail"))
@@ -141,7 +148,13 @@ int run_run(const Args& args) {
   std::error_code ec;
   std::filesystem::create_directories(rundir, ec);
   if (ec) throw UserError(rundir + ": cannot create the run directory: " + ec.message());
-  write_scenario_copy(path, (std::filesystem::path(rundir) / "scenario.json").string(), s.failures);
+  const std::string previous = run::set_aside_previous(rundir, run::run_entries());
+  if (!previous.empty())
+    std::cerr << "couplet run: the earlier run's files in " << rundir << " were moved to "
+              << previous << "\n";
+  const std::string scenario_copy = (std::filesystem::path(rundir) / "scenario.json").string();
+  write_scenario_copy(path, scenario_copy, s.failures);
+  o.scenario_digest = run::file_digest(scenario_copy);
   // Ports are patched in by the run itself (fresh loopback ports), so these are placeholders.
   const auto dep = deploy::deploy_scenario(
       s, models, (std::filesystem::path(rundir) / "agents").string(), deploy::DeployOptions{});
@@ -154,8 +167,8 @@ int run_run(const Args& args) {
   }
   const run::RunResult r = run::run_deployment(s, data, dep.agents, o);
   const verify::Report report = verify::verify_trace(s, nbas, r.events);
-  std::ofstream(std::filesystem::path(rundir) / "verify.json")
-      << verify::to_json(report).dump(2) << "\n";
+  run::write_file_atomically((std::filesystem::path(rundir) / "verify.json").string(),
+                             run::json_text(verify::to_json(report), 2) + "\n");
 
   // The run and its verification stand without the page: a report that cannot be written is a
   // warning, not a reason to lose the summary below.
@@ -174,7 +187,7 @@ int run_run(const Args& args) {
     nlohmann::json out;
     out["run"] = run::summary_json(s, r);
     out["verify"] = verify::to_json(report);
-    std::cout << out.dump(2) << "\n";
+    std::cout << run::json_text(out, 2) << "\n";
   } else {
     std::cout << "run: " << (r.ok ? "ok" : "FAILED") << ", " << r.clock << ", " << r.ticks
               << " ticks (" << format_number(r.sim_seconds, 1) << " s simulated) in "
@@ -183,6 +196,16 @@ int run_run(const Args& args) {
       std::cout << ", " << format_number(r.tick_wall_ms_mean, 3) << " ms per tick";
     std::cout << "\n";
     for (const auto& e : r.errors) std::cout << "  error: " << e << "\n";
+    if (r.degraded) {
+      std::cout << "  degraded: ";
+      std::string sep;
+      for (const auto& [what, n] : r.lost) {
+        std::cout << sep << n << " lost (" << what << ")";
+        sep = ", ";
+      }
+      std::cout << (r.lost.empty() ? "frames dropped" : "") << "; see the `loss` and `dropped` "
+                << "lines of the trace\n";
+    }
     std::cout << verify::to_text(report);
     std::cout << "trace: " << r.trace_path << "\nsummary: " << r.summary_path << "\n";
     if (!report_path.empty()) std::cout << "report: " << report_path << "\n";

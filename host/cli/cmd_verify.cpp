@@ -12,6 +12,7 @@
 
 #include "host/automata/translate.h"
 #include "host/cli/command.h"
+#include "host/run/rundir.h"
 #include "host/scenario/loader.h"
 #include "host/trace/parse.h"
 #include "host/trace/write.h"
@@ -24,11 +25,40 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The trace, read and validated once by host/trace.
-std::vector<trace::Event> read_events(const std::string& path) {
+// Exit codes beyond kExitOk (verified), kExitInfeasible (violations), kExitUsage (refused) and
+// kExitInternal (a bug).
+constexpr int kExitPartial = 4;      // the run was killed: its trace has no end line
+constexpr int kExitNotVerified = 5;  // the run ran no tick, or its boot failed
+
+// The trace, read and validated once by host/trace; a last line cut short by a kill is left out.
+trace::Journal read_events(const std::string& path) {
   if (!fs::exists(path))
     throw UserError(path + ": cannot read the trace (is this a run directory?)");
-  return trace::read_trace(path);
+  return trace::read_journal(path);
+}
+
+// The trace must be of this scenario file: its `run` line holds the digest of the file's bytes.
+void check_scenario(const std::vector<trace::Event>& events, const std::string& trace_path,
+                    const std::string& scenario_path) {
+  const trace::Run* run = events.empty() ? nullptr : std::get_if<trace::Run>(&events.front().body);
+  if (run == nullptr)
+    throw UserError(trace_path +
+                    ": no `run` line first, so nothing says which scenario it was recorded "
+                    "from (not a trace of couplet run, or of an older one); not verified");
+  if (!run->digest)
+    throw UserError(trace_path + ": its `run` line names no scenario digest; not verified");
+  const std::string digest = run::file_digest(scenario_path);
+  if (digest != *run->digest)
+    throw UserError(scenario_path + " is not the scenario " + trace_path +
+                    " was recorded from (its digest " + digest + ", the trace's " + *run->digest +
+                    "); not verified");
+}
+
+int exit_code(const verify::Report& report) {
+  if (report.verdict == "ok") return kExitOk;
+  if (report.verdict == "partial") return kExitPartial;
+  if (report.verdict == "not_verified") return kExitNotVerified;
+  return kExitInfeasible;
 }
 
 int run_verify(const Args& args) {
@@ -51,8 +81,11 @@ int run_verify(const Args& args) {
       "Violations (time, agent, what was required, what held) are attributed to an injected "
       "failure or to the protocol; also reported: each failure with its warning, inheritance, "
       "repair and return, progress per task across whoever ran it, accepting visits, waiting "
-      "and locked time, requests and messages. Writes RUNDIR/verify.json. Exit 1 on any "
-      "protocol violation.",
+      "and locked time, requests and messages; and what the run lost (`loss` and `dropped` "
+      "lines: a degraded run). Writes RUNDIR/verify.json. The trace's `run` line must hold the "
+      "digest of the scenario file (else exit 2). Exit 1 on any protocol violation, 4 for a "
+      "partial trace (the run was killed: no `end` line), 5 for a run that is not verified "
+      "(no tick ran, or an agent never booted).",
       options, positional, args);
   if (!vm) return kExitOk;
   const fs::path rundir = (*vm)["rundir"].as<std::string>();
@@ -69,14 +102,18 @@ int run_verify(const Args& args) {
   const auto s = scenario::load_scenario(scenario_path);
   std::vector<automata::Buchi> nbas;
   for (const auto& g : s.groups) nbas.push_back(automata::translate(g.task));
-  const auto events = read_events((rundir / "trace.jsonl").string());
-  const verify::Report report = verify::verify_trace(s, nbas, events, opts);
-  std::ofstream(rundir / "verify.json") << verify::to_json(report).dump(2) << "\n";
+  const std::string trace_path = (rundir / "trace.jsonl").string();
+  const trace::Journal journal = read_events(trace_path);
+  check_scenario(journal.events, trace_path, scenario_path);
+  verify::Report report = verify::verify_trace(s, nbas, journal.events, opts);
+  if (journal.torn) report.notes.push_back("the trace's last line was cut short; left out");
+  run::write_file_atomically((rundir / "verify.json").string(),
+                             run::json_text(verify::to_json(report), 2) + "\n");
   if (vm->count("json"))
-    std::cout << verify::to_json(report).dump(2) << "\n";
+    std::cout << run::json_text(verify::to_json(report), 2) << "\n";
   else
     std::cout << verify::to_text(report);
-  return report.ok ? kExitOk : kExitInfeasible;
+  return exit_code(report);
 }
 
 const bool registered = register_command(

@@ -46,6 +46,10 @@ void check_events(const scenario::Scenario& s, const std::vector<trace::Event>& 
   for (std::size_t i = 0; i < events.size(); ++i) {
     const trace::Event& e = events[i];
     const std::string at = where + ":" + std::to_string(i + 1) + ": ";
+    // The host's own lines (the first and the last) belong to no agent.
+    if (e.agent.empty() &&
+        (std::holds_alternative<trace::Run>(e.body) || std::holds_alternative<trace::End>(e.body)))
+      continue;
     if (e.t < 0.0) throw UserError(at + "/t: expected a time in seconds (a number >= 0)");
     auto known = agents.find(e.agent);
     if (known == agents.end())
@@ -86,7 +90,8 @@ RunData load_run(const std::string& rundir) {
                       "couplet run)");
   run.scenario = scenario::load_scenario(scenario_path.string());
 
-  run.trace = trace::read_trace(trace_path.string());
+  // A run killed while writing leaves a last line cut short: the report shows the rest.
+  run.trace = trace::read_journal(trace_path.string()).events;
   if (run.trace.empty())
     throw UserError(trace_path.string() + ": no events (expected one JSON object per line)");
   check_events(run.scenario, run.trace, trace_path.string());

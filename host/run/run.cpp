@@ -13,7 +13,9 @@
 #include <set>
 
 #include "host/run/deployment_info.h"
+#include "host/run/journal.h"
 #include "host/run/process.h"
+#include "host/run/rundir.h"
 #include "host/run/trace_json.h"
 #include "host/util/error.h"
 #include "host/util/measure.h"
@@ -56,12 +58,6 @@ std::string join_ids(const std::vector<std::string>& ids) {
   return out;
 }
 
-struct StoredTrace {
-  std::uint32_t stamp = 0;
-  wire::Trace trace;
-  bool host_crash = false;  // the host's `crash` line: trace.region is where the agent stood
-};
-
 // One injection: a failure or its repair, before Tick(tick) in lockstep.
 struct FailureEvent {
   std::size_t failure = 0;  // index into the schedule
@@ -94,9 +90,9 @@ struct AgentState {
   std::optional<Clock::time_point> ended_at;
   std::uint32_t done_tick = 0;  // last TickDone
   bool done_current = false;
-  std::vector<StoredTrace> traces;
-  bool down = false;        // killed by an injected crash, not restarted (yet)
-  bool restarting = false;  // restarted, its TickDone(0) not in yet
+  std::optional<std::uint16_t> region;  // where its last boot or arrival (or crash) was
+  bool down = false;                    // killed by an injected crash, not restarted (yet)
+  bool restarting = false;              // restarted, its TickDone(0) not in yet
 };
 
 enum class Phase { kBoot, kRunning, kStopping, kDone };
@@ -113,8 +109,9 @@ class Orchestrator {
         duration_(duration),
         acceptor_(io_),
         poll_timer_(io_),
-        signals_(io_, SIGINT, SIGTERM),
-        encoder_(wire::kHostSender) {
+        signals_(io_, SIGINT, SIGTERM, SIGHUP),
+        encoder_(wire::kHostSender),
+        journal_(trace_ctx_, options.trace_bound) {
     agents_.resize(info_.agents.size());
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       AgentOutcome& o = agents_[i].outcome;
@@ -177,6 +174,8 @@ class Orchestrator {
   void check_processes();
   void show_progress(bool final);
   [[nodiscard]] RunView view() const;
+  void open_journal();
+  void collect_counters(RunResult& r);
   RunResult finish();
 
   const scenario::Scenario& sc_;
@@ -191,6 +190,7 @@ class Orchestrator {
   asio::steady_timer poll_timer_;
   asio::signal_set signals_;
   wire::FrameEncoder encoder_;
+  TraceJournal journal_;
   std::vector<std::unique_ptr<Connection>> connections_;
   std::vector<AgentState> agents_;
   std::vector<FailureEvent> failure_events_;  // sorted by (tick, failures first, agent)
@@ -379,8 +379,10 @@ void Orchestrator::close(Connection* c) {
 void Orchestrator::on_agent_message(std::uint16_t agent, const wire::Received& m) {
   AgentState& a = agents_[agent];
   if (const auto* t = std::get_if<wire::Trace>(&m.message)) {
-    if (t->agent != agent) return;  // an agent speaks for itself only
-    a.traces.push_back({m.header.tick, *t});
+    const bool placed =
+        t->event == wire::TraceEvent::kArrive || t->event == wire::TraceEvent::kBoot;
+    if (t->agent == agent && placed) a.region = t->region;
+    journal_.add(agent, m.header.tick, *t);  // an agent speaks for itself only: checked there
     return;
   }
   const auto* done = std::get_if<wire::TickDone>(&m.message);
@@ -460,6 +462,8 @@ void Orchestrator::send_tick() {
 }
 
 void Orchestrator::dispatch_tick() {
+  // Every agent has answered the ticks before: their lines are complete.
+  journal_.write_before(tick_);
   done_count_ = 0;
   for (AgentState& a : agents_) a.done_current = false;
   if (options_.on_tick) options_.on_tick(tick_, view());
@@ -513,12 +517,7 @@ void Orchestrator::inject(const FailureEvent& e, std::uint32_t tick, double sim_
 }
 
 std::uint16_t Orchestrator::last_region(std::uint16_t agent) const {
-  const auto& traces = agents_[agent].traces;
-  for (auto it = traces.rbegin(); it != traces.rend(); ++it) {
-    const auto ev = it->trace.event;
-    if (it->host_crash || ev == wire::TraceEvent::kArrive || ev == wire::TraceEvent::kBoot)
-      return it->trace.region;
-  }
+  if (agents_[agent].region) return *agents_[agent].region;
   // No trace yet (a realtime crash right after Start): it still stands at its start.
   for (const auto& g : sc_.groups)
     for (const auto& x : g.agents)
@@ -540,13 +539,8 @@ void Orchestrator::crash(std::uint16_t agent, std::uint32_t stamp, std::uint32_t
   a.eof = false;
   a.down = true;
   a.done_current = false;
-  StoredTrace t;
-  t.stamp = stamp;
-  t.host_crash = true;
-  t.trace.agent = agent;
-  t.trace.region = region;
-  t.trace.time_ms = time_ms;
-  a.traces.push_back(t);
+  a.region = region;
+  journal_.add_crash(agent, stamp, region, time_ms);
 }
 
 void Orchestrator::restart(std::uint16_t agent, std::uint32_t tick) {
@@ -683,6 +677,9 @@ void Orchestrator::on_poll() {
         std::max(0.0, std::chrono::duration<double>(now - sim_zero_).count()) * options_.scale;
     const auto tick = static_cast<std::uint32_t>(sim / trace_ctx_.tick_seconds);
     const std::size_t before = restarting_;
+    // Realtime traces come as the agents step: a tick is written a simulated second after it.
+    const auto lag = static_cast<std::uint32_t>(std::ceil(1.0 / trace_ctx_.tick_seconds));
+    journal_.write_before(tick > lag ? tick - lag : 0);
     apply_failures(tick, sim);
     if (restarting_ > before)
       restart_deadline_ = now + std::chrono::duration_cast<Clock::duration>(
@@ -754,6 +751,7 @@ RunResult Orchestrator::run() {
                                               : 10.0 + 0.1 * static_cast<double>(agents_.size());
   boot_deadline_ = started_ + std::chrono::duration_cast<Clock::duration>(
                                   std::chrono::duration<double>(boot_timeout_));
+  open_journal();
   listen();
   signals_.async_wait([this](const boost::system::error_code& ec, int sig) {
     if (!ec) begin_stop(std::string("interrupted by signal ") + std::to_string(sig));
@@ -779,76 +777,59 @@ RunResult Orchestrator::run() {
   return finish();
 }
 
+void Orchestrator::open_journal() {
+  trace::Run header;
+  header.scenario = sc_.name;
+  header.digest = options_.scenario_digest;
+  header.clock = options_.clock == wire::ClockMode::kLockstep ? "lockstep" : "realtime";
+  header.ticks = ticks_;
+  header.agents = static_cast<std::uint32_t>(agents_.size());
+  journal_.open((std::filesystem::path(options_.rundir) / "trace.jsonl").string(),
+                std::move(header));
+}
+
+// The agents' end-of-run counters, as their stats events brought them, and what they lost.
+void Orchestrator::collect_counters(RunResult& r) {
+  for (std::uint16_t i = 0; i < agents_.size(); ++i) {
+    AgentOutcome& o = agents_[i].outcome;
+    o.deliveries = journal_.deliveries(i);
+    o.lost = journal_.lost(i);
+    for (const auto& [what, n] : o.lost) r.lost[what] += n;
+    const AgentCounters& c = journal_.counters(i);
+    if (!c.seen) continue;
+    o.stats_received = true;
+    o.allocations_after_boot = c.allocations_after_boot;
+    o.handler_fallbacks = c.handler_fallbacks;
+    o.handler_bytes = c.handler_bytes;
+    o.steps = c.steps;
+    o.step_us_mean =
+        c.steps ? static_cast<double>(c.step_micros) / static_cast<double>(c.steps) : 0.0;
+    o.step_us_max = c.step_micros_max;
+    o.connect_failures = c.connect_failures;
+    o.core_errors = c.errors;
+    o.dropped = c.dropped;
+    for (const auto& [type, n] : c.sent) r.messages[type] += n;
+  }
+}
+
 RunResult Orchestrator::finish() {
   RunResult r;
   r.clock = options_.clock == wire::ClockMode::kLockstep ? "lockstep" : "realtime";
   r.wall_seconds = seconds_since(started_);
   r.boot_seconds = boot_seconds_;
   r.tick_wall_ms_mean = ticks_timed_ ? tick_wall_total_ / ticks_timed_ : 0.0;
-
-  // trace.jsonl: (tick, agent index, the agent's own order); stats last for each agent.
-  TraceConverter conv(trace_ctx_);
-  struct Line {
-    std::uint32_t tick;
-    std::uint16_t agent;
-    std::size_t order;
-    OrderedJson json;
-  };
-  std::vector<Line> lines;
-  std::uint32_t last_tick = 0;
-  for (std::uint16_t i = 0; i < agents_.size(); ++i) {
-    AgentState& a = agents_[i];
-    for (std::size_t k = 0; k < a.traces.size(); ++k) {
-      const StoredTrace& st = a.traces[k];
-      auto j = st.host_crash ? std::optional<OrderedJson>(
-                                   conv.crash_event(st.stamp, i, st.trace.region, st.trace.time_ms))
-                             : conv.convert(st.stamp, st.trace);
-      if (!j) continue;
-      const std::uint32_t tick = conv.tick_of(st.stamp);
-      last_tick = std::max(last_tick, tick);
-      if ((*j)["event"] == "arrive" && (*j)["accepting"] == true) ++a.outcome.deliveries;
-      lines.push_back({tick, i, k, std::move(*j)});
-    }
-    const AgentCounters& c = conv.counters(i);
-    if (c.seen) {
-      lines.push_back({conv.tick_of(c.stamp), i, a.traces.size(), conv.stats_event(i)});
-      AgentOutcome& o = a.outcome;
-      o.stats_received = true;
-      o.allocations_after_boot = c.allocations_after_boot;
-      o.handler_fallbacks = c.handler_fallbacks;
-      o.handler_bytes = c.handler_bytes;
-      o.steps = c.steps;
-      o.step_us_mean =
-          c.steps ? static_cast<double>(c.step_micros) / static_cast<double>(c.steps) : 0.0;
-      o.step_us_max = c.step_micros_max;
-      o.connect_failures = c.connect_failures;
-      o.core_errors = c.errors;
-      o.dropped = c.dropped;
-      for (const auto& [type, n] : c.sent) r.messages[type] += n;
-    }
-  }
-  std::stable_sort(lines.begin(), lines.end(), [](const Line& x, const Line& y) {
-    if (x.tick != y.tick) return x.tick < y.tick;
-    if (x.agent != y.agent) return x.agent < y.agent;
-    return x.order < y.order;
-  });
-  r.trace_path = (std::filesystem::path(options_.rundir) / "trace.jsonl").string();
-  {
-    std::ofstream out(r.trace_path, std::ios::binary | std::ios::trunc);
-    for (const Line& l : lines) {
-      const std::string s = l.json.dump();
-      out << s << '\n';
-      r.events.push_back(nlohmann::json::parse(s));
-    }
-    if (!out) errors_.push_back(r.trace_path + ": cannot write the trace");
-  }
-
   r.ticks = options_.clock == wire::ClockMode::kLockstep ? (phase_ == Phase::kBoot ? 0 : tick_)
-                                                         : last_tick;
+                                                         : journal_.last_tick();
   r.sim_seconds = r.ticks * trace_ctx_.tick_seconds;
+  r.booted = std::all_of(agents_.begin(), agents_.end(),
+                         [](const AgentState& a) { return a.outcome.booted; });
   for (AgentState& a : agents_) {
     if (!a.outcome.booted && errors_.empty())
       errors_.push_back("agent " + a.outcome.id + " never booted");
+  }
+  // The stats lines are in once every agent has ended.
+  collect_counters(r);
+  for (AgentState& a : agents_) {
     if (a.outcome.exit == "ok" && !a.outcome.stats_received)
       errors_.push_back("agent " + a.outcome.id + " stopped without sending its stats");
     r.agents.push_back(a.outcome);
@@ -861,11 +842,30 @@ RunResult Orchestrator::finish() {
   if (options_.clock == wire::ClockMode::kLockstep && tick_ < ticks_ && errors_.empty())
     errors_.push_back("the run ended at tick " + std::to_string(tick_) + " of " +
                       std::to_string(ticks_));
-  r.errors = errors_;
+  r.degraded = !r.lost.empty() || std::any_of(r.agents.begin(), r.agents.end(), [](const auto& o) {
+    return std::any_of(o.dropped.begin(), o.dropped.end(),
+                       [](const auto& d) { return d.second > 0; });
+  });
   r.ok = errors_.empty() && all_ok;
+  trace::End end;
+  end.ticks = r.ticks;
+  end.booted = r.booted;
+  end.ok = r.ok;
+  journal_.close(std::move(end));
+  if (!journal_.error().empty()) {
+    errors_.push_back(journal_.error());
+    r.ok = false;
+  }
+  r.errors = errors_;
+  r.events = journal_.lines();
+  r.trace_path = (std::filesystem::path(options_.rundir) / "trace.jsonl").string();
   r.summary_path = (std::filesystem::path(options_.rundir) / "summary.json").string();
-  std::ofstream(r.summary_path, std::ios::binary | std::ios::trunc)
-      << summary_json(sc_, r).dump(2) << "\n";
+  try {
+    write_file_atomically(r.summary_path, json_text(summary_json(sc_, r), 2) + "\n");
+  } catch (const UserError& e) {
+    r.errors.push_back(e.what());
+    r.ok = false;
+  }
   return r;
 }
 
@@ -878,6 +878,9 @@ nlohmann::json summary_json(const scenario::Scenario& scenario, const RunResult&
   j["duration"] = r.sim_seconds;
   j["clock"] = r.clock;
   j["ok"] = r.ok;
+  j["booted"] = r.booted;
+  j["degraded"] = r.degraded;
+  j["lost"] = r.lost;
   j["errors"] = r.errors;
   j["agents"] = nlohmann::ordered_json::array();
   for (const auto& a : r.agents) {
@@ -897,6 +900,7 @@ nlohmann::json summary_json(const scenario::Scenario& scenario, const RunResult&
     o["connect_failures"] = a.connect_failures;
     o["core_errors"] = a.core_errors;
     o["dropped"] = a.dropped;
+    o["lost"] = a.lost;
     o["log"] = a.log_path;
     o["restarts"] = a.restarts;
     j["agents"].push_back(o);
@@ -916,7 +920,8 @@ nlohmann::json summary_json(const scenario::Scenario& scenario, const RunResult&
   j["boot_seconds"] = r.boot_seconds;
   j["tick_wall_ms_mean"] = r.tick_wall_ms_mean;
   j["messages"] = r.messages;
-  return nlohmann::json::parse(j.dump());
+  // A path that is not UTF-8 (the run directory's name) is written with U+FFFD for its bad bytes.
+  return nlohmann::json::parse(json_text(j, -1));
 }
 
 RunSpan run_span(const scenario::Scenario& scenario, const RunOptions& options) {
@@ -943,6 +948,12 @@ RunResult run_deployment(const scenario::Scenario& scenario,
   if (options.ticks && options.duration)
     throw UserError("run: give either a number of ticks or a duration, not both");
   std::error_code fec;
+  std::filesystem::create_directories(options.rundir, fec);
+  if (fec) throw UserError(options.rundir + ": cannot create the run directory: " + fec.message());
+  // An earlier run's results never sit beside this one's (its agents and scenario.json are the
+  // caller's, set aside by it before it wrote the new ones).
+  (void)set_aside_previous(options.rundir,
+                           {"trace.jsonl", "summary.json", "verify.json", "report.html", "logs"});
   std::filesystem::create_directories(std::filesystem::path(options.rundir) / "logs", fec);
   if (fec) throw UserError(options.rundir + ": cannot create the run directory: " + fec.message());
 

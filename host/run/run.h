@@ -32,6 +32,10 @@ struct RunView {
   std::uint16_t control_port = 0;
 };
 
+// Above what an agent can send in one tick: its core's kMaxTraces, a link event per peer and
+// direction, a drop count per reason and its losses.
+inline constexpr std::uint32_t kDefaultTraceBound = 1024;
+
 struct RunOptions {
   // Length of the run: `ticks` lockstep ticks, or `duration` simulated seconds (either clock);
   // neither gives 100 ticks.
@@ -40,7 +44,14 @@ struct RunOptions {
   wire::ClockMode clock = wire::ClockMode::kLockstep;
   std::uint64_t seed = 0;
   double scale = 1.0;  // realtime: simulated seconds per wall second
-  std::string rundir;  // created if missing; logs/, trace.jsonl, summary.json go here
+  // Created if missing; logs/, trace.jsonl, summary.json go here (an earlier run's set aside
+  // into previous-N/ first, see rundir.h).
+  std::string rundir;
+  // Written into the trace's `run` line: the digest of the scenario file the run is of
+  // (file_digest of RUNDIR/scenario.json); verify refuses a scenario with another.
+  std::optional<std::string> scenario_digest;
+  // Trace events one agent may send in one tick; more are lost (a `loss` line says how many).
+  std::uint32_t trace_bound = kDefaultTraceBound;
   bool quiet = false;  // no progress line even on a terminal
   // Patch fresh loopback ports into the binaries' records before starting them.
   bool assign_ports = true;
@@ -78,6 +89,7 @@ struct AgentOutcome {
   std::uint64_t connect_failures = 0;
   std::uint64_t core_errors = 0;  // status errors inside the collaboration core (full tables, ...)
   std::map<std::string, std::uint64_t> dropped;  // by reason
+  std::map<std::string, std::uint64_t> lost;     // by wire::LossKind name, from its `loss` lines
   std::string log_path;
   std::uint32_t restarts = 0;  // processes started after an injected crash
 };
@@ -93,8 +105,12 @@ struct ExecutedFailure {
 };
 
 struct RunResult {
-  bool ok = false;                  // every agent booted, ran to the end and stopped cleanly
-  std::vector<std::string> errors;  // why not, one line each
+  bool ok = false;      // every agent booted, ran to the end and stopped cleanly
+  bool booted = false;  // every agent booted
+  // Something was lost or dropped (a `loss` line, a dropped frame): the trace is not the whole run.
+  bool degraded = false;
+  std::map<std::string, std::uint64_t> lost;  // all agents, by wire::LossKind name
+  std::vector<std::string> errors;            // why not, one line each
   std::string clock;
   std::uint32_t ticks = 0;  // ticks completed (lockstep) or simulated (realtime)
   double sim_seconds = 0.0;
@@ -102,7 +118,7 @@ struct RunResult {
   double boot_seconds = 0.0;           // wall time until every agent reported TickDone(0)
   double tick_wall_ms_mean = 0.0;      // lockstep: Tick(t) sent → last TickDone(t), mean
   std::vector<AgentOutcome> agents;    // by deployment index
-  std::vector<nlohmann::json> events;  // the lines of trace.jsonl, in order
+  std::vector<nlohmann::json> events;  // the lines of trace.jsonl, in order (`run` ... `end`)
   std::map<std::string, std::uint64_t> messages;  // peer messages sent, by type, all agents
   std::vector<ExecutedFailure> failures;          // the scenario's schedule, in its order
   std::string trace_path;

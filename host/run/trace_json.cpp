@@ -365,6 +365,10 @@ std::optional<trace::Body> TraceConverter::linking(const wire::Trace& t) const {
         return std::nullopt;  // not a reason: nothing a reader could take
       return trace::Dropped{agent_id(t.other), static_cast<wire::DropReason>(t.value),
                             t.request_id.value_or(1)};
+    case E::kLoss:
+      if (!t.other || *t.other >= static_cast<std::uint16_t>(wire::LossKind::kCount))
+        return std::nullopt;  // not a kind of loss: nothing a reader could take
+      return trace::Loss{static_cast<wire::LossKind>(*t.other), t.request_id.value_or(1)};
     default:
       return std::nullopt;
   }

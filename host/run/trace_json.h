@@ -74,7 +74,7 @@ class TraceConverter {
   // One event stamped `stamp` (the frame's tick: a lockstep tick, or ms in realtime). kStats
   // events are absorbed into counters() and give nothing here; so do the kinds trace.jsonl has
   // no event for (kRequestReceived, kCross, kStop: no agent traces them) and a kMode or
-  // kFrameDropped whose value is not a mode or a drop reason.
+  // kFrameDropped or kLoss whose value is not a mode, a drop reason or a kind of loss.
   [[nodiscard]] std::optional<trace::Event> convert_event(std::uint32_t stamp,
                                                           const wire::Trace& t);
   // The same as its trace.jsonl line.

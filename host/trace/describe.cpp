@@ -64,7 +64,8 @@ std::vector<EnumInfo> enums() {
           enum_info<PeerReason>(),
           enum_info<wire::DropReason>(),
           enum_info<wire::FaultSite>(),
-          enum_info<Status>()};
+          enum_info<Status>(),
+          enum_info<wire::LossKind>()};
 }
 
 }  // namespace couplet::trace

@@ -435,10 +435,51 @@ struct Stats {
   bool operator==(const Stats&) const = default;
 };
 
+// `run`: the first line of every trace, the host's (its `agent` is empty): the run it records.
+struct Run {
+  static constexpr std::string_view kName = "run";
+  std::string scenario;
+  std::optional<std::string> digest;
+  std::string clock;
+  std::uint32_t ticks = 0;
+  std::uint32_t agents = 0;
+  static constexpr auto fields() {
+    return std::tuple{required("scenario", &Run::scenario), nullable("digest", &Run::digest),
+                      required("clock", &Run::clock), required("ticks", &Run::ticks),
+                      required("agents", &Run::agents)};
+  }
+  bool operator==(const Run&) const = default;
+};
+
+// `loss`: trace events or messages of the agent were lost (not sent, not recorded).
+struct Loss {
+  static constexpr std::string_view kName = "loss";
+  wire::LossKind what{};
+  std::uint32_t count = 0;
+  static constexpr auto fields() {
+    return std::tuple{required("what", &Loss::what), required("count", &Loss::count)};
+  }
+  bool operator==(const Loss&) const = default;
+};
+
+// `end`: the last line of a trace whose run ended (a killed run has none), the host's.
+struct End {
+  static constexpr std::string_view kName = "end";
+  std::uint32_t ticks = 0;
+  bool booted = false;
+  bool ok = false;
+  Counts lost;
+  static constexpr auto fields() {
+    return std::tuple{required("ticks", &End::ticks), required("booted", &End::booted),
+                      required("ok", &End::ok), required("lost", &End::lost)};
+  }
+  bool operator==(const End&) const = default;
+};
+
 using Body = std::variant<Boot, Plan, Arrive, Depart, Accept, Request, Bid, Elected, Reply, Replied,
                           Wait, WaitEnd, Confirm, Confirmed, Unlock, ModeChange, Break, Repair,
                           Warning, InheritBid, Inherit, ModelSwitch, Return, Fault, PeerUp,
-                          PeerLost, Dropped, Crash, Stats>;
+                          PeerLost, Dropped, Crash, Stats, Run, Loss, End>;
 
 // One line of trace.jsonl.
 struct Event {

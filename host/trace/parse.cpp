@@ -221,4 +221,27 @@ std::vector<Event> read_trace(const std::string& path) {
   return parse_trace(in, path);
 }
 
+Journal parse_journal(std::istream& in, const std::string& where) {
+  Journal j;
+  std::string text;
+  std::size_t line = 0;
+  while (std::getline(in, text)) {
+    ++line;
+    if (in.eof()) {  // no newline after it: cut short
+      j.torn = true;
+      break;
+    }
+    if (text.find_first_not_of(" \t\r") == std::string::npos)
+      throw TraceError(where, line, "an empty line (expected one event per line)");
+    j.events.push_back(parse_line(text, line, where));
+  }
+  return j;
+}
+
+Journal read_journal(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UserError(path + ": cannot be read");
+  return parse_journal(in, path);
+}
+
 }  // namespace couplet::trace

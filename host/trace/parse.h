@@ -35,4 +35,14 @@ struct TraceError : UserError {
 // The file at `path`; UserError when it cannot be read.
 [[nodiscard]] std::vector<Event> read_trace(const std::string& path);
 
+// A trace as a journal a run may have left unfinished: its last line, when it does not end in a
+// newline (a write cut short when the run was killed), is left out and `torn` set; every other
+// line is read as by parse_trace.
+struct Journal {
+  std::vector<Event> events;
+  bool torn = false;
+};
+[[nodiscard]] Journal parse_journal(std::istream& in, const std::string& where = "trace.jsonl");
+[[nodiscard]] Journal read_journal(const std::string& path);
+
 }  // namespace couplet::trace

@@ -102,6 +102,11 @@ struct EnumTraits<wire::DropReason> {
   static constexpr std::string_view kName = "DropReason";
   static constexpr std::size_t kCount = static_cast<std::size_t>(wire::DropReason::kCount);
 };
+template <>
+struct EnumTraits<wire::LossKind> {
+  static constexpr std::string_view kName = "LossKind";
+  static constexpr std::size_t kCount = static_cast<std::size_t>(wire::LossKind::kCount);
+};
 
 template <>
 struct EnumTraits<wire::FaultSite> {

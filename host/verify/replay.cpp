@@ -222,10 +222,10 @@ class Replayer {
   // The events that change nothing the verifier checks; a new event must be read or listed.
   template <class E>
   void on(std::size_t, std::size_t, double, const E&) {
-    static_assert(
-        kOneOf<E, trace::Plan, trace::Accept, trace::Bid, trace::Reply, trace::Confirm,
-               trace::InheritBid, trace::Fault, trace::PeerUp, trace::PeerLost, trace::Dropped>,
-        "an event the replay neither reads nor ignores");
+    static_assert(kOneOf<E, trace::Plan, trace::Accept, trace::Bid, trace::Reply, trace::Confirm,
+                         trace::InheritBid, trace::Fault, trace::PeerUp, trace::PeerLost,
+                         trace::Dropped, trace::Run, trace::Loss, trace::End>,
+                  "an event the replay neither reads nor ignores");
   }
   // `boot` and `arrive`: a stay at region r in state q, or a trace violation.
   void on_place(std::size_t i, std::size_t line, double t, const std::string& region,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -68,8 +69,23 @@ struct TaskProgress {
   std::map<std::string, std::size_t> by;  // runner → accepting visits
 };
 
+// Something the trace says was lost: a `loss` line's kind, or "dropped REASON" for `dropped`.
+struct LossReport {
+  std::string agent;
+  std::string what;
+  std::uint64_t count = 0;
+};
+
 struct Report {
-  bool ok = true;  // no protocol (or trace) violation; failure-attributed ones are allowed
+  // verdict "ok": no protocol (or trace) violation (failure-attributed ones are allowed), and the
+  // trace is a whole run with something to check.
+  bool ok = true;
+  // "ok", "violated" (protocol violations), "partial" (the run was killed: the trace has no end
+  // line) or "not_verified" (the run ran no tick, or its boot failed).
+  std::string verdict = "ok";
+  std::string why;                 // for partial and not_verified
+  bool degraded = false;           // something was lost or dropped (losses)
+  std::vector<LossReport> losses;  // summed by agent and what
   double duration = 0.0;
   double bound = 0.0;
   std::size_t protocol_violations = 0;

@@ -33,6 +33,12 @@ ViolationKind kind_of(const Json& v) {
 Json to_json(const Report& r) {
   Json j;
   j["ok"] = r.ok;
+  j["verdict"] = r.verdict;
+  j["why"] = r.why;
+  j["degraded"] = r.degraded;
+  j["losses"] = Json::array();
+  for (const auto& l : r.losses)
+    j["losses"].push_back({{"agent", l.agent}, {"what", l.what}, {"count", l.count}});
   j["duration"] = r.duration;
   j["bound"] = r.bound;
   j["protocol_violations"] = r.protocol_violations;
@@ -101,6 +107,12 @@ Json to_json(const Report& r) {
 Report from_json(const Json& j) {
   Report r;
   r.ok = j.value("ok", true);
+  r.verdict = j.value("verdict", r.ok ? "ok" : "violated");
+  r.why = j.value("why", "");
+  r.degraded = j.value("degraded", false);
+  for (const auto& l : j.value("losses", Json::array()))
+    r.losses.push_back(
+        {l.value("agent", ""), l.value("what", ""), l.value("count", std::uint64_t{0})});
   r.duration = j.value("duration", 0.0);
   r.bound = j.value("bound", 0.0);
   for (const auto& v : j.value("violations", Json::array())) {
@@ -225,18 +237,34 @@ std::string failure_block(const FailureReport& f) {
   return o.str();
 }
 
+// The verdict as the first line shows it.
+std::string verdict_text(const Report& r) {
+  if (r.verdict == "partial") return "PARTIAL";
+  if (r.verdict == "not_verified") return "NOT VERIFIED";
+  return r.ok ? "OK" : "VIOLATED";
+}
+
+std::string losses_text(const Report& r) {
+  std::vector<std::string> parts;
+  for (const auto& l : r.losses)
+    parts.push_back(l.agent + " " + l.what + " " + std::to_string(l.count));
+  return "losses (the run is degraded): " + join(parts, ", ") + "\n";
+}
+
 }  // namespace
 
 std::string to_text(const Report& r) {
   std::ostringstream o;
-  o << "verification: " << (r.ok ? "OK" : "VIOLATED") << " (" << r.violations.size()
-    << (r.violations.size() == 1 ? " violation: " : " violations: ") << r.protocol_violations
-    << " protocol, " << r.failure_violations << " attributed to failures, over "
-    << format_number(r.duration, 1) << " s)\n";
+  o << "verification: " << verdict_text(r) << " (";
+  if (!r.why.empty() && r.verdict != "violated") o << r.why << "; ";
+  o << r.violations.size() << (r.violations.size() == 1 ? " violation: " : " violations: ")
+    << r.protocol_violations << " protocol, " << r.failure_violations
+    << " attributed to failures, over " << format_number(r.duration, 1) << " s)\n";
   for (const auto& v : r.violations)
     o << "  t=" << format_number(v.t, 2) << " " << v.agent << " " << v.kind << " " << v.from
       << " -> " << v.to << ": needs " << v.required << ", held " << v.held << " [" << v.cause
       << "]\n";
+  if (r.degraded) o << losses_text(r);
   if (!r.failures.empty()) {
     o << "failures (bound " << format_number(r.bound, 1) << " s):\n";
     for (const auto& f : r.failures) o << failure_block(f);

@@ -10,6 +10,7 @@
 #include "host/verify/product.h"
 #include "host/verify/replay.h"
 #include "host/verify/text.h"
+#include "host/verify/whole.h"
 
 namespace couplet::verify {
 namespace {
@@ -107,6 +108,7 @@ Report verify_trace(const Scenario& sc, const std::vector<automata::Buchi>& auto
   check_schedule(sc, replay, report);
   count_progress(sc, visits, replay, report);
   finish(bound, replay, report);
+  check_whole(events, report);
   return report;
 }
 

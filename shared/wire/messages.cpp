@@ -477,6 +477,8 @@ const char* to_string(TraceEvent event) {
       return "model";
     case TraceEvent::kFault:
       return "fault";
+    case TraceEvent::kLoss:
+      return "loss";
     case TraceEvent::kCount:
       break;
   }

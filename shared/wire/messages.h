@@ -282,6 +282,7 @@ enum class TraceEvent : std::uint8_t {
   kInheritBid,  // sent an Inherit bid: other = failed agent, request_id = failure, value = cost
   kModel,       // now executes group `props`'s model as the task of `other` (before the kArrive)
   kFault,       // the agent's first error: other = site (wire::FaultSite), value = Status
+  kLoss,        // what was lost since the last kLoss: other = wire::LossKind, request_id = how many
   kCount,       // not an event: the number of kinds
 };
 // The wire kind's own name (one per enumerator, e.g. "request_sent"). trace.jsonl names its

@@ -85,4 +85,31 @@ enum class DropReason : std::uint8_t {
   return "unknown";
 }
 
+// What a kLoss trace event (and a trace.jsonl `loss` line) says was lost: `other` holds the
+// LossKind, `request_id` how many since the agent's previous kLoss of that kind. Frames refused
+// on the wire are kFrameDropped events instead (by DropReason).
+enum class LossKind : std::uint8_t {
+  kOutbox,       // peer messages the agent core could not queue (its outbox was full)
+  kTraces,       // trace events the agent core could not record (its step's traces were full)
+  kHostBound,    // trace events the host refused: over its bound per agent and tick
+  kHostRefused,  // trace events the host could not record: another agent's, or no event it knows
+  kCount
+};
+
+[[nodiscard]] constexpr const char* to_string(LossKind k) {
+  switch (k) {
+    case LossKind::kOutbox:
+      return "outbox";
+    case LossKind::kTraces:
+      return "traces";
+    case LossKind::kHostBound:
+      return "host_bound";
+    case LossKind::kHostRefused:
+      return "host_refused";
+    case LossKind::kCount:
+      break;
+  }
+  return "unknown";
+}
+
 }  // namespace couplet::wire
