@@ -94,3 +94,16 @@ TEST_CASE("a Reply is counted and traced once; its repeat is counted only") {
   CHECK(b.fx.traces()[0].request_id == 17u);
   CHECK(b.fx.traces()[0].props == 4u);
 }
+
+TEST_CASE("what a full outbox or a full step's traces refuse is counted as lost") {
+  Bound b;
+  for (std::size_t i = 0; i < kMaxOutbox + 3; ++i) b.fx.send(2, wire::Heartbeat{});
+  CHECK(b.fx.lost_messages() == 3);
+  for (std::size_t i = 0; i < kMaxTraces + 2; ++i) b.fx.trace_wait_end();
+  // The outbox's fault holds one slot: three of them do not fit.
+  CHECK(b.fx.lost_traces() == 3);
+  b.fx.begin_step(13.0);  // the counts are since boot, not per step
+  b.fx.trace_accept();
+  CHECK(b.fx.lost_traces() == 3);
+  CHECK(b.fx.lost_messages() == 3);
+}

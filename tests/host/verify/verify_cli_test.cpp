@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "host/run/rundir.h"
 #include "host/scenario/loader.h"
 #include "tests/host/report/complete.h"
 #include "tests/host/verify/trace_builder.h"
@@ -12,6 +13,29 @@
 using namespace couplet;
 
 namespace {
+
+// A run's journal in `dir`: the `run` line with the digest of dir/scenario.json, the lines, the
+// `end` line.
+void write_trace(const std::filesystem::path& dir, const std::vector<nlohmann::json>& lines,
+                 bool ended = true) {
+  std::ofstream out(dir / "trace.jsonl", std::ios::trunc);
+  const nlohmann::json run = {
+      {"tick", 0},           {"t", 0.0},
+      {"agent", ""},         {"event", "run"},
+      {"scenario", "door"},  {"digest", run::file_digest((dir / "scenario.json").string())},
+      {"clock", "lockstep"}, {"ticks", 800},
+      {"agents", 3}};
+  out << run.dump() << "\n";
+  for (const auto& e : lines) out << e.dump() << "\n";
+  if (!ended) return;
+  // It ends where the last event is.
+  const auto tick = lines.empty() ? 0 : lines.back()["tick"].get<long long>();
+  const double t = lines.empty() ? 0.0 : lines.back()["t"].get<double>();
+  const nlohmann::json end = {
+      {"tick", tick},  {"t", t},         {"agent", ""}, {"event", "end"},
+      {"ticks", tick}, {"booted", true}, {"ok", true},  {"lost", nlohmann::json::object()}};
+  out << end.dump() << "\n";
+}
 
 // A run directory of the small door scenario, recorded by the in-process simulator.
 std::string make_rundir(const std::string& name, bool teleport) {
@@ -24,7 +48,7 @@ std::string make_rundir(const std::string& name, bool teleport) {
   std::filesystem::create_directories(dir);
   std::filesystem::copy_file(config, dir / "scenario.json",
                              std::filesystem::copy_options::overwrite_existing);
-  std::ofstream out(dir / "trace.jsonl", std::ios::trunc);
+  std::vector<nlohmann::json> lines;
   bool moved = false;
   for (auto e : sim.events()) {
     // Move the requester's first arrival after t = 20 s to another region: a step along no edge.
@@ -33,8 +57,9 @@ std::string make_rundir(const std::string& name, bool teleport) {
       e["region"] = e["region"] == "b12" ? "a10" : "b12";
       moved = true;
     }
-    out << e.dump() << "\n";
+    lines.push_back(e);
   }
+  write_trace(dir, lines);
   return dir.string();
 }
 
@@ -73,11 +98,8 @@ TEST_CASE("verify shows an inheritance and its return with 0 protocol violations
   const auto dir = std::filesystem::temp_directory_path() / "couplet-verify-inherit";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "scenario.json", std::ios::trunc) << testing::door_team_json().dump(2);
-  {
-    std::ofstream out(dir / "trace.jsonl", std::ios::trunc);
-    // couplet verify reads only complete events of the format.
-    for (const auto& e : testing::complete_json(b.scenario(), b.events())) out << e.dump() << "\n";
-  }
+  // couplet verify reads only complete events of the format.
+  write_trace(dir, testing::complete_json(b.scenario(), b.events()));
   auto r = testing::couplet("verify " + dir.string());
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
@@ -95,4 +117,21 @@ TEST_CASE("verify shows an inheritance and its return with 0 protocol violations
   r = testing::couplet("verify " + dir.string() + " --bound 0");
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("--bound") != std::string::npos);
+}
+
+TEST_CASE("verify reads a trace whose run was killed as partial, its torn last line left out") {
+  const auto dir = std::filesystem::path(make_rundir("partial", false));
+  const std::string whole = testing::read_file((dir / "trace.jsonl").string());
+  // Killed: no end line, and the last event's write cut short.
+  const auto last = whole.rfind('\n', whole.size() - 2);
+  const auto before = whole.rfind('\n', last - 1);
+  std::ofstream(dir / "trace.jsonl", std::ios::trunc) << whole.substr(0, before + 20);
+  const auto r = testing::couplet("verify " + dir.string());
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 4);
+  CHECK(r.out.find("verification: PARTIAL (") == 0);
+  CHECK(r.out.find("note: the trace's last line was cut short; left out") != std::string::npos);
+  const auto j = nlohmann::json::parse(testing::read_file((dir / "verify.json").string()));
+  CHECK(j["verdict"] == "partial");
+  CHECK(j["ok"] == false);
 }
