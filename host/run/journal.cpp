@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 
+#include "host/run/rundir.h"
 #include "host/trace/write.h"
 #include "host/util/error.h"
 
@@ -123,16 +124,8 @@ void TraceJournal::write_lines(std::vector<Line> lines) {
 }
 
 void TraceJournal::write_text(const std::string& text) {
-  std::size_t done = 0;
-  while (fd_ >= 0 && done < text.size()) {
-    const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      if (error_.empty()) error_ = path_ + ": cannot write the trace: " + std::strerror(errno);
-      return;
-    }
-    done += static_cast<std::size_t>(n);
-  }
+  if (fd_ >= 0 && !write_all(fd_, text) && error_.empty())
+    error_ = path_ + ": cannot write the trace: " + std::strerror(errno);
 }
 
 }  // namespace couplet::run

@@ -63,21 +63,30 @@ std::string set_aside_previous(const std::string& rundir, const std::vector<std:
   return to.string();
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw UserError(tmp + ": cannot write: " + std::strerror(errno));
+bool write_all(int fd, const std::string& text) {
   std::size_t done = 0;
   while (done < text.size()) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw UserError(tmp + ": cannot write: " + std::strerror(err));
+    if (n < 0) return false;
+    if (n == 0) {
+      errno = EIO;
+      return false;
     }
     done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw UserError(tmp + ": cannot write: " + std::strerror(errno));
+  if (!write_all(fd, text)) {
+    const int err = errno;
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw UserError(tmp + ": cannot write: " + std::strerror(err));
   }
   const bool synced = ::fsync(fd) == 0;
   if (::close(fd) != 0 || !synced || ::rename(tmp.c_str(), path.c_str()) != 0) {

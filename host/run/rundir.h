@@ -18,6 +18,10 @@ namespace couplet::run {
 // UserError when they cannot be moved.
 std::string set_aside_previous(const std::string& rundir, const std::vector<std::string>& entries);
 
+// Writes all of `text` to the open file `fd` (again after a partial write or EINTR); false with
+// errno set when it cannot.
+[[nodiscard]] bool write_all(int fd, const std::string& text);
+
 // Writes `text` to `path` through `path.tmp` and a rename: a reader sees the old file or the
 // whole new one, never a part. Throws UserError when it cannot.
 void write_file_atomically(const std::string& path, const std::string& text);

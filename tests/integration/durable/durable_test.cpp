@@ -5,6 +5,7 @@
 // not UTF-8 still gets its summary.
 #include <doctest/doctest.h>
 
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
