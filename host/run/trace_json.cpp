@@ -367,6 +367,10 @@ std::optional<trace::Body> TraceConverter::linking(const wire::Trace& t) const {
                             t.request_id.value_or(1)};
     case E::kForged:
       return forged(t);
+    case E::kLoss:
+      if (!t.other || *t.other >= static_cast<std::uint16_t>(wire::LossKind::kCount))
+        return std::nullopt;  // not a kind of loss: nothing a reader could take
+      return trace::Loss{static_cast<wire::LossKind>(*t.other), t.request_id.value_or(1)};
     default:
       return std::nullopt;
   }

@@ -224,7 +224,7 @@ class Replayer {
   void on(std::size_t, std::size_t, double, const E&) {
     static_assert(kOneOf<E, trace::Plan, trace::Accept, trace::Bid, trace::Reply, trace::Confirm,
                          trace::InheritBid, trace::Fault, trace::PeerUp, trace::PeerLost,
-                         trace::Dropped, trace::Forged>,
+                         trace::Dropped, trace::Forged, trace::Run, trace::Loss, trace::End>,
                   "an event the replay neither reads nor ignores");
   }
   // `boot` and `arrive`: a stay at region r in state q, or a trace violation.

@@ -479,6 +479,8 @@ const char* to_string(TraceEvent event) {
       return "fault";
     case TraceEvent::kForged:
       return "forged";
+    case TraceEvent::kLoss:
+      return "loss";
     case TraceEvent::kCount:
       break;
   }

@@ -284,6 +284,7 @@ enum class TraceEvent : std::uint8_t {
   kFault,       // the agent's first error: other = site (wire::FaultSite), value = Status
   kForged,      // a peer message refused: other = the agent it names, request_id = its sender,
                 // value = its MessageType, props = why (wire::ForgedReason)
+  kLoss,        // what was lost since the last kLoss: other = wire::LossKind, request_id = how many
   kCount,       // not an event: the number of kinds
 };
 // The wire kind's own name (one per enumerator, e.g. "request_sent"). trace.jsonl names its
