@@ -133,6 +133,7 @@ class Reader {
     std::optional<long long> states, start;
     bool all_accepting = false;
     bool acceptance_seen = false;
+    bool ap_seen = false;
     while (!(tok_.kind == Token::kWord && tok_.text == "--BODY--")) {
       if (tok_.kind != Token::kWord || tok_.text.empty() || tok_.text.back() != ':')
         fail("expected a header item or --BODY--");
@@ -146,6 +147,8 @@ class Reader {
         if (tok_.kind == Token::kPunct && tok_.text == "&")
           fail("conjunctive initial states are not supported");
       } else if (item == "AP:") {
+        if (ap_seen) fail("only one AP: header is allowed");
+        ap_seen = true;
         const long long n = integer();
         if (n > 64) fail("at most 64 atomic propositions are supported");
         for (long long i = 0; i < n; ++i) {
@@ -182,6 +185,9 @@ class Reader {
     if (!acceptance_seen) fail("missing Acceptance: header");
     const auto n = static_cast<std::size_t>(*states);
     if (n == 0) fail("an automaton needs at least one state");
+    if (n > kMaxHoaStates)
+      fail("at most " + std::to_string(kMaxHoaStates) + " states are supported, not " +
+           std::to_string(n));
     if (static_cast<std::size_t>(*start) >= n) fail("Start: names no state");
     b_.initial = static_cast<std::uint32_t>(*start);
     b_.accepting.assign(n, all_accepting);

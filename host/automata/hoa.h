@@ -3,6 +3,7 @@
 // all-accepting acceptance with state-based marks), used to check that the output round-trips.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -13,7 +14,11 @@ namespace couplet::automata {
 // `name`, when not empty, goes into the name: header (typically the formula).
 [[nodiscard]] std::string write_hoa(const Buchi& b, std::string_view name = {});
 
-// Throws UserError naming the line and what was expected.
+// The largest `States:` count read: the reader allocates per state before the body.
+inline constexpr std::size_t kMaxHoaStates = std::size_t{1} << 20;
+
+// Throws UserError naming the line and what was expected (also for more than one AP: header,
+// more than 64 propositions or more than kMaxHoaStates states).
 [[nodiscard]] Buchi read_hoa(std::string_view text);
 
 }  // namespace couplet::automata
