@@ -136,7 +136,7 @@ void raise_descriptor_limit(std::size_t agents) {
 
 struct Options {
   bool restart = false;
-  std::optional<std::uint16_t> at;
+  std::optional<RegionId> at;
   std::bitset<kMaxAgents> dead;
 };
 
@@ -249,12 +249,12 @@ int main(int argc, char** argv) {
       }
       const char* v = argv[++i];
       if (at) {
-        const auto r = number(v, 65536);
+        const auto r = number(v, kMaxWorkspaceRegions);
         if (!r) {
           std::fprintf(stderr, "couplet-agent: --at expects a region index, got '%s'\n", v);
           return 2;
         }
-        opt.at = static_cast<std::uint16_t>(*r);
+        opt.at = static_cast<RegionId>(*r);
       } else if (!parse_dead(v, opt.dead)) {
         std::fprintf(stderr,
                      "couplet-agent: --dead expects comma-separated agent indices below %zu, got "

@@ -409,7 +409,7 @@ bool AgentCore::depart() {
   if (!motion_.next_position(idx, next, w)) return false;
   motion_.depart(static_cast<double>(w) / speed_);
   if (motion_.end_wait()) fx_.trace_wait_end();
-  fx_.trace_depart(static_cast<std::uint16_t>(region_global(next)), next);
+  fx_.trace_depart(region_global(next), next);
   return true;
 }
 

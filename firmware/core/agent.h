@@ -33,7 +33,7 @@ namespace couplet::firmware {
 
 // How a restarted agent comes back (couplet-agent --restart --at R --dead LIST).
 struct RestartInfo {
-  std::uint16_t region = 0;      // global region index where the robot stands
+  RegionId region = 0;           // global region id where the robot stands
   std::bitset<kMaxAgents> down;  // agents known to be down at the restart
 };
 
@@ -172,7 +172,7 @@ class AgentCore {
     return team_.agent_group[agent];
   }
   void warn(std::uint16_t failed, wire::FailureKind kind, std::uint32_t failure_id,
-            std::uint16_t task, std::uint32_t state, std::uint16_t region);
+            std::uint16_t task, std::uint32_t state, RegionId region);
   [[nodiscard]] Status boot_foreign(const TeamView& team, const ModelView& model,
                                     const RestartInfo& restart,
                                     const planner::PlannerWorkspace& workspace,

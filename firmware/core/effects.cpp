@@ -60,7 +60,7 @@ wire::Trace Effects::stamp(wire::TraceEvent ev) const {
   t.agent = self_;
   t.event = ev;
   const planner::StateId s = motion_->current_state();
-  t.region = static_cast<std::uint16_t>(model_->region_global[model_->state_region[s]]);
+  t.region = model_->region_global[model_->state_region[s]];
   t.product_state = s;
   return t;
 }
@@ -96,8 +96,12 @@ void Effects::trace_accept() {
   emit(E::kAccept, {}, {});
 }
 
-void Effects::trace_depart(std::uint16_t region, std::optional<planner::StateId> next) {
-  emit(E::kDepart, region, next);
+void Effects::trace_depart(RegionId region, std::optional<planner::StateId> next) {
+  // `other` is an agent field on the wire (< kMaxAgents): a region id it cannot hold is left out
+  // rather than cut, and the host reads the region from `next`.
+  std::optional<std::uint16_t> to;
+  if (region < kMaxAgents) to = static_cast<std::uint16_t>(region);
+  emit(E::kDepart, to, next);
 }
 
 void Effects::trace_request(bool resend, std::uint32_t id, PropSet chi, std::uint32_t te_ms) {

@@ -67,7 +67,7 @@ class Effects {
   void trace_plan(const planner::Plan& plan);
   void trace_arrive(bool accepting);
   void trace_accept();
-  void trace_depart(std::uint16_t region, std::optional<planner::StateId> next);
+  void trace_depart(RegionId region, std::optional<planner::StateId> next);
   void trace_request(bool resend, std::uint32_t id, PropSet chi, std::uint32_t te_ms);
   void trace_bid(std::uint16_t requester, std::uint32_t id, std::uint8_t prop, std::int32_t cost);
   void trace_elected(std::uint16_t requester, std::uint32_t id, std::uint8_t prop,

@@ -102,7 +102,7 @@ void AgentCore::send_heartbeats() {
   if (!liveness_.heartbeat_due(tick_)) return;
   wire::Heartbeat hb;
   hb.product_state = motion_.current_state();
-  hb.region = static_cast<std::uint16_t>(region_global(hb.product_state));
+  hb.region = region_global(hb.product_state);
   hb.mode = wire_mode_of(mode_);
   hb.group = model_.group;
   hb.task = task_;
@@ -136,7 +136,7 @@ void AgentCore::check_liveness() {
 // Broadcasts the Warning for `failed` (which ran `task`'s task, last seen at `state`) and acts
 // on it here too.
 void AgentCore::warn(std::uint16_t failed, wire::FailureKind kind, std::uint32_t failure_id,
-                     std::uint16_t task, std::uint32_t state, std::uint16_t region) {
+                     std::uint16_t task, std::uint32_t state, RegionId region) {
   wire::Warning w;
   w.failure_id = failure_id;
   w.failed_agent = failed;
@@ -201,8 +201,7 @@ void AgentCore::break_here() {
   helping_.clear();
   pending_.inherit = pending_.give_back = false;
   const planner::StateId s = motion_.current_state();
-  warn(team_.self, wire::FailureKind::kBreak, health_.failure_id, task_, s,
-       static_cast<std::uint16_t>(region_global(s)));
+  warn(team_.self, wire::FailureKind::kBreak, health_.failure_id, task_, s, region_global(s));
   set_mode(AgentMode::kBroken);
 }
 
@@ -494,7 +493,7 @@ Status AgentCore::install_transfer(const model::UnionModel& u, const model::Unio
   bridge_.weight = union_plan_.weight(n - 1);
   bridge_.group = target_group;
   bridge_.task = target_task;
-  bridge_.region = static_cast<std::uint16_t>(u.region_global[u.state_region[entry]]);
+  bridge_.region = u.region_global[u.state_region[entry]];
   bridge_.transfer = inherit ? Transfer::kInherit : Transfer::kReturn;
   motion_.restart_walk();
   return Status::kOk;
@@ -625,7 +624,7 @@ namespace {
 constexpr std::uint32_t kNoRegion = std::numeric_limits<std::uint32_t>::max();
 
 // The local index of global region `global` in `m`, or kNoRegion.
-std::uint32_t local_region(const ModelView& m, std::uint16_t global) {
+std::uint32_t local_region(const ModelView& m, RegionId global) {
   for (std::uint32_t r = 0; r < m.region_global.size(); ++r)
     if (m.region_global[r] == global) return r;
   return kNoRegion;

@@ -111,7 +111,7 @@ struct Bridge {
   float weight = 0.0f;
   std::uint8_t group = 0;
   std::uint16_t task = 0;
-  std::uint16_t region = 0;  // global region of the target
+  RegionId region = 0;  // global region of the target
 };
 
 // Failures of this agent itself and the host's control requests.

@@ -18,7 +18,7 @@ struct PeerInfo {  // what this agent knows of every agent (itself included)
   std::uint16_t task = 0;        // whose task it runs
   std::uint32_t last_heard = 0;  // tick of its last message
   std::uint32_t last_state = 0;  // from its last Heartbeat
-  std::uint16_t last_region = 0;
+  RegionId last_region = 0;
   std::uint8_t last_group = 0;
   bool heard = false;
 };

@@ -34,7 +34,7 @@ wire::Request Requester::message(bool resend, double now, std::uint16_t self,
   r.request_id = out_.id;
   r.requester = self;
   r.chi = resend ? missing() : out_.chi;
-  r.region = static_cast<std::uint16_t>(model.region_global[model.state_region[c]]);
+  r.region = model.region_global[model.state_region[c]];
   r.buchi_state = model.state_q[c];
   r.product_state = c;
   const double elapsed = now - first_sent_at_;

@@ -11,6 +11,7 @@
 #include "host/util/error.h"
 #include "shared/core/capacity.h"
 #include "shared/core/csr.h"
+#include "shared/core/region_id.h"
 
 namespace couplet::image {
 namespace {
@@ -63,6 +64,10 @@ void check_capacities(const ModelData& m) {
   check_capacity(m, "the product", m.requirements.size(), "distinct couple-edge requirements",
                  kMaxRequirements, "kMaxRequirements");
   check_capacity(m, "the group", m.starts.size(), "agents", kMaxAgents, "kMaxAgents");
+  if (m.group_index >= kMaxScenarioGroups)
+    throw UserError("group " + printable(m.group) + " has index " + std::to_string(m.group_index) +
+                    "; a scenario holds at most " + std::to_string(kMaxScenarioGroups) +
+                    " groups (kMaxScenarioGroups)");
   for (const StartData& s : m.starts)
     if (s.agent_index >= kMaxAgents)
       throw UserError("group " + printable(m.group) + ": agent " + printable(s.agent) +
@@ -188,6 +193,8 @@ std::size_t align(std::size_t n) {
 std::vector<std::uint8_t> write_image(const ModelData& m) {
   check_capacities(m);
   const std::uint32_t workspace_regions = derive_workspace_regions(m);
+  check_capacity(m, "the workspace", workspace_regions, "regions", kMaxWorkspaceRegions,
+                 "kMaxWorkspaceRegions");
   check_consistency(m, workspace_regions);
 
   std::array<Column, kSectionCount> cols;

@@ -170,7 +170,7 @@ class Orchestrator {
   void crash(std::uint16_t agent, std::uint32_t stamp, std::uint32_t time_ms);
   void restart(std::uint16_t agent, std::uint32_t tick);
   void on_restarted(std::uint16_t agent);
-  [[nodiscard]] std::uint16_t last_region(std::uint16_t agent) const;
+  [[nodiscard]] RegionId last_region(std::uint16_t agent) const;
   [[nodiscard]] std::size_t live_count() const;
   void begin_stop(const std::string& error);
   void on_poll();
@@ -512,7 +512,7 @@ void Orchestrator::inject(const FailureEvent& e, std::uint32_t tick, double sim_
     restart(e.agent, tick);
 }
 
-std::uint16_t Orchestrator::last_region(std::uint16_t agent) const {
+RegionId Orchestrator::last_region(std::uint16_t agent) const {
   const auto& traces = agents_[agent].traces;
   for (auto it = traces.rbegin(); it != traces.rend(); ++it) {
     const auto ev = it->trace.event;
@@ -522,13 +522,13 @@ std::uint16_t Orchestrator::last_region(std::uint16_t agent) const {
   // No trace yet (a realtime crash right after Start): it still stands at its start.
   for (const auto& g : sc_.groups)
     for (const auto& x : g.agents)
-      if (x.id == agents_[agent].outcome.id) return static_cast<std::uint16_t>(x.start);
+      if (x.id == agents_[agent].outcome.id) return x.start;
   return 0;
 }
 
 void Orchestrator::crash(std::uint16_t agent, std::uint32_t stamp, std::uint32_t time_ms) {
   AgentState& a = agents_[agent];
-  const std::uint16_t region = last_region(agent);
+  const RegionId region = last_region(agent);
   // Everything it sent before its last TickDone is in: the host read that TickDone after them.
   const ExitStatus st = a.process.kill_and_reap();
   a.ended_at = Clock::now();

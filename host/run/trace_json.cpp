@@ -42,7 +42,7 @@ std::uint32_t TraceConverter::tick_of(std::uint32_t stamp) const {
 }
 
 std::string TraceConverter::region_of(std::uint16_t agent, std::uint32_t state,
-                                      std::uint16_t fallback) const {
+                                      RegionId fallback) const {
   const auto& regions = ctx_.scenario->workspace.regions;
   const image::ModelData* m = agent < models_.size() ? models_[agent] : nullptr;
   if (m != nullptr && state < m->states.size()) {
@@ -393,7 +393,7 @@ std::optional<OrderedJson> TraceConverter::convert(std::uint32_t stamp, const wi
   return trace::to_json(*e);
 }
 
-trace::Event TraceConverter::crash(std::uint32_t stamp, std::uint16_t agent, std::uint16_t region,
+trace::Event TraceConverter::crash(std::uint32_t stamp, std::uint16_t agent, RegionId region,
                                    std::uint32_t time_ms) {
   const auto& regions = ctx_.scenario->workspace.regions;
   trace::Crash b;
@@ -403,8 +403,8 @@ trace::Event TraceConverter::crash(std::uint32_t stamp, std::uint16_t agent, std
   return stamped(stamp, time_ms, agent, std::move(b));
 }
 
-OrderedJson TraceConverter::crash_event(std::uint32_t stamp, std::uint16_t agent,
-                                        std::uint16_t region, std::uint32_t time_ms) {
+OrderedJson TraceConverter::crash_event(std::uint32_t stamp, std::uint16_t agent, RegionId region,
+                                        std::uint32_t time_ms) {
   return trace::to_json(crash(stamp, agent, region, time_ms));
 }
 

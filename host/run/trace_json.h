@@ -81,10 +81,10 @@ class TraceConverter {
   [[nodiscard]] std::optional<OrderedJson> convert(std::uint32_t stamp, const wire::Trace& t);
   // The host's `crash` event for an injected crash of `agent` standing at global region `region`
   // (stamped like the agents' traces; `time_ms` is its time in realtime), and its line.
-  [[nodiscard]] trace::Event crash(std::uint32_t stamp, std::uint16_t agent, std::uint16_t region,
+  [[nodiscard]] trace::Event crash(std::uint32_t stamp, std::uint16_t agent, RegionId region,
                                    std::uint32_t time_ms);
-  [[nodiscard]] OrderedJson crash_event(std::uint32_t stamp, std::uint16_t agent,
-                                        std::uint16_t region, std::uint32_t time_ms);
+  [[nodiscard]] OrderedJson crash_event(std::uint32_t stamp, std::uint16_t agent, RegionId region,
+                                        std::uint32_t time_ms);
   // The `stats` event of an agent whose counters arrived, and its line.
   [[nodiscard]] trace::Event stats(std::uint16_t agent) const;
   [[nodiscard]] OrderedJson stats_event(std::uint16_t agent) const;
@@ -110,7 +110,7 @@ class TraceConverter {
                                      std::uint16_t agent, trace::Body body) const;
   [[nodiscard]] std::string group_name(std::uint64_t index) const;
   [[nodiscard]] std::string region_of(std::uint16_t agent, std::uint32_t state,
-                                      std::uint16_t fallback) const;
+                                      RegionId fallback) const;
   [[nodiscard]] std::optional<std::uint32_t> q_of(std::uint16_t agent, std::uint32_t state) const;
   [[nodiscard]] std::vector<std::string> props(PropSet set) const;
   [[nodiscard]] std::string prop(PropSet set) const;

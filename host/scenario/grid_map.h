@@ -14,6 +14,7 @@ namespace couplet::scenario {
 // Bounds that keep a bad header from asking for gigabytes.
 inline constexpr int kMaxGridSide = 4096;
 inline constexpr std::size_t kMaxGridFreeCells = std::size_t{1} << 20;
+static_assert(kMaxGridFreeCells <= kMaxWorkspaceRegions, "every free cell has a global region id");
 
 struct GridMap {
   int height = 0;

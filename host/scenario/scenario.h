@@ -10,9 +10,11 @@
 
 #include <Eigen/Core>
 
+#include "shared/core/region_id.h"
+
 namespace couplet::scenario {
 
-using RegionId = std::uint32_t;  // index into Workspace::regions
+using RegionId = couplet::RegionId;  // index into Workspace::regions
 
 struct Region {
   std::string id;

@@ -7,13 +7,18 @@
 //     0  u8[8]  magic "CPLTIMG\0"
 //     8  u16    format version (kFormatVersion)
 //    10  u16    flags: none are defined, must be 0
-//    12  u32    total size of the image in bytes (the reader requires the buffer to be exactly
-//    this) 16  u32    CRC-32 (shared/core/crc32.h) over all `total size` bytes, this field read as
-//    zero 20  u16    section count (kSectionCount) 22  u16    reserved, 0 24  u32    group index 28
-//    f32  speed (m/s, finite, > 0) 32  i32    importance             36  u32  initial NBA state 40
-//    u64    remote: local proposition bits that are remote propositions 48  u32    workspace
-//    regions: regions of the whole workspace (bound of every global id) 52  u32[13] table counts,
-//    indexed by Count
+//    12  u32    total size of the image in bytes (the buffer must be exactly this)
+//    16  u32    CRC-32 (shared/core/crc32.h) over all `total size` bytes, this field as zero
+//    20  u16    section count (kSectionCount)
+//    22  u16    reserved, 0
+//    24  u32    group index (< kMaxScenarioGroups)
+//    28  f32    speed (m/s, finite, > 0)
+//    32  i32    importance
+//    36  u32    initial NBA state
+//    40  u64    remote: local proposition bits that are remote propositions
+//    48  u32    workspace regions: regions of the whole workspace, the bound of every global
+//               region id (at most kMaxWorkspaceRegions, shared/core/region_id.h)
+//    52  u32[13] table counts, indexed by Count
 //   section table (kSectionCount entries of 12 bytes), at 104
 //     u32 offset, u32 length in bytes, u8 element width, u8 section id (= its index),
 //     u16 reserved 0

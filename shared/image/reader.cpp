@@ -104,8 +104,10 @@ Status ImageView::read_layout() {
       n(Count::kBuchiStates) > kMaxBuchiStates || n(Count::kBuchiEdges) > kMaxBuchiEdges ||
       n(Count::kCubes) > kMaxCubes || n(Count::kProductStates) > kMaxProductStates ||
       n(Count::kProductEdges) > kMaxProductEdges || n(Count::kRequirements) > kMaxRequirements ||
-      n(Count::kStarts) > kMaxAgents)
+      n(Count::kStarts) > kMaxAgents || workspace_regions_ > kMaxWorkspaceRegions)
     return Status::kCapacityExceeded;
+  // Group indices are bits of 64-bit masks and u8 fields in the agent (shared/core/capacity.h).
+  if (group_index_ >= kMaxScenarioGroups) return Status::kOutOfRange;
 
   // Sections in order, each 8-aligned, inside the image, after the previous one; every byte no
   // section covers is zero, so a valid image has exactly one byte string per content.
@@ -280,7 +282,7 @@ std::uint8_t ImageView::prop_global(std::uint32_t i) const {
 std::string_view ImageView::region_name(std::uint32_t r) const {
   return string_at(2 + prop_count() + r);
 }
-std::uint32_t ImageView::region_global(std::uint32_t r) const {
+RegionId ImageView::region_global(std::uint32_t r) const {
   return uint_at(Section::kRegionGlobal, r);
 }
 float ImageView::region_x(std::uint32_t r) const {
@@ -305,7 +307,7 @@ float ImageView::fts_weight(std::uint32_t e) const {
 std::uint32_t ImageView::border_from(std::uint32_t i) const {
   return uint_at(Section::kBorderFrom, i);
 }
-std::uint32_t ImageView::border_to_global(std::uint32_t i) const {
+RegionId ImageView::border_to_global(std::uint32_t i) const {
   return uint_at(Section::kBorderTo, i);
 }
 float ImageView::border_weight(std::uint32_t i) const {

@@ -8,6 +8,7 @@
 #include <span>
 #include <string_view>
 
+#include "shared/core/region_id.h"
 #include "shared/core/status.h"
 #include "shared/image/format.h"
 #include "shared/logic/guard.h"
@@ -37,8 +38,10 @@ class ImageView {
   //   kCorrupt            section table or counts inconsistent (wrong section count, id, width,
   //                       length, alignment, overlap, non-zero padding or reserved bytes),
   //                       unsorted CSR offsets, bad strings, non-finite or negative numbers
-  //   kCapacityExceeded   a table larger than the firmware capacities (shared/core/capacity.h)
-  //   kOutOfRange         a section past the end, or an index past the end of its table
+  //   kCapacityExceeded   a table larger than the firmware capacities (shared/core/capacity.h),
+  //                       or a workspace above kMaxWorkspaceRegions (shared/core/region_id.h)
+  //   kOutOfRange         a group index >= kMaxScenarioGroups, a section past the end, or an
+  //                       index past the end of its table
   [[nodiscard]] static Result<ImageView> from_bytes(std::span<const std::uint8_t> bytes);
 
   // The total size a buffer that starts with an image header announces (magic and version
@@ -67,7 +70,7 @@ class ImageView {
   // Regions of the partial workspace.
   [[nodiscard]] std::uint32_t region_count() const { return count(Count::kRegions); }
   [[nodiscard]] std::string_view region_name(std::uint32_t r) const;
-  [[nodiscard]] std::uint32_t region_global(std::uint32_t r) const;
+  [[nodiscard]] RegionId region_global(std::uint32_t r) const;
   [[nodiscard]] float region_x(std::uint32_t r) const;
   [[nodiscard]] float region_y(std::uint32_t r) const;
   [[nodiscard]] PropSet region_labels(std::uint32_t r) const;
@@ -80,7 +83,7 @@ class ImageView {
   [[nodiscard]] float fts_weight(std::uint32_t e) const;
   [[nodiscard]] std::uint32_t border_edge_count() const { return count(Count::kBorderEdges); }
   [[nodiscard]] std::uint32_t border_from(std::uint32_t i) const;
-  [[nodiscard]] std::uint32_t border_to_global(std::uint32_t i) const;
+  [[nodiscard]] RegionId border_to_global(std::uint32_t i) const;
   [[nodiscard]] float border_weight(std::uint32_t i) const;
 
   // NBA (CSR over states; each edge owns a range of cubes, its guard).

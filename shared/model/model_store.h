@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "shared/core/capacity.h"
+#include "shared/core/region_id.h"
 #include "shared/core/status.h"
 #include "shared/image/reader.h"
 #include "shared/model/model_view.h"
@@ -46,7 +47,7 @@ class ModelStore {
       return out;
     };
     for (std::uint32_t r = 0; r < nr; ++r) {
-      region_global_[r] = static_cast<std::uint16_t>(img.region_global(r));
+      region_global_[r] = img.region_global(r);
       region_labels_[r] = to_global(img.region_labels(r));
     }
     n_accepting_ = 0;
@@ -89,7 +90,7 @@ class ModelStore {
   std::uint8_t state_q_[kV] = {};
   std::uint8_t accepting_[kV] = {};
   planner::StateId accepting_states_[kV] = {};
-  std::uint16_t region_global_[kR] = {};
+  RegionId region_global_[kR] = {};
   PropSet region_labels_[kR] = {};
   PropSet requirements_[kMaxRequirements] = {};
   std::uint32_t states_ = 0;

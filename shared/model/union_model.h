@@ -49,6 +49,7 @@
 #include <span>
 
 #include "shared/core/capacity.h"
+#include "shared/core/region_id.h"
 #include "shared/core/status.h"
 #include "shared/image/reader.h"
 #include "shared/logic/guard.h"
@@ -111,7 +112,7 @@ struct UnionModel {
   std::span<const std::uint8_t> accepting;             // 1 = accepting in its part's product
   std::span<const planner::StateId> accepting_states;  // own ones, then inherited, ascending
   std::uint32_t own_accepting = 0;                     // how many of them are own
-  std::span<const std::uint32_t> region_global;        // global region id of each union region
+  std::span<const RegionId> region_global;             // global region id of each union region
   std::span<const PropSet> region_labels;  // global propositions of each union region (its part's)
   std::span<const std::uint32_t> region_begin;      // union regions + 1: offsets into region_states
   std::span<const planner::StateId> region_states;  // union states grouped by region, ascending
@@ -173,7 +174,7 @@ struct UnionArrays {
   std::span<std::uint8_t> accepting;
   std::span<planner::StateId> accepting_states;
   std::span<std::uint32_t> bridge_begin;  // states + 1: bridges before each state
-  std::span<std::uint32_t> region_global;
+  std::span<RegionId> region_global;
   std::span<PropSet> region_labels;
   std::span<std::uint32_t> region_begin;
   std::span<planner::StateId> region_states;
@@ -383,7 +384,7 @@ class UnionStore {
   std::uint8_t accepting_[kV] = {};
   planner::StateId accepting_states_[kV] = {};
   std::uint32_t bridge_begin_[kV + 1] = {};
-  std::uint32_t region_global_[kR] = {};
+  RegionId region_global_[kR] = {};
   PropSet region_labels_[kR] = {};
   std::uint32_t region_begin_[kR + 1] = {};
   planner::StateId region_states_[kV] = {};

@@ -230,6 +230,16 @@ bool product_ok(std::uint32_t s) {
 bool prop_ok(std::uint8_t p) {
   return p < kMaxPropositions;
 }
+bool region_ok(RegionId r) {
+  return r < kMaxWorkspaceRegions;
+}
+bool group_ok(std::uint8_t g) {
+  return g < kMaxGroups;
+}
+bool groups_ok(std::uint32_t mask) {
+  static_assert(kMaxGroups < 32);
+  return (mask >> kMaxGroups) == 0;
+}
 Status ok_if(bool b) {
   return b ? Status::kOk : Status::kCorrupt;
 }
@@ -246,11 +256,12 @@ Status check(const HelloProof& m) {
   return ok_if(agent_or_host_ok(m.agent));
 }
 Status check(const Heartbeat& m) {
-  return ok_if(product_ok(m.product_state) && m.mode <= Mode::kInheriting && agent_ok(m.task));
+  return ok_if(product_ok(m.product_state) && region_ok(m.region) && m.mode <= Mode::kInheriting &&
+               group_ok(m.group) && agent_ok(m.task));
 }
 Status check(const Request& m) {
-  return ok_if(agent_ok(m.requester) && m.chi != 0 && m.buchi_state < kMaxBuchiStates &&
-               product_ok(m.product_state));
+  return ok_if(agent_ok(m.requester) && m.chi != 0 && region_ok(m.region) &&
+               m.buchi_state < kMaxBuchiStates && product_ok(m.product_state));
 }
 Status check(const Bid& m) {
   return ok_if(agent_ok(m.requester) && agent_ok(m.bidder) && prop_ok(m.proposition) &&
@@ -268,8 +279,9 @@ Status check(const Confirm& m) {
 Status check(const Warning& m) {
   const bool kind_ok = (m.kind == FailureKind::kBreak && m.reporter == m.failed_agent) ||
                        (m.kind == FailureKind::kCrash && m.reporter != m.failed_agent);
-  return ok_if(agent_ok(m.failed_agent) && agent_ok(m.reporter) && kind_ok &&
-               product_ok(m.product_state) && agent_ok(m.task));
+  return ok_if(agent_ok(m.failed_agent) && agent_ok(m.reporter) && kind_ok && group_ok(m.group) &&
+               product_ok(m.product_state) && region_ok(m.region) && groups_ok(m.capacity_mask) &&
+               agent_ok(m.task));
 }
 Status check(const Inherit& m) {
   return ok_if(agent_ok(m.inheritor));
@@ -300,8 +312,8 @@ Status check(const Stop&) {
   return Status::kOk;
 }
 Status check(const Trace& m) {
-  return ok_if(agent_ok(m.agent) && m.event < TraceEvent::kCount && product_ok(m.product_state) &&
-               (!m.other || agent_ok(*m.other)));
+  return ok_if(agent_ok(m.agent) && m.event < TraceEvent::kCount && region_ok(m.region) &&
+               product_ok(m.product_state) && (!m.other || agent_ok(*m.other)));
 }
 
 template <class T>

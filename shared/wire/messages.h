@@ -12,6 +12,7 @@
 
 #include "shared/core/capacity.h"
 #include "shared/core/fixed_vector.h"
+#include "shared/core/region_id.h"
 #include "shared/core/status.h"
 #include "shared/logic/guard.h"
 #include "shared/wire/trace_kinds.h"
@@ -103,25 +104,25 @@ struct HelloProof {
   bool operator==(const HelloProof&) const = default;
 };
 
-// 10 bytes. Liveness and the last known state, which a crash Warning repeats (docs/design.md
+// 12 bytes. Liveness and the last known state, which a crash Warning repeats (docs/design.md
 // §3.10).
 struct Heartbeat {
   static constexpr MessageType kType = MessageType::kHeartbeat;
   std::uint32_t product_state = 0;  // < kMaxProductStates, in the model of `group`
-  std::uint16_t region = 0;         // global region index
+  RegionId region = 0;              // global region id, < kMaxWorkspaceRegions
   Mode mode = Mode::kNormal;
-  std::uint8_t group = 0;  // whose model the sender executes (its own, or an inherited task's)
+  std::uint8_t group = 0;  // < kMaxGroups: whose model the sender executes (own or inherited)
   std::uint16_t task = 0;  // the agent whose task that is (the sender itself unless inheriting)
   bool operator==(const Heartbeat&) const = default;
 };
 
-// 26 bytes. Algorithm 2: the first state with req != {} in the horizon.
+// 28 bytes. Algorithm 2: the first state with req != {} in the horizon.
 struct Request {
   static constexpr MessageType kType = MessageType::kRequest;
   std::uint32_t request_id = 0;  // per requester; a re-send keeps the id
   std::uint16_t requester = 0;
   PropSet chi = 0;                  // propositions asked for, non-empty
-  std::uint16_t region = 0;         // pi_c, global region index
+  RegionId region = 0;              // pi_c, global region id, < kMaxWorkspaceRegions
   std::uint8_t buchi_state = 0;     // q_c, < kMaxBuchiStates
   std::uint32_t product_state = 0;  // < kMaxProductStates
   std::uint32_t t_e_ms = 0;         // T_e: estimated time until the requester waits, ms
@@ -161,17 +162,17 @@ struct Confirm {
   bool operator==(const Confirm& o) const;
 };
 
-// 22 bytes. Sec. VI: a break is reported by the agent itself, a crash by another agent.
+// 24 bytes. Sec. VI: a break is reported by the agent itself, a crash by another agent.
 struct Warning {
   static constexpr MessageType kType = MessageType::kWarning;
   std::uint32_t failure_id = 0;
   std::uint16_t failed_agent = 0;
   std::uint16_t reporter = 0;  // == failed_agent exactly when kind is kBreak
   FailureKind kind = FailureKind::kBreak;
-  std::uint8_t group = 0;           // the failed agent's group (its model)
+  std::uint8_t group = 0;           // the failed agent's group (its model), < kMaxGroups
   std::uint32_t product_state = 0;  // last known, < kMaxProductStates
-  std::uint16_t region = 0;
-  std::uint32_t capacity_mask = 0;  // groups allowed to inherit (bit per group)
+  RegionId region = 0;              // global region id, < kMaxWorkspaceRegions
+  std::uint32_t capacity_mask = 0;  // groups allowed to inherit (bit per group, < kMaxGroups)
   std::uint16_t task = 0;  // the agent whose task the failed agent ran (itself unless inheriting)
   bool operator==(const Warning&) const = default;
 };
@@ -289,14 +290,14 @@ enum class TraceEvent : std::uint8_t {
 // `request`): those names are host/trace's, listed in docs/trace-format.md.
 [[nodiscard]] const char* to_string(TraceEvent event);
 
-// 32 bytes. Agent to host: one event of the run, recorded in trace.jsonl. A presence byte on the
+// 34 bytes. Agent to host: one event of the run, recorded in trace.jsonl. A presence byte on the
 // wire says which optional fields are set; absent ones are encoded as zero.
 struct Trace {
   static constexpr MessageType kType = MessageType::kTrace;
   std::uint32_t time_ms = 0;
   std::uint16_t agent = 0;
   TraceEvent event = TraceEvent::kBoot;
-  std::uint16_t region = 0;
+  RegionId region = 0;                      // global region id, < kMaxWorkspaceRegions
   std::uint32_t product_state = 0;          // < kMaxProductStates
   std::optional<std::uint16_t> other;       // the peer involved (requester, helper, failed agent)
   std::optional<std::uint32_t> request_id;  // the request or failure id involved
@@ -312,7 +313,8 @@ using Message =
 [[nodiscard]] MessageType type_of(const Message& message);
 
 // Checks the fields against their domains: kOk, kCorrupt (a field outside its domain, e.g. an
-// agent index >= kMaxAgents, an empty chi, unsorted TickDone peers).
+// agent index >= kMaxAgents, a group >= kMaxGroups, a region >= kMaxWorkspaceRegions, an empty
+// chi, unsorted TickDone peers).
 [[nodiscard]] Status validate(const Message& message);
 
 // Encodes the payload into `out`; returns its size. kInvalidArgument (validate fails: nothing is

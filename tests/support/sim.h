@@ -131,17 +131,14 @@ class Sim {
     inbox_[i].clear();
     const std::uint32_t t = tick_ + 1;
     const auto ms = static_cast<std::uint32_t>(t * s_.run.tick * 1000.0 + 0.5);
-    events_.push_back(
-        nlohmann::json::parse(converter()
-                                  .crash_event(t, static_cast<std::uint16_t>(i),
-                                               static_cast<std::uint16_t>(last_region_[i]), ms)
-                                  .dump()));
+    events_.push_back(nlohmann::json::parse(
+        converter().crash_event(t, static_cast<std::uint16_t>(i), last_region_[i], ms).dump()));
   }
   // Restarts a crashed agent where it stood (the host's --restart --at R --dead LIST).
   void restart(std::size_t i) {
     REQUIRE(dead_[i]);
     firmware::RestartInfo r;
-    r.region = static_cast<std::uint16_t>(last_region_[i]);
+    r.region = last_region_[i];
     for (std::size_t a = 0; a < dead_.size(); ++a)
       if (dead_[a] && a != i) r.down.set(a);
     agents_[i] = std::make_unique<firmware::AgentCore>();

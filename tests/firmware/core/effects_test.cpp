@@ -13,7 +13,7 @@ namespace {
 
 struct Bound {
   std::array<std::uint32_t, 3> state_region{0, 0, 1};
-  std::array<std::uint16_t, 2> region_global{4, 9};
+  std::array<RegionId, 2> region_global{4, 9};
   ModelView model;
   Motion motion;
   Liveness liveness;

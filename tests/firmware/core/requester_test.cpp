@@ -22,7 +22,7 @@ wire::Reply reply(std::uint16_t helper, std::uint32_t id, std::uint8_t prop) {
 struct TinyModel {
   std::array<std::uint32_t, 3> state_region{0, 0, 1};
   std::array<std::uint8_t, 3> state_q{0, 1, 2};
-  std::array<std::uint16_t, 2> region_global{4, 9};
+  std::array<RegionId, 2> region_global{4, 9};
   ModelView view() const {
     ModelView m;
     m.state_region = state_region;

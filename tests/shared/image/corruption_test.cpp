@@ -13,6 +13,8 @@
 
 #include "host/image/image_writer.h"
 #include "sample_models.h"
+#include "shared/core/capacity.h"
+#include "shared/core/region_id.h"
 #include "shared/image/reader.h"
 #include "spec_checker.h"
 
@@ -352,6 +354,14 @@ TEST_CASE("each kind of damage yields its status") {
       {"zero speed", [&](auto& b) { set_word(b, kSpeedOffset, 0); }, Status::kCorrupt},
       {"start state", [](auto& b) { patch_element(b, Section::kStartState, 0, 5); },
        Status::kOutOfRange},
+      {"workspace of kMaxWorkspaceRegions",
+       [&](auto& b) { set_word(b, kWorkspaceRegionsOffset, kMaxWorkspaceRegions); }, Status::kOk},
+      {"workspace one above kMaxWorkspaceRegions",
+       [&](auto& b) { set_word(b, kWorkspaceRegionsOffset, kMaxWorkspaceRegions + 1); },
+       Status::kCapacityExceeded},
+      {"group index 63", [&](auto& b) { set_word(b, kGroupIndexOffset, 63); }, Status::kOk},
+      {"group index kMaxScenarioGroups",
+       [&](auto& b) { set_word(b, kGroupIndexOffset, kMaxScenarioGroups); }, Status::kOutOfRange},
   };
   for (const Row& row : rows) {
     SUBCASE(row.what) {

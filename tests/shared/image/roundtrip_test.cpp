@@ -10,6 +10,7 @@
 #include "host/util/error.h"
 #include "sample_models.h"
 #include "shared/core/capacity.h"
+#include "shared/core/region_id.h"
 #include "shared/image/reader.h"
 #include "shared/planner/graph.h"
 #include "spec_checker.h"
@@ -226,6 +227,11 @@ TEST_CASE("a table over its firmware capacity is refused, naming the limit and t
       {"agent index", [](ModelData& m) { m.starts[1].agent_index = 300; },
        "group collectors: agent c2 has index 300 in the deployment; the firmware holds at most "
        "256 agents (kMaxAgents)"},
+      {"group index", [](ModelData& m) { m.group_index = kMaxScenarioGroups; },
+       "group collectors has index 64; a scenario holds at most 64 groups (kMaxScenarioGroups)"},
+      {"workspace regions", [](ModelData& m) { m.workspace_regions = kMaxWorkspaceRegions + 1; },
+       "group collectors: the workspace has 1048577 regions; the firmware holds at most 1048576 "
+       "(kMaxWorkspaceRegions)"},
   };
   for (const Row& row : rows) {
     SUBCASE(row.what) {

@@ -49,8 +49,10 @@ inline std::string spec_violation(const std::vector<std::uint8_t>& b) {
     if (c[STR] != 2 + c[P] + c[R] + c[ST]) return "string count";
     if (c[Q] == 0) return "no NBA state";
     if (c[P] > 64 || c[R] > 1024 || c[F] + c[BE] > 8192 || c[Q] > 64 || c[QE] > 1024 ||
-        c[CU] > 4096 || c[S] > 8192 || c[E] > 65536 || c[RQ] > 64 || c[ST] > 256)
+        c[CU] > 4096 || c[S] > 8192 || c[E] > 65536 || c[RQ] > 64 || c[ST] > 256 ||
+        rd(48, 4) > (1u << 20))
       return "capacity";
+    if (rd(24, 4) >= 64) return "group index";
 
     // Kind: 0 narrow unsigned, 1 f32, 2 u64, 3 bytes; and element count per section.
     struct Spec {

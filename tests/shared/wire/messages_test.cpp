@@ -4,6 +4,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "shared/wire/codec.h"
@@ -64,12 +65,12 @@ TEST_CASE("payload sizes are the documented ones") {
       {Hello{}, 20},
       {HelloAck{}, 34},
       {HelloProof{}, 18},
-      {Heartbeat{}, 10},
-      {Request{0, 0, 1}, 26},
+      {Heartbeat{}, 12},
+      {Request{0, 0, 1}, 28},
       {Bid{}, 14},
       {Reply{}, 9},
       {Confirm{0, 0, 1, {}}, 15},
-      {Warning{}, 22},
+      {Warning{}, 24},
       {Inherit{}, 10},
       {Return{}, 10},
       {Start{}, 25},
@@ -78,7 +79,7 @@ TEST_CASE("payload sizes are the documented ones") {
       {Break{}, 2},
       {Repair{}, 2},
       {Stop{}, 0},
-      {Trace{}, 32},
+      {Trace{}, 34},
   };
   for (const auto& [m, size] : table) {
     CAPTURE(to_string(type_of(m)));
@@ -121,10 +122,13 @@ TEST_CASE("fields outside their domain are corrupt on decode and refused on enco
       {"proof agent", HelloProof{0xFFFE, {}}},
       {"heartbeat state", Heartbeat{kMaxProductStates, 0, Mode::kNormal}},
       {"heartbeat mode", Heartbeat{0, 0, static_cast<Mode>(5)}},
+      {"heartbeat region", Heartbeat{0, kMaxWorkspaceRegions, Mode::kNormal}},
+      {"heartbeat group", Heartbeat{0, 0, Mode::kNormal, kMaxGroups, 0}},
       {"request empty chi", Request{1, 2, 0, 3, 0, 0, 0, 0}},
       {"request requester", Request{1, kMaxAgents, 1, 3, 0, 0, 0, 0}},
       {"request buchi state", Request{1, 2, 1, 3, kMaxBuchiStates, 0, 0, 0}},
       {"request product state", Request{1, 2, 1, 3, 0, kMaxProductStates, 0, 0}},
+      {"request region", Request{1, 2, 1, kMaxWorkspaceRegions, 0, 0, 0, 0}},
       {"bid proposition", Bid{1, 2, 64, 0, 3, 0}},
       {"bid bidder", Bid{1, 2, 1, 0, kMaxAgents, 0}},
       {"bid flags", Bid{1, 2, 1, 0, 3, 0x80}},
@@ -135,6 +139,10 @@ TEST_CASE("fields outside their domain are corrupt on decode and refused on enco
       {"warning crash by itself", Warning{1, 2, 2, FailureKind::kCrash, 0, 0, 0, 0}},
       {"warning kind", Warning{1, 2, 3, static_cast<FailureKind>(2), 0, 0, 0, 0}},
       {"warning state", Warning{1, 2, 2, FailureKind::kBreak, 0, kMaxProductStates, 0, 0}},
+      {"warning group", Warning{1, 2, 2, FailureKind::kBreak, kMaxGroups, 0, 0, 0}},
+      {"warning region", Warning{1, 2, 2, FailureKind::kBreak, 0, 0, kMaxWorkspaceRegions, 0}},
+      {"warning capacity mask beyond the groups",
+       Warning{1, 2, 2, FailureKind::kBreak, 0, 0, 0, 1u << kMaxGroups}},
       {"inherit inheritor", Inherit{1, kMaxAgents, 0}},
       {"return agent", Return{1, kMaxAgents, 0}},
       {"start clock", Start{0, static_cast<ClockMode>(2), 0, 1000, 100}},
@@ -145,6 +153,7 @@ TEST_CASE("fields outside their domain are corrupt on decode and refused on enco
       {"trace event", Trace{0, 0, TraceEvent::kCount, 0, 0, std::nullopt, std::nullopt, 0, 0}},
       {"trace other", Trace{0, 0, TraceEvent::kArrive, 0, 0, kMaxAgents, std::nullopt, 0, 0}},
       {"trace agent", Trace{0, kMaxAgents, TraceEvent::kArrive, 0, 0, {}, {}, 0, 0}},
+      {"trace region", Trace{0, 0, TraceEvent::kArrive, kMaxWorkspaceRegions, 0, {}, {}, 0, 0}},
   };
   for (const auto& [what, m] : bad) {
     CAPTURE(what);
@@ -155,14 +164,50 @@ TEST_CASE("fields outside their domain are corrupt on decode and refused on enco
 }
 
 TEST_CASE("decoding a hand-made payload with a field out of domain gives corrupt") {
-  // Heartbeat with mode 9: 10 bytes, valid length, invalid value.
-  const std::vector<std::uint8_t> hb = {1, 0, 0, 0, 2, 0, 9, 0, 0, 0};
+  // Heartbeat with mode 9: 12 bytes, valid length, invalid value.
+  const std::vector<std::uint8_t> hb = {1, 0, 0, 0, 2, 0, 0, 0, 9, 0, 0, 0};
   CHECK(decode(static_cast<std::uint8_t>(MessageType::kHeartbeat), hb).status() ==
         Status::kCorrupt);
   // Request with chi = 0.
   std::vector<std::uint8_t> rq = payload_of(Request{1, 2, 1, 3, 0, 0, 0, 0});
   rq[6] = 0;
   CHECK(decode(static_cast<std::uint8_t>(MessageType::kRequest), rq).status() == Status::kCorrupt);
+}
+
+TEST_CASE("a global region id above 16 bits survives every message that carries one") {
+  // Row 16 of a 17x4096 grid: the id 16 * 4096 + 4 that 16 bits would cut to 4.
+  constexpr RegionId kWide = 16 * 4096 + 4;
+  const std::vector<Message> carriers = {
+      Heartbeat{1, kWide, Mode::kNormal, 0, 0},
+      Request{1, 2, 1, kWide, 0, 0, 0, 0},
+      Warning{1, 2, 2, FailureKind::kBreak, 0, 0, kWide, 0, 2},
+      Trace{0, 0, TraceEvent::kArrive, kWide, 0, std::nullopt, std::nullopt, 0, 0},
+  };
+  for (const Message& m : carriers) {
+    CAPTURE(to_string(type_of(m)));
+    const Result<Message> back = decode(type_byte(m), payload_of(m));
+    REQUIRE(back.ok());
+    const RegionId region = std::visit(
+        [](const auto& x) -> RegionId {
+          if constexpr (requires { x.region; })
+            return x.region;
+          else
+            return 0;
+        },
+        *back);
+    CHECK(region == kWide);
+  }
+}
+
+TEST_CASE("a list count at its capacity decodes") {
+  Confirm full{1, 2, 1, {}};
+  for (std::size_t h = 0; h < kMaxConfirmHelpers; ++h)
+    REQUIRE(full.helpers.push_back(static_cast<std::uint16_t>(h)) == Status::kOk);
+  const std::vector<std::uint8_t> p = payload_of(full);
+  CHECK(p[14] == kMaxConfirmHelpers);
+  const Result<Message> back = decode(static_cast<std::uint8_t>(MessageType::kConfirm), p);
+  REQUIRE(back.ok());
+  CHECK(std::get<Confirm>(*back) == full);
 }
 
 TEST_CASE("a list count above its capacity is oversized") {
@@ -193,14 +238,14 @@ TEST_CASE("TickDone peers must be strictly increasing so the encoding is unique"
 TEST_CASE("an absent optional trace field must be encoded as zero") {
   const Trace plain{5, 1, TraceEvent::kArrive, 2, 3, std::nullopt, std::nullopt, 0, 0};
   std::vector<std::uint8_t> p = payload_of(plain);
-  REQUIRE(p.size() == 32);
+  REQUIRE(p.size() == 34);
   const std::uint8_t type = static_cast<std::uint8_t>(MessageType::kTrace);
   CHECK(decode(type, p).ok());
   std::vector<std::uint8_t> other_set = p;
-  other_set[14] = 1;  // `other` value without its presence bit
+  other_set[16] = 1;  // `other` value without its presence bit
   CHECK(decode(type, other_set).status() == Status::kCorrupt);
   std::vector<std::uint8_t> request_set = p;
-  request_set[16] = 1;  // `request_id` value without its presence bit
+  request_set[18] = 1;  // `request_id` value without its presence bit
   CHECK(decode(type, request_set).status() == Status::kCorrupt);
   std::vector<std::uint8_t> unknown_bit = p;
   unknown_bit[7] = 0x04;

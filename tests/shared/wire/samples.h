@@ -32,8 +32,9 @@ inline std::vector<Message> sample_messages() {
   out.push_back(Hello{kHostSender, nonce_of(2), Role::kHost, 0});
   out.push_back(HelloAck{7, nonce_of(3), nonce_of(4)});
   out.push_back(HelloProof{kHostSender, nonce_of(5)});
-  out.push_back(Heartbeat{8191, 0xBEEF, Mode::kLocked, 3, 17});
+  out.push_back(Heartbeat{8191, 0xFBEEF, Mode::kLocked, 3, 17});  // a region above 16 bits
   out.push_back(Request{0xDEADBEEF, 12, 0x8000000000000003ull, 513, 63, 4096, 123456, 2});
+  out.push_back(Request{1, 0, 1, kMaxWorkspaceRegions - 1, 0, 0, 0, 0});
   out.push_back(Bid{77, 12, 63, -123456, 255, kBidAlreadyServing});
   out.push_back(Bid{78, 12, 0, 0x7FFFFFFF, 0, 0});
   out.push_back(Reply{5, 12, 77, 17});
@@ -41,8 +42,8 @@ inline std::vector<Message> sample_messages() {
   for (int h : {5, 6, 200}) (void)c.helpers.push_back(static_cast<std::uint16_t>(h));
   out.push_back(c);
   out.push_back(Confirm{1, 2, 1, {}});
-  out.push_back(Warning{9, 4, 4, FailureKind::kBreak, 2, 100, 7, 0xF0F0F0F0, 4});
-  out.push_back(Warning{10, 4, 2, FailureKind::kCrash, 250, 0, 65535, 1, 9});
+  out.push_back(Warning{9, 4, 4, FailureKind::kBreak, 2, 100, 7, 0xF0F0, 4});
+  out.push_back(Warning{10, 4, 2, FailureKind::kCrash, 15, 0, 65536, 1, 9});
   out.push_back(Inherit{9, 11, 4200});
   out.push_back(Return{9, 4, 321});
   out.push_back(Start{1700000000123ull, ClockMode::kRealtime, 0x0123456789ABCDEFull, 10000, 50});
@@ -62,6 +63,7 @@ inline std::vector<Message> sample_messages() {
   out.push_back(Stop{});
   out.push_back(Trace{123456, 3, TraceEvent::kElected, 40, 8000, 12, 77, 0x10, -5});
   out.push_back(Trace{0, 0, TraceEvent::kArrive, 1, 2, std::nullopt, std::nullopt, 0, 0});
+  out.push_back(Trace{9, 5, TraceEvent::kArrive, 69631, 2, std::nullopt, std::nullopt, 0, 0});
   out.push_back(Trace{1, 1, TraceEvent::kStop, 1, 2, std::nullopt, 0xFFFFFFFF, 0, 1});
   return out;
 }

@@ -310,9 +310,10 @@ TEST_CASE("an authenticated but malformed payload is dropped by reason") {
   PeerSessionBuffer<> s;
   establish(s, key);
   const std::uint8_t hb = static_cast<std::uint8_t>(MessageType::kHeartbeat);
-  Bytes stream = raw_frame(key, 2, 1, hb, {1, 0, 0});                           // too short
-  append(stream, raw_frame(key, 2, 2, hb, {1, 0, 0, 0, 0, 0, 9, 0, 0, 0}));     // mode 9
-  append(stream, raw_frame(key, 2, 3, hb, {1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}));  // a byte too many
+  Bytes stream = raw_frame(key, 2, 1, hb, {1, 0, 0});                              // too short
+  append(stream, raw_frame(key, 2, 2, hb, {1, 0, 0, 0, 0, 0, 0, 0, 9, 0, 0, 0}));  // mode 9
+  append(stream,
+         raw_frame(key, 2, 3, hb, {1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}));  // a byte too many
   append(stream, frame(key, 2, 4, Heartbeat{5, 6, Mode::kWaiting}));
   Fed fed;
   feed(s, stream, stream.size(), fed);
