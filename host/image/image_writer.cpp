@@ -139,12 +139,17 @@ void check_consistency(const ModelData& m, std::uint32_t workspace_regions) {
     require(s.state < m.states.size(), "agent " + s.agent + " starts outside the product");
 }
 
+// The workspace size the header records: the model's, or one past its largest global id.
+// UserError above kMaxWorkspaceRegions, which the reader refuses.
 std::uint32_t derive_workspace_regions(const ModelData& m) {
-  if (m.workspace_regions != 0) return m.workspace_regions;
-  std::uint64_t n = 0;
-  for (const RegionData& r : m.regions) n = std::max<std::uint64_t>(n, r.global_id + 1ull);
-  for (const BorderEdgeData& e : m.border_edges) n = std::max<std::uint64_t>(n, e.to_global + 1ull);
-  require(n <= std::numeric_limits<std::uint32_t>::max(), "global region id too large");
+  std::uint64_t n = m.workspace_regions;
+  if (n == 0) {
+    for (const RegionData& r : m.regions) n = std::max<std::uint64_t>(n, r.global_id + 1ull);
+    for (const BorderEdgeData& e : m.border_edges)
+      n = std::max<std::uint64_t>(n, e.to_global + 1ull);
+  }
+  check_capacity(m, "the workspace", static_cast<std::size_t>(n), "regions", kMaxWorkspaceRegions,
+                 "kMaxWorkspaceRegions");
   return static_cast<std::uint32_t>(n);
 }
 
@@ -193,8 +198,6 @@ std::size_t align(std::size_t n) {
 std::vector<std::uint8_t> write_image(const ModelData& m) {
   check_capacities(m);
   const std::uint32_t workspace_regions = derive_workspace_regions(m);
-  check_capacity(m, "the workspace", workspace_regions, "regions", kMaxWorkspaceRegions,
-                 "kMaxWorkspaceRegions");
   check_consistency(m, workspace_regions);
 
   std::array<Column, kSectionCount> cols;

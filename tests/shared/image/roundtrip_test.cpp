@@ -232,6 +232,13 @@ TEST_CASE("a table over its firmware capacity is refused, naming the limit and t
       {"workspace regions", [](ModelData& m) { m.workspace_regions = kMaxWorkspaceRegions + 1; },
        "group collectors: the workspace has 1048577 regions; the firmware holds at most 1048576 "
        "(kMaxWorkspaceRegions)"},
+      {"workspace derived from a global id",
+       [](ModelData& m) {
+         m.workspace_regions = 0;
+         m.regions[0].global_id = kMaxWorkspaceRegions;
+       },
+       "group collectors: the workspace has 1048577 regions; the firmware holds at most 1048576 "
+       "(kMaxWorkspaceRegions)"},
   };
   for (const Row& row : rows) {
     SUBCASE(row.what) {
