@@ -11,6 +11,7 @@
 #include "host/util/error.h"
 #include "shared/core/capacity.h"
 #include "shared/core/csr.h"
+#include "shared/core/region_id.h"
 
 namespace couplet::image {
 namespace {
@@ -63,6 +64,10 @@ void check_capacities(const ModelData& m) {
   check_capacity(m, "the product", m.requirements.size(), "distinct couple-edge requirements",
                  kMaxRequirements, "kMaxRequirements");
   check_capacity(m, "the group", m.starts.size(), "agents", kMaxAgents, "kMaxAgents");
+  if (m.group_index >= kMaxScenarioGroups)
+    throw UserError("group " + printable(m.group) + " has index " + std::to_string(m.group_index) +
+                    "; a scenario holds at most " + std::to_string(kMaxScenarioGroups) +
+                    " groups (kMaxScenarioGroups)");
   for (const StartData& s : m.starts)
     if (s.agent_index >= kMaxAgents)
       throw UserError("group " + printable(m.group) + ": agent " + printable(s.agent) +
@@ -134,12 +139,17 @@ void check_consistency(const ModelData& m, std::uint32_t workspace_regions) {
     require(s.state < m.states.size(), "agent " + s.agent + " starts outside the product");
 }
 
+// The workspace size the header records: the model's, or one past its largest global id.
+// UserError above kMaxWorkspaceRegions, which the reader refuses.
 std::uint32_t derive_workspace_regions(const ModelData& m) {
-  if (m.workspace_regions != 0) return m.workspace_regions;
-  std::uint64_t n = 0;
-  for (const RegionData& r : m.regions) n = std::max<std::uint64_t>(n, r.global_id + 1ull);
-  for (const BorderEdgeData& e : m.border_edges) n = std::max<std::uint64_t>(n, e.to_global + 1ull);
-  require(n <= std::numeric_limits<std::uint32_t>::max(), "global region id too large");
+  std::uint64_t n = m.workspace_regions;
+  if (n == 0) {
+    for (const RegionData& r : m.regions) n = std::max<std::uint64_t>(n, r.global_id + 1ull);
+    for (const BorderEdgeData& e : m.border_edges)
+      n = std::max<std::uint64_t>(n, e.to_global + 1ull);
+  }
+  check_capacity(m, "the workspace", static_cast<std::size_t>(n), "regions", kMaxWorkspaceRegions,
+                 "kMaxWorkspaceRegions");
   return static_cast<std::uint32_t>(n);
 }
 

@@ -75,7 +75,7 @@ struct AgentState {
   std::optional<Clock::time_point> ended_at;
   std::uint32_t done_tick = 0;  // last TickDone
   bool done_current = false;
-  std::optional<std::uint16_t> region;  // where its last boot or arrival (or crash) was
+  std::optional<RegionId> region;  // where its last boot or arrival (or crash) was
   bool down = false;                    // killed by an injected crash, not restarted (yet)
   bool restarting = false;              // restarted, its TickDone(0) not in yet
 };
@@ -159,7 +159,7 @@ class Orchestrator {
   void crash(std::uint16_t agent, std::uint32_t stamp, std::uint32_t time_ms);
   void restart(std::uint16_t agent, std::uint32_t tick);
   void on_restarted(std::uint16_t agent);
-  [[nodiscard]] std::uint16_t last_region(std::uint16_t agent) const;
+  [[nodiscard]] RegionId last_region(std::uint16_t agent) const;
   [[nodiscard]] std::size_t live_count() const;
   void begin_stop(const std::string& error);
   void on_poll();
@@ -386,18 +386,18 @@ void Orchestrator::inject(const FailureEvent& e, std::uint32_t tick, double sim_
     restart(e.agent, tick);
 }
 
-std::uint16_t Orchestrator::last_region(std::uint16_t agent) const {
+RegionId Orchestrator::last_region(std::uint16_t agent) const {
   if (agents_[agent].region) return *agents_[agent].region;
   // No trace yet (a realtime crash right after Start): it still stands at its start.
   for (const auto& g : sc_.groups)
     for (const auto& x : g.agents)
-      if (x.id == agents_[agent].outcome.id) return static_cast<std::uint16_t>(x.start);
+      if (x.id == agents_[agent].outcome.id) return x.start;
   return 0;
 }
 
 void Orchestrator::crash(std::uint16_t agent, std::uint32_t stamp, std::uint32_t time_ms) {
   AgentState& a = agents_[agent];
-  const std::uint16_t region = last_region(agent);
+  const RegionId region = last_region(agent);
   // Everything it sent before its last TickDone is in: the host read that TickDone after them.
   const ExitStatus st = a.process.kill_and_reap();
   a.ended_at = Clock::now();
