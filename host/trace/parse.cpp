@@ -140,8 +140,8 @@ template <class S>
 Body parse_body(const Json& obj, const Where& w) {
   S s{};
   std::apply([&](const auto&... f) { (read_field(obj, s, f, w), ...); }, S::fields());
-  for (const auto& [key, value] : obj.items()) {
-    (void)value;
+  for (const auto& item : obj.items()) {
+    const std::string& key = item.key();  // not a structured binding: clang 14 cannot capture one
     bool known = is_common(key);
     std::apply([&](const auto&... f) { ((known = known || f.name == key), ...); }, S::fields());
     if (!known) fail(w, std::string(S::kName) + ": unknown field \"" + key + "\"");

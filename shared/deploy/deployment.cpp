@@ -47,6 +47,7 @@ Result<DeploymentView> DeploymentView::from_bytes(std::span<const std::uint8_t> 
   if (crc != h->crc) return Status::kBadChecksum;
 
   if (h->agent_count == 0 || h->agent_index >= h->agent_count) return Status::kCorrupt;
+  if (h->agent_count > kMaxAgents) return Status::kCapacityExceeded;
   if (h->group_count == 0 || h->group_count > kMaxGroups) return Status::kCorrupt;
   if (h->image_count > kMaxImages) return Status::kCorrupt;
   if (!aligned(h->peers_offset) || !aligned(h->props_offset) || !aligned(h->groups_offset) ||

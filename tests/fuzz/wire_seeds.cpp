@@ -24,7 +24,7 @@ bool write(const std::string& path, const std::vector<std::uint8_t>& bytes) {
 
 int main(int argc, char** argv) {
   if (argc != 2 || !testing::kWireReady) {
-    std::fprintf(stderr, "usage: wire_fuzz_seeds DIR\n");
+    std::fprintf(stderr, "usage: wire_seeds DIR\n");
     return 2;
   }
   const std::string dir = argv[1];
