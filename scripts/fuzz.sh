@@ -76,8 +76,10 @@ closure() {
 build() {
   printf 'extern "C" int LLVMFuzzerTestOneInput(const unsigned char*, unsigned long) { return 0; }\n' \
     >"$OUT/probe.cpp"
+  rm -f "$OUT/no-libfuzzer"
   if ! "$CXX" -fsanitize=fuzzer "$OUT/probe.cpp" -o "$OUT/probe" >/dev/null 2>&1; then
     echo "fuzz: $CXX cannot link libFuzzer (package libclang-rt-*-dev?); skipping the fuzz run"
+    touch "$OUT/no-libfuzzer"
     return 1
   fi
   local pkg cflags="" libs=""
@@ -132,16 +134,21 @@ build() {
       targets+=("$OUT/${n}_seeds")
     fi
   done
-  ninja -f "$nj" -j "$(nproc)" "${targets[@]}" | grep -v '^\[' || true
-  for s in "${targets[@]}"; do
-    [ -x "$s" ] || { echo "fuzz: building $s failed" >&2; exit 1; }
-  done
+  if ! ninja -f "$nj" -j "$(nproc)" "${targets[@]}" >"$OUT/build.log" 2>&1; then
+    grep -v '^\[' "$OUT/build.log" | tail -n 60 >&2
+    echo "fuzz: building the harnesses failed (log: $OUT/build.log)" >&2
+    exit 1
+  fi
 }
 
 # run NAME: seeds (tests/fuzz/seeds/NAME/, then what the seed writer adds) into the working
 # corpus, then SECS seconds of fuzzing.
 run() {
   local n=$1 corpus="$OUT/corpus/$1" log="$OUT/$1.log" rc
+  if [ -e "$OUT/no-libfuzzer" ]; then
+    echo "fuzz $n: no libFuzzer (see fuzz_build); skipping"
+    return 0
+  fi
   [ -x "$OUT/${n}_fuzz" ] || { echo "fuzz: $OUT/${n}_fuzz not built" >&2; exit 1; }
   mkdir -p "$corpus" "$OUT/artifacts"
   [ -d "tests/fuzz/seeds/$n" ] && cp -f "tests/fuzz/seeds/$n"/* "$corpus"/

@@ -15,15 +15,13 @@
 #include "shared/wire/codec.h"
 #include "shared/wire/session.h"
 #include "tests/fuzz/fuzz_key.h"
+#include "tests/fuzz/require.h"
 
 using namespace couplet;
 using namespace couplet::wire;
+using couplet::fuzz::require;
 
 namespace {
-
-void require(bool condition) {
-  if (!condition) __builtin_trap();
-}
 
 constexpr std::uint8_t kFirstControl = static_cast<std::uint8_t>(MessageType::kStart);
 constexpr std::uint8_t kControlTypes = 6;  // Start, Tick, TickDone, Break, Repair, Stop

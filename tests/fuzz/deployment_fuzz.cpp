@@ -13,15 +13,13 @@
 #include "shared/core/capacity.h"
 #include "shared/core/crc32.h"
 #include "shared/deploy/deployment.h"
+#include "tests/fuzz/require.h"
 
 using namespace couplet;
 using namespace couplet::deploy;
+using couplet::fuzz::require;
 
 namespace {
-
-void require(bool condition) {
-  if (!condition) __builtin_trap();
-}
 
 std::uint32_t load32(const std::vector<std::uint8_t>& b, std::size_t at) {
   std::uint32_t v;

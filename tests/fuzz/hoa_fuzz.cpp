@@ -9,15 +9,13 @@
 
 #include "host/automata/hoa.h"
 #include "host/util/error.h"
+#include "tests/fuzz/require.h"
 
 using namespace couplet;
 using namespace couplet::automata;
+using couplet::fuzz::require;
 
 namespace {
-
-void require(bool condition) {
-  if (!condition) __builtin_trap();
-}
 
 void check(const Buchi& b) {
   require(b.edges.size() == b.state_count());

@@ -14,15 +14,13 @@
 #include "shared/image/format.h"
 #include "shared/image/reader.h"
 #include "shared/planner/graph.h"
+#include "tests/fuzz/require.h"
 
 using namespace couplet;
 using namespace couplet::image;
+using couplet::fuzz::require;
 
 namespace {
-
-void require(bool condition) {
-  if (!condition) __builtin_trap();
-}
 
 void store32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v) {
   for (std::size_t i = 0; i < 4; ++i) b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));

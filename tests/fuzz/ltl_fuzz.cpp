@@ -10,17 +10,11 @@
 #include "host/ltl/formula.h"
 #include "host/ltl/parser.h"
 #include "host/ltl/printer.h"
+#include "tests/fuzz/require.h"
 
 using namespace couplet;
 using namespace couplet::ltl;
-
-namespace {
-
-void require(bool condition) {
-  if (!condition) __builtin_trap();
-}
-
-}  // namespace
+using couplet::fuzz::require;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

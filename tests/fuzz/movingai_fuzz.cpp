@@ -11,15 +11,13 @@
 #include "host/scenario/grid_map.h"
 #include "host/scenario/scenario.h"
 #include "host/util/error.h"
+#include "tests/fuzz/require.h"
 
 using namespace couplet;
 using namespace couplet::scenario;
+using couplet::fuzz::require;
 
 namespace {
-
-void require(bool condition) {
-  if (!condition) __builtin_trap();
-}
 
 void check(const GridMap& m) {
   require(m.height >= 1 && m.height <= kMaxGridSide && m.width >= 1 && m.width <= kMaxGridSide);

@@ -12,15 +12,13 @@
 #include "host/scenario/loader.h"
 #include "host/scenario/scenario.h"
 #include "host/util/error.h"
+#include "tests/fuzz/require.h"
 
 using namespace couplet;
 using namespace couplet::scenario;
+using couplet::fuzz::require;
 
 namespace {
-
-void require(bool condition) {
-  if (!condition) __builtin_trap();
-}
 
 bool bounded(double v, double bound) {
   return std::isfinite(v) && std::fabs(v) <= bound;

@@ -12,17 +12,11 @@
 #include "host/trace/parse.h"
 #include "host/trace/write.h"
 #include "host/util/error.h"
+#include "tests/fuzz/require.h"
 
 using namespace couplet;
 using namespace couplet::trace;
-
-namespace {
-
-void require(bool condition) {
-  if (!condition) __builtin_trap();
-}
-
-}  // namespace
+using couplet::fuzz::require;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));

@@ -14,15 +14,13 @@
 #include "shared/wire/handshake.h"
 #include "shared/wire/session.h"
 #include "tests/fuzz/fuzz_key.h"
+#include "tests/fuzz/require.h"
 
 using namespace couplet;
 using namespace couplet::wire;
+using couplet::fuzz::require;
 
 namespace {
-
-void require(bool condition) {
-  if (!condition) __builtin_trap();
-}
 
 bool is_handshake(std::uint8_t type) {
   return type == static_cast<std::uint8_t>(MessageType::kHello) ||
