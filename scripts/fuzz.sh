@@ -12,6 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 CXX=${COUPLET_FUZZ_CXX:-clang++-14}
+CXX=$(command -v "$CXX" || echo "$CXX")  # one spelling, so the build does not redo itself
 OUT=${COUPLET_FUZZ_DIR:-build-fuzz}
 usage() {
   echo "usage: scripts/fuzz.sh [SECONDS] [NAME...] | --run SECONDS NAME | --list" >&2

@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the whole test suite through CTest: the Release build's unit,
-# integration and fuzz tests, then the memory-safety suites again under AddressSanitizer and
-# UndefinedBehaviorSanitizer (the model image, deployment record and wire decoders, the scenario
-# loader and the planner).
+# Sets up, builds and runs the whole test suite through CTest, in three passes, each timed:
+#   1. the Release build: unit, integration, script, spec and fuzz tests (every decoder's
+#      libFuzzer harness for a bounded time, tests/fuzz/);
+#   2. every test suite again under AddressSanitizer and UndefinedBehaviorSanitizer (a Debug
+#      build; the integration suites start its sanitized `couplet` and `couplet-agent`);
+#   3. the suites that start processes or threads under ThreadSanitizer (a third build).
+# Arguments go to the first pass's ctest. COUPLET_BUILD_DIR, COUPLET_ASAN_DIR, COUPLET_TSAN_DIR
+# name the build folders (default build, build-asan, build-tsan).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -22,18 +26,44 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+started=$SECONDS
+stamp() {  # stamp PASS START BUILT: how long the pass took, split into build and run
+  echo "test: $1 took $((SECONDS - $2)) s (build $(($3 - $2)) s, run $((SECONDS - $3)) s)"
+}
+
+t0=$SECONDS
 scripts/setup.sh
+t1=$SECONDS
 BUILD_DIR=${COUPLET_BUILD_DIR:-build}
 ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel "$(nproc)" "$@"
+stamp "release pass" "$t0" "$t1"
 
-# The decoders and planners again, under the sanitizers.
+# Every suite under ASan+UBSan: all but the fuzz runs (their harnesses are sanitized already),
+# the Spin model check (no C++ of ours) and the browser check (it drives Chromium).
+t0=$SECONDS
 ASAN_DIR=${COUPLET_ASAN_DIR:-build-asan}
-asan_suites=(shared_image shared_wire shared_planner shared_core host_deploy host_scenario)
 cmake -S . -B "$ASAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCOUPLET_SANITIZE=ON \
   -DCOUPLET_FUZZ=OFF >/dev/null
+cmake --build "$ASAN_DIR" --parallel "$(nproc)"
+t1=$SECONDS
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir "$ASAN_DIR" --output-on-failure --parallel "$(nproc)" \
+  --label-exclude '^(fuzz|spec|browser)$'
+stamp "ASan+UBSan pass" "$t0" "$t1"
+
+# The suites that start processes (the run and the agent against real sockets) or threads
+# (the agent's network loop) under TSan.
+t0=$SECONDS
+TSAN_DIR=${COUPLET_TSAN_DIR:-build-tsan}
+tsan_suites=(firmware_net firmware_agent host_run)
+cmake -S . -B "$TSAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCOUPLET_SANITIZE_THREAD=ON \
+  -DCOUPLET_FUZZ=OFF >/dev/null
 targets=()
-for s in "${asan_suites[@]}"; do targets+=("test_$s"); done
-cmake --build "$ASAN_DIR" --parallel "$(nproc)" --target "${targets[@]}"
-regex="^($(IFS='|'; echo "${asan_suites[*]}"))\$"
-ASAN_OPTIONS=detect_leaks=1 ctest --test-dir "$ASAN_DIR" --output-on-failure --parallel "$(nproc)" \
-  -R "$regex"
+for s in "${tsan_suites[@]}"; do targets+=("test_$s"); done
+cmake --build "$TSAN_DIR" --parallel "$(nproc)" --target "${targets[@]}"
+t1=$SECONDS
+regex="^($(IFS='|'; echo "${tsan_suites[*]}"))\$"
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+  ctest --test-dir "$TSAN_DIR" --output-on-failure --parallel "$(nproc)" -R "$regex"
+stamp "TSan pass" "$t0" "$t1"
+echo "test: all passes took $((SECONDS - started)) s"
