@@ -70,7 +70,7 @@ void TraceJournal::add(std::uint16_t sender, std::uint32_t stamp, const wire::Tr
   push(sender, std::move(*e));
 }
 
-void TraceJournal::add_crash(std::uint16_t agent, std::uint32_t stamp, std::uint16_t region,
+void TraceJournal::add_crash(std::uint16_t agent, std::uint32_t stamp, RegionId region,
                              std::uint32_t time_ms) {
   push(agent, converter_.crash(stamp, agent, region, time_ms));
 }

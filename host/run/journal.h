@@ -34,7 +34,7 @@ class TraceJournal {
   // A trace event `sender` sent, stamped `stamp`, as it arrives.
   void add(std::uint16_t sender, std::uint32_t stamp, const wire::Trace& t);
   // The host's `crash` line for an injected crash of `agent` standing at global region `region`.
-  void add_crash(std::uint16_t agent, std::uint32_t stamp, std::uint16_t region,
+  void add_crash(std::uint16_t agent, std::uint32_t stamp, RegionId region,
                  std::uint32_t time_ms);
   // Writes the lines of every tick before `tick` not written yet.
   void write_before(std::uint32_t tick);

@@ -451,6 +451,8 @@ struct Forged {
                       required("message", &Forged::message), required("reason", &Forged::reason)};
   }
   bool operator==(const Forged&) const = default;
+};
+
 // `run`: the first line of every trace, the host's (its `agent` is empty): the run it records.
 struct Run {
   static constexpr std::string_view kName = "run";

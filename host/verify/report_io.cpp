@@ -250,6 +250,8 @@ std::string forged_line(const std::map<std::string, std::size_t>& by_sender) {
   }
   return "forged messages refused: " + std::to_string(total) + " (from " + join(parts, ", ") +
          ")\n";
+}
+
 // The verdict as the first line shows it.
 std::string verdict_text(const Report& r) {
   if (r.verdict == "partial") return "PARTIAL";
