@@ -22,6 +22,7 @@
 #include "firmware/net/runtime.h"
 #include "shared/core/capacity.h"
 #include "shared/wire/frame.h"
+#include "shared/wire/handshake.h"
 
 namespace {
 
@@ -77,8 +78,24 @@ int refuse(const BootMessage& msg) {
   return net::kExitBadImage;
 }
 
+// Public keys by fingerprint only (wire::fingerprint); the secret key is never printed.
+void print_keys(const deploy::DeploymentView& d) {
+  wire::PublicKey own, host;
+  std::memcpy(own.bytes.data(), d.public_key(d.self()).data(), deploy::kKeyBytes);
+  std::memcpy(host.bytes.data(), d.host_public_key().data(), deploy::kKeyBytes);
+  std::size_t revoked = 0;
+  for (std::size_t a = 0; a < d.agent_count(); ++a) revoked += d.revoked(a) ? 1 : 0;
+  std::printf("key: %s (X25519 public key, BLAKE2b fingerprint), host key %s, %zu revoked peer%s\n",
+              wire::fingerprint(own).data(), wire::fingerprint(host).data(), revoked,
+              revoked == 1 ? "" : "s");
+}
+
 int print_info() {
   std::printf("couplet-agent %s\n", kVersion);
+  if (wire::init() != Status::kOk) {
+    std::fprintf(stderr, "couplet-agent: cannot initialise libsodium\n");
+    return net::kExitBadImage;
+  }
   register_static_blocks();
   BootInfo info;
   BootMessage msg;
@@ -99,6 +116,7 @@ int print_info() {
                 static_cast<unsigned>(me.port));
     std::printf("host: %s:%u, tick %.3g s, horizon %.3g s, ultimate time %.3g s\n", h.control_host,
                 static_cast<unsigned>(h.control_port), h.tick, h.horizon, h.ultimate_time);
+    print_keys(d);
     std::printf(
         "model: %u product states, %u product edges, %u regions, %u Buchi states, %u "
         "requirements, image %u bytes\n",
@@ -188,7 +206,13 @@ int run_agent(const Options& opt) {
   config.agent_count = d.agent_count();
   config.absent = opt.dead;
   if (opt.restart) config.hello_flags = wire::kHelloRestarted;
-  std::memcpy(config.key.bytes.data(), d.key().data(), config.key.bytes.size());
+  std::memcpy(config.identity.secret_key.bytes.data(), d.secret_key().data(), deploy::kKeyBytes);
+  std::memcpy(config.host_key.bytes.data(), d.host_public_key().data(), deploy::kKeyBytes);
+  for (std::uint16_t a = 0; a < d.agent_count(); ++a) {
+    std::memcpy(config.peer_keys[a].bytes.data(), d.public_key(a).data(), deploy::kKeyBytes);
+    if (d.revoked(a)) config.absent.set(a);  // left out of the deployment: never comes
+  }
+  config.identity.public_key = config.peer_keys[d.self()];  // boot checked it is the secret's
   for (std::uint16_t a = 0; a < d.agent_count(); ++a) {
     const auto& p = d.peer(a);
     boost::system::error_code ec;

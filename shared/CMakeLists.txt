@@ -54,7 +54,7 @@ couplet_shared_module(planner DEPS core)
 couplet_shared_module(image DEPS core logic planner)
 couplet_shared_module(model DEPS core logic planner image)
 couplet_shared_module(wire DEPS core logic LIBS PkgConfig::SODIUM)
-couplet_shared_module(deploy DEPS core)
+couplet_shared_module(deploy DEPS core logic)
 
 # Every build passes through core, so the include check runs before anything compiles.
 add_custom_target(couplet_shared_includes DEPENDS ${COUPLET_SHARED_STAMPS})

@@ -1,8 +1,13 @@
 #include "firmware/boot/boot.h"
 
+#include <sodium.h>
+
 #include <cstdarg>
 #include <cstdio>
+#include <cstring>
 #include <string_view>
+
+#include "shared/wire/handshake.h"
 
 namespace couplet::firmware {
 namespace {
@@ -128,6 +133,35 @@ Status load_groups(const deploy::DeploymentView& d, std::size_t my_group, const 
   return Status::kOk;
 }
 
+// Names the count over capacity when that is why the record was refused (the header was read
+// and its size checked before the counts, so reading it again here is safe).
+void refuse_record(std::span<const std::uint8_t> record, Status st, BootMessage& msg) {
+  if (st == Status::kCapacityExceeded && record.size() >= sizeof(deploy::Header)) {
+    deploy::Header h;
+    std::memcpy(&h, record.data(), sizeof h);
+    if (const auto over = deploy::first_count_over_capacity(h)) {
+      say(msg, "embedded deployment record is invalid: %s %zu exceeds its capacity %zu",
+          over->field, over->value, over->capacity);
+      return;
+    }
+  }
+  say(msg, "embedded deployment record is invalid: %s", to_string(st));
+}
+
+// The record's secret key must be the one whose public key the peer table gives this agent:
+// otherwise every handshake would fail later, one by one, for a reason nobody sees.
+Status check_own_key(const deploy::DeploymentView& d, BootMessage& msg) {
+  wire::SecretKey secret;
+  std::memcpy(secret.bytes.data(), d.secret_key().data(), secret.bytes.size());
+  const Result<wire::PublicKey> derived = wire::public_key_of(secret);
+  sodium_memzero(secret.bytes.data(), secret.bytes.size());
+  if (derived.ok() &&
+      std::memcmp(derived->bytes.data(), d.public_key(d.self()).data(), deploy::kKeyBytes) == 0)
+    return Status::kOk;
+  say(msg, "embedded secret key does not match this agent's public key in the peer table");
+  return Status::kUnauthenticated;
+}
+
 }  // namespace
 
 Status boot_agent(std::span<const std::uint8_t> record, bool plan, BootInfo& out, BootMessage& msg,
@@ -140,15 +174,11 @@ Status boot_agent(std::span<const std::uint8_t> record, bool plan, BootInfo& out
   }
   const Result<deploy::DeploymentView> dep = deploy::DeploymentView::from_bytes(record);
   if (!dep.ok()) {
-    say(msg, "embedded deployment record is invalid: %s", to_string(dep.status()));
+    refuse_record(record, dep.status(), msg);
     return dep.status();
   }
   const deploy::DeploymentView& d = *dep;
-  if (d.prop_count() > kMaxPropositions) {
-    say(msg, "embedded deployment record is invalid: %zu propositions (at most %zu)",
-        d.prop_count(), static_cast<std::size_t>(kMaxPropositions));
-    return Status::kCapacityExceeded;
-  }
+  if (const Status st = check_own_key(d, msg); st != Status::kOk) return st;
   const deploy::PeerEntry& me = d.peer(d.self());
   const Name my_id(me.id);
   const Name my_group(d.group(me.group).name);

@@ -225,20 +225,23 @@ void Node::begin_link(std::uint16_t li, bool initiator) {
   (void)l.socket->set_option(Tcp::no_delay(true), ec);
   l.state = Link::State::kHandshake;
   l.initiator = initiator;
-  l.rx.reset(config_.key);
+  l.rx.reset(wire::handshake_frame_key());
   l.rx.reset_drops();
   l.tx.clear();
-  l.tx_key = config_.key;
+  l.tx_key = wire::handshake_frame_key();
   l.deadline_ms = steady_ms() + (initiator ? kDialHandshakeTimeoutMs : kHandshakeTimeoutMs);
   if (initiator) {
-    const wire::Hello hello = l.handshake.start_initiator(
-        config_.key, config_.self, l.peer, wire::random_nonce(), config_.hello_flags);
+    // The link is bound to the key the peer table gives whom we dial (the host's for the host).
+    const wire::PublicKey& expected = l.host ? config_.host_key : config_.peer_keys[l.peer];
+    const wire::Hello hello =
+        l.handshake.start_initiator(config_.identity, config_.self, l.peer, expected,
+                                    wire::generate_keypair(), config_.hello_flags);
     if (queue(li, 0, hello) != Status::kOk) {
       close_link(li);
       return;
     }
   } else {
-    l.handshake.start_responder(config_.key, config_.self, wire::random_nonce());
+    l.handshake.start_responder(config_.identity, config_.self, wire::generate_keypair());
   }
   start_read(li);
   arm_timer();
@@ -334,11 +337,18 @@ bool Node::handshake_step(std::uint16_t li, const wire::Received& m) {
     return l.state == Link::State::kOpen;
   }
   if (const auto* hello = std::get_if<wire::Hello>(&m.message)) {
-    const Result<wire::HelloAck> ack = l.handshake.on_hello(sender, *hello);
-    // Only lower agents dial us; the host never does.
+    // Only lower agents dial us; the host never does. The claimed index must then prove the key
+    // the peer table holds for it (none for a revoked agent: refused).
     const bool allowed = hello->role == wire::Role::kAgent && hello->agent < config_.self;
-    if (!ack.ok() || !allowed || queue(li, 0, *ack) != Status::kOk) {
-      bump(ack.ok() ? stats_.refused : stats_.handshake_failures);
+    if (!allowed) {
+      bump(stats_.refused);
+      close_link(li);
+      return false;
+    }
+    const Result<wire::HelloAck> ack =
+        l.handshake.on_hello(sender, *hello, config_.peer_keys[hello->agent]);
+    if (!ack.ok() || queue(li, 0, *ack) != Status::kOk) {
+      bump(stats_.handshake_failures);
       close_link(li);
       return false;
     }
@@ -380,7 +390,8 @@ void Node::open(std::uint16_t li) {
     close_link(li);
     return;
   }
-  // A peer that dials again (it restarted, or saw the old link die first) replaces its old link.
+  // A peer that dials again (it restarted, or saw the old link die first) replaces its old link:
+  // it has just proven the key of its index, so it is that peer; a dial without it never gets here.
   if (peer_link_[l.peer] != kNoLink) close_link(peer_link_[l.peer]);
   l.state = Link::State::kOpen;
   peer_link_[l.peer] = li;

@@ -61,12 +61,14 @@ static_assert(kRxBytes >= wire::kMaxFrameSize && kPeerTxBytes >= wire::kMaxFrame
 struct NodeConfig {
   std::uint16_t self = 0;
   std::uint16_t agent_count = 0;
-  wire::Key key;                                // the deployment key
-  std::array<Tcp::endpoint, kMaxAgents> peers;  // listening endpoint of every agent (own too)
-  std::optional<Tcp::endpoint> host;            // control link; none for a host-less test mesh
-  std::uint8_t hello_flags = 0;                 // wire::kHelloRestarted after a repair
-  std::bitset<kMaxAgents> absent;               // peers known to be down: the mesh is complete
-                                                // without them (a restart during a run)
+  wire::KeyPair identity;                             // this agent's static key pair
+  std::array<wire::PublicKey, kMaxAgents> peer_keys;  // every agent's (empty: revoked, refused)
+  wire::PublicKey host_key;                           // the control host's static key
+  std::array<Tcp::endpoint, kMaxAgents> peers;        // listening endpoint of every agent (own too)
+  std::optional<Tcp::endpoint> host;  // control link; none for a host-less test mesh
+  std::uint8_t hello_flags = 0;       // wire::kHelloRestarted after a repair
+  std::bitset<kMaxAgents> absent;     // peers known to be down: the mesh is complete
+                                      // without them (a restart during a run)
 };
 
 // Why frames or connections were refused, beyond the per-link wire::DropCounters.
@@ -114,7 +116,7 @@ class Link {
   wire::PeerSessionBuffer<kRxBytes> rx;
   ByteRing tx;
   wire::Handshake handshake;
-  wire::Key tx_key;  // the deployment key until the handshake is done, then the session key
+  wire::Key tx_key;            // the public handshake frame key until the handshake is done, then S
   HandlerMemory read_memory;   // read, or accept for a link being accepted into
   HandlerMemory write_memory;  // write, or connect
   State state = State::kIdle;

@@ -1,6 +1,8 @@
 #include "host/deploy/deploy.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <set>
 
 #include "host/build/product.h"
 #include "host/util/error.h"
@@ -9,9 +11,29 @@
 
 namespace couplet::deploy {
 
+DeploymentKeys generate_keys(std::size_t agents) {
+  if (wire::init() != Status::kOk) throw UserError("cannot initialise libsodium for the keys");
+  DeploymentKeys k;
+  k.host = wire::generate_keypair();
+  for (std::size_t i = 0; i < agents; ++i) k.agents.push_back(wire::generate_keypair());
+  return k;
+}
+
+void assign_keys(std::vector<RecordInput>& records, const DeploymentKeys& keys) {
+  for (RecordInput& r : records) {
+    if (r.peers.size() != keys.agents.size())
+      throw UserError("deploy: " + std::to_string(keys.agents.size()) + " key pairs for " +
+                      std::to_string(r.peers.size()) + " agents");
+    r.secret_key = keys.agents.at(r.agent_index).secret_key.bytes;
+    r.host_public_key = keys.host.public_key.bytes;
+    for (std::size_t i = 0; i < r.peers.size(); ++i)
+      r.peers[i].public_key = r.peers[i].revoked ? std::array<std::uint8_t, kKeyBytes>{}
+                                                 : keys.agents[i].public_key.bytes;
+  }
+}
+
 std::vector<RecordInput> make_records(const scenario::Scenario& s, const build::BuildResult& m,
-                                      const DeployOptions& o,
-                                      const std::array<std::uint8_t, kKeyBytes>& key) {
+                                      const DeployOptions& o, const DeploymentKeys& keys) {
   const std::size_t n = s.agent_count();
   if (n == 0) throw UserError(s.path + ": no agents to deploy");
   if (n > kMaxAgents)
@@ -34,15 +56,23 @@ std::vector<RecordInput> make_records(const scenario::Scenario& s, const build::
   base.suffix_weight = static_cast<float>(s.run.suffix_weight);
   base.help_weight = static_cast<float>(s.run.help_weight);
   base.tick = static_cast<float>(s.run.tick);
-  base.key = key;
+  const std::set<std::string> revoked(o.revoke.begin(), o.revoke.end());
+  base.peers.resize(n);
   for (std::size_t g = 0; g < s.groups.size(); ++g)
     for (std::size_t a = 0; a < s.groups[g].agents.size(); ++a) {
       const std::uint32_t i = build::agent_index(s, g, a);
-      base.peers.push_back(
-          {s.groups[g].agents[a].id, o.host,
-           static_cast<std::uint16_t>(o.ports.empty() ? o.base_port + i : o.ports[i]),
-           static_cast<std::uint8_t>(g)});
+      PeerInput& p = base.peers.at(i);
+      p.id = s.groups[g].agents[a].id;
+      p.host = o.host;
+      p.port = static_cast<std::uint16_t>(o.ports.empty() ? o.base_port + i : o.ports[i]);
+      p.group = static_cast<std::uint8_t>(g);
+      p.revoked = revoked.count(p.id) != 0;
     }
+  for (const std::string& id : revoked)
+    if (std::none_of(base.peers.begin(), base.peers.end(),
+                     [&](const PeerInput& p) { return p.id == id; }))
+      throw UserError("deploy: --revoke " + id + ": the scenario has no agent '" + id + "'");
+  if (revoked.size() == n) throw UserError("deploy: every agent is revoked; nothing to deploy");
   for (const std::string& p : m.global_props)
     base.props.push_back({p, build::provider_groups(s, p)});
 
@@ -72,12 +102,13 @@ std::vector<RecordInput> make_records(const scenario::Scenario& s, const build::
     for (std::size_t h : carried) r.images.push_back(m.groups[h].image);
     for (std::size_t a = 0; a < s.groups[g].agents.size(); ++a) {
       r.agent_index = static_cast<std::uint16_t>(build::agent_index(s, g, a));
-      out.push_back(r);
+      if (!r.peers[r.agent_index].revoked) out.push_back(r);
     }
   }
   std::sort(out.begin(), out.end(), [](const RecordInput& x, const RecordInput& y) {
     return x.agent_index < y.agent_index;
   });
+  assign_keys(out, keys);
   return out;
 }
 
@@ -85,18 +116,21 @@ Deployment deploy_scenario(const scenario::Scenario& s, const build::BuildResult
                            const std::string& dir, const DeployOptions& o) {
   Deployment d;
   d.dir = dir;
-  if (o.random_key) {
-    if (wire::init() != Status::kOk) throw UserError("cannot initialise libsodium for the key");
-    const wire::Key k = wire::generate_key();
-    std::copy(k.bytes.begin(), k.bytes.end(), d.key.begin());
-  } else {
-    d.key = o.key;
-  }
-  d.records = make_records(s, m, o, d.key);
+  const DeploymentKeys keys = generate_keys(s.agent_count());
+  d.records = make_records(s, m, o, keys);
   for (const auto& r : d.records) d.ports.push_back(r.peers[r.agent_index].port);
   d.control_port = o.control_port;
+  d.host_public = keys.host.public_key;
   const std::string binary = o.agent_binary.empty() ? find_agent_binary() : o.agent_binary;
   d.agents = write_agents(dir, binary, d.records);
+  for (const PeerInput& p : d.records.front().peers) {
+    if (!p.revoked) continue;
+    d.revoked.push_back(p.id);
+    std::error_code ec;
+    std::filesystem::remove(std::filesystem::path(dir) / p.id, ec);
+    if (ec) throw UserError(dir + "/" + p.id + ": cannot remove the revoked agent's binary");
+  }
+  d.host_key_path = write_host_key(dir, keys.host);
   return d;
 }
 

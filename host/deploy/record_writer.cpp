@@ -5,6 +5,7 @@
 
 #include "host/util/error.h"
 #include "shared/core/crc32.h"
+#include "shared/logic/guard.h"
 
 namespace couplet::deploy {
 namespace {
@@ -47,8 +48,9 @@ std::vector<std::uint8_t> write_record(const RecordInput& in) {
     throw UserError("a deployment holds 1 to " + std::to_string(kMaxGroups) + " groups, not " +
                     std::to_string(in.groups.size()));
   if (in.images.size() > kMaxImages) throw UserError("too many model images in one deployment");
-  if (in.peers.size() > 0xFFFF || in.props.size() > 0xFFFF)
-    throw UserError("too many agents or propositions in one deployment");
+  if (in.peers.size() > kMaxAgents || in.props.size() > static_cast<std::size_t>(kMaxPropositions))
+    throw UserError("a deployment holds at most " + std::to_string(kMaxAgents) + " agents and " +
+                    std::to_string(kMaxPropositions) + " propositions");
 
   std::size_t size = align8(sizeof(Header));
   const std::size_t peers_at = size;
@@ -86,7 +88,8 @@ std::vector<std::uint8_t> write_record(const RecordInput& in) {
   h.tick = in.tick;
   put_name(h.control_host, kHostBytes, in.control_host.empty() ? "127.0.0.1" : in.control_host,
            "control host");
-  std::memcpy(h.key, in.key.data(), kKeyBytes);
+  std::memcpy(h.secret_key, in.secret_key.data(), kKeyBytes);
+  std::memcpy(h.host_public_key, in.host_public_key.data(), kKeyBytes);
   h.peers_offset = static_cast<std::uint32_t>(peers_at);
   h.props_offset = static_cast<std::uint32_t>(props_at);
   h.groups_offset = static_cast<std::uint32_t>(groups_at);
@@ -98,6 +101,8 @@ std::vector<std::uint8_t> write_record(const RecordInput& in) {
     put_name(p.host, kHostBytes, in.peers[i].host, "host");
     p.port = in.peers[i].port;
     p.group = in.peers[i].group;
+    p.flags = in.peers[i].revoked ? kPeerRevoked : 0;
+    if (!in.peers[i].revoked) std::memcpy(p.public_key, in.peers[i].public_key.data(), kKeyBytes);
     put(out, peers_at + i * sizeof(PeerEntry), p);
   }
   for (std::size_t i = 0; i < in.props.size(); ++i) {

@@ -16,6 +16,8 @@ struct PeerInput {
   std::string host;
   std::uint16_t port = 0;
   std::uint8_t group = 0;
+  std::array<std::uint8_t, kKeyBytes> public_key{};  // all zero exactly when revoked
+  bool revoked = false;
 };
 
 struct PropInput {
@@ -40,7 +42,8 @@ struct RecordInput {
   float suffix_weight = 1.0f;
   float help_weight = 1.0f;
   float tick = 0.5f;
-  std::array<std::uint8_t, kKeyBytes> key{};
+  std::array<std::uint8_t, kKeyBytes> secret_key{};       // this agent's own, nobody else's
+  std::array<std::uint8_t, kKeyBytes> host_public_key{};  // the control host's
   std::vector<PeerInput> peers;
   std::vector<PropInput> props;
   std::vector<GroupInput> groups;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 
@@ -68,12 +69,22 @@ void put_name(char* field, std::size_t size, const std::string& value) {
   std::memcpy(field, value.data(), std::min(value.size(), size - 1));
 }
 
+// Every agent's public key, then the host's: equal in every record of one deployment.
+std::vector<std::uint8_t> public_keys(const deploy::DeploymentView& d) {
+  std::vector<std::uint8_t> out;
+  for (std::size_t a = 0; a < d.agent_count(); ++a)
+    out.insert(out.end(), d.public_key(a).begin(), d.public_key(a).end());
+  out.insert(out.end(), d.host_public_key().begin(), d.host_public_key().end());
+  return out;
+}
+
 }  // namespace
 
 DeploymentInfo read_deployment(const std::vector<deploy::AgentBinary>& binaries) {
   if (binaries.empty()) throw UserError("no agent binaries to run");
   DeploymentInfo info;
   std::vector<bool> seen;
+  std::vector<std::uint8_t> table_keys;  // every agent's public key, then the host's
   for (const auto& b : binaries) {
     const auto bytes = read_bytes(b.path);
     AlignedRecord rec = copy_record(bytes, record_offset(bytes, b.path));
@@ -82,10 +93,9 @@ DeploymentInfo read_deployment(const std::vector<deploy::AgentBinary>& binaries)
       throw UserError(b.path +
                       ": embedded deployment record is invalid: " + to_string(view.status()));
     const auto& d = *view;
-    wire::Key key;
-    std::memcpy(key.bytes.data(), d.key().data(), key.bytes.size());
+    const std::vector<std::uint8_t> keys = public_keys(d);
     if (info.agents.empty()) {
-      info.key = key;
+      table_keys = keys;
       info.tick = d.header().tick;
       info.control_host = name(d.header().control_host, deploy::kHostBytes);
       info.control_port = d.header().control_port;
@@ -102,9 +112,13 @@ DeploymentInfo read_deployment(const std::vector<deploy::AgentBinary>& binaries)
         da.group_name = info.groups[p.group];
         da.host = name(p.host, deploy::kHostBytes);
         da.port = p.port;
+        std::memcpy(da.public_key.bytes.data(), d.public_key(a).data(), deploy::kKeyBytes);
+        if (d.revoked(a))
+          throw UserError(b.path + ": agent '" + da.id +
+                          "' is revoked in this deployment; a run needs every agent");
       }
-    } else if (!(key == info.key) || d.agent_count() != info.agents.size()) {
-      throw UserError(b.path + ": belongs to another deployment (different key or agent table)");
+    } else if (keys != table_keys || d.agent_count() != info.agents.size()) {
+      throw UserError(b.path + ": belongs to another deployment (different agent table or keys)");
     }
     const std::uint16_t self = d.self();
     if (seen[self]) throw UserError(b.path + ": agent " + info.agents[self].id + " given twice");
@@ -116,6 +130,12 @@ DeploymentInfo read_deployment(const std::vector<deploy::AgentBinary>& binaries)
   }
   for (std::size_t a = 0; a < seen.size(); ++a)
     if (!seen[a]) throw UserError("no binary for agent '" + info.agents[a].id + "'");
+  const std::string dir = std::filesystem::path(binaries.front().path).parent_path().string();
+  info.host_identity = deploy::read_host_key(dir.empty() ? "." : dir);
+  if (!std::equal(info.host_identity.public_key.bytes.begin(),
+                  info.host_identity.public_key.bytes.end(), table_keys.end() - deploy::kKeyBytes))
+    throw UserError(dir + "/" + deploy::kHostKeyFile +
+                    ": not the host key this deployment's agents expect (deployed again?)");
   return info;
 }
 

@@ -1,6 +1,7 @@
 // What the host needs to know about a deployment on disk before it runs it: each binary's
-// identity, group, port and the shared key, read back from the records baked into the binaries;
-// and, for a run on one machine, fresh loopback ports patched into every record.
+// identity, group, port and public key, read back from the records baked into the binaries, and
+// the host's own key pair from the host.key beside them; and, for a run on one machine, fresh
+// loopback ports patched into every record.
 #pragma once
 
 #include <cstdint>
@@ -8,7 +9,7 @@
 #include <vector>
 
 #include "host/deploy/agents.h"
-#include "shared/wire/frame.h"
+#include "shared/wire/handshake.h"
 
 namespace couplet::run {
 
@@ -20,20 +21,23 @@ struct DeployedAgent {
   std::string group_name;
   std::string host;
   std::uint16_t port = 0;
+  wire::PublicKey public_key;  // from the peer table: what its control handshake must prove
 };
 
 struct DeploymentInfo {
   std::vector<DeployedAgent> agents;  // by deployment index
   std::vector<std::string> groups;    // the record's group names, by group index
-  wire::Key key;
-  float tick = 0.5f;  // seconds
+  wire::KeyPair host_identity;        // from host.key; its public key is the one the records name
+  float tick = 0.5f;                  // seconds
   std::string control_host;
   std::uint16_t control_port = 0;
 };
 
-// Reads and validates the record of every binary. Throws UserError when a binary has no valid
-// record, or the records do not form one deployment (different keys or agent tables, an index
-// missing or given twice).
+// Reads and validates the record of every binary, and the host.key in the first binary's folder.
+// Throws UserError when a binary has no valid record, the records do not form one deployment
+// (different agent tables, public keys or host keys, an index missing or given twice), an agent
+// is revoked (a run needs every agent), or host.key is missing, not private or not the key the
+// records name.
 [[nodiscard]] DeploymentInfo read_deployment(const std::vector<deploy::AgentBinary>& binaries);
 
 // Free TCP ports on 127.0.0.1 (bound to port 0, read back, closed), all different. Another process

@@ -248,9 +248,10 @@ void Orchestrator::start_accept() {
     }
     boost::system::error_code ignored;
     raw->socket.set_option(Tcp::no_delay(true), ignored);
-    raw->rx->reset(info_.key);
-    raw->tx_key = info_.key;
-    raw->handshake.start_responder(info_.key, wire::kHostSender, wire::random_nonce());
+    raw->rx->reset(wire::handshake_frame_key());
+    raw->tx_key = wire::handshake_frame_key();
+    raw->handshake.start_responder(info_.host_identity, wire::kHostSender,
+                                   wire::generate_keypair());
     start_read(raw);
     if (phase_ != Phase::kDone) start_accept();
   });
@@ -308,8 +309,13 @@ void Orchestrator::on_frame(Connection* c, const wire::Received& m) {
   }
   const std::uint16_t sender = m.header.sender;
   if (const auto* hello = std::get_if<wire::Hello>(&m.message)) {
-    const auto ack = c->handshake.on_hello(sender, *hello);
-    if (!ack.ok() || hello->agent >= agents_.size()) {
+    // The agent must prove the key its index has in the peer table; the host proves its own.
+    if (hello->agent >= agents_.size()) {
+      close(c);
+      return;
+    }
+    const auto ack = c->handshake.on_hello(sender, *hello, info_.agents[hello->agent].public_key);
+    if (!ack.ok()) {
       close(c);
       return;
     }

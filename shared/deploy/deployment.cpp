@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "shared/core/crc32.h"
+#include "shared/logic/guard.h"
 
 namespace couplet::deploy {
 namespace {
@@ -22,7 +23,39 @@ bool name_ok(const char* field, std::size_t size) {
   return field[0] != '\0' && std::memchr(field, '\0', size) != nullptr;
 }
 
+bool all_zero(const std::uint8_t* bytes, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (bytes[i] != 0) return false;
+  return true;
+}
+
+// Every live peer has a public key, a revoked one none; the agent itself is not revoked.
+Status check_keys(const Header& h, const PeerEntry* peers) {
+  for (std::size_t i = 0; i < h.agent_count; ++i) {
+    const PeerEntry& p = peers[i];
+    if ((p.flags & ~kPeerRevoked) != 0) return Status::kCorrupt;
+    const bool revoked = (p.flags & kPeerRevoked) != 0;
+    if (revoked != all_zero(p.public_key, kKeyBytes)) return Status::kCorrupt;
+  }
+  if ((peers[h.agent_index].flags & kPeerRevoked) != 0) return Status::kUnauthenticated;
+  if (all_zero(h.secret_key, kKeyBytes) || all_zero(h.host_public_key, kKeyBytes))
+    return Status::kCorrupt;
+  return Status::kOk;
+}
+
 }  // namespace
+
+std::optional<CountOverCapacity> first_count_over_capacity(const Header& h) {
+  if (h.agent_count > kMaxAgents)
+    return CountOverCapacity{"agent_count", h.agent_count, kMaxAgents};
+  if (h.group_count > kMaxGroups)
+    return CountOverCapacity{"group_count", h.group_count, kMaxGroups};
+  constexpr auto kMaxProps = static_cast<std::size_t>(kMaxPropositions);
+  if (h.prop_count > kMaxProps) return CountOverCapacity{"prop_count", h.prop_count, kMaxProps};
+  if (h.image_count > kMaxImages)
+    return CountOverCapacity{"image_count", h.image_count, kMaxImages};
+  return std::nullopt;
+}
 
 std::string_view name_view(const char* field, std::size_t size) {
   const void* nul = std::memchr(field, '\0', size);
@@ -46,9 +79,10 @@ Result<DeploymentView> DeploymentView::from_bytes(std::span<const std::uint8_t> 
   crc = crc32(record.subspan(crc_at + 4, total - crc_at - 4), crc);
   if (crc != h->crc) return Status::kBadChecksum;
 
+  // Capacities first: every table below (and the firmware's per-agent tables) is sized by these.
+  if (first_count_over_capacity(*h)) return Status::kCapacityExceeded;
   if (h->agent_count == 0 || h->agent_index >= h->agent_count) return Status::kCorrupt;
-  if (h->group_count == 0 || h->group_count > kMaxGroups) return Status::kCorrupt;
-  if (h->image_count > kMaxImages) return Status::kCorrupt;
+  if (h->group_count == 0) return Status::kCorrupt;
   if (!aligned(h->peers_offset) || !aligned(h->props_offset) || !aligned(h->groups_offset) ||
       !aligned(h->images_offset))
     return Status::kCorrupt;
@@ -76,6 +110,7 @@ Result<DeploymentView> DeploymentView::from_bytes(std::span<const std::uint8_t> 
       return Status::kCorrupt;
     if (p.group >= h->group_count) return Status::kOutOfRange;
   }
+  COUPLET_TRY(check_keys(*h, v.peers_));
   for (std::size_t i = 0; i < h->prop_count; ++i)
     if (!name_ok(v.props_[i].name, kNameBytes)) return Status::kCorrupt;
   for (std::size_t i = 0; i < h->group_count; ++i) {

@@ -1,11 +1,13 @@
-// The deployment record `couplet deploy` bakes into every agent binary: the agent's identity, the
-// deployment key, the peer table, the global proposition table, the group table and the model
-// images the agent may run. It sits in a reserved, fixed-size block of the binary found by a
-// marker; the firmware reads it in place at boot, without allocation.
+// The deployment record `couplet deploy` bakes into every agent binary: the agent's identity and
+// its own X25519 secret key (no other agent's), the peer table with every agent's public key, the
+// host's public key, the global proposition table, the group table and the model images the agent
+// may run. It sits in a reserved, fixed-size block of the binary found by a marker; the firmware
+// reads it in place at boot, without allocation.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -20,22 +22,25 @@ inline constexpr std::size_t kKeyBytes = 32;
 inline constexpr std::size_t kNameBytes = 24;  // NUL-padded ids and names
 inline constexpr std::size_t kHostBytes = 40;  // NUL-padded host name or address
 inline constexpr std::size_t kMaxImages = kMaxGroups;
-inline constexpr std::uint32_t kVersion = 1;
+inline constexpr std::uint32_t kVersion = 2;
 
 // The marker bytes in the binary; the record follows it. The firmware never needs the marker
 // (it reads the block it owns), so it appears exactly once in an agent binary.
 inline constexpr unsigned char kMarker[kMarkerBytes] = {'C', 'O', 'U', 'P', 'L', 'E', 'T',  '-',
                                                         'D', 'E', 'P', 'L', 'O', 'Y', 0x01, 0x7e};
 
+inline constexpr std::uint8_t kPeerRevoked = 0x01;  // left out by `couplet deploy --revoke`
+
 struct PeerEntry {
   char id[kNameBytes];
   char host[kHostBytes];
   std::uint16_t port;
   std::uint8_t group;
-  std::uint8_t reserved;
-  std::uint32_t reserved2;
+  std::uint8_t flags;  // kPeerRevoked
+  std::uint32_t reserved;
+  std::uint8_t public_key[kKeyBytes];  // X25519; all zero exactly when revoked
 };
-static_assert(sizeof(PeerEntry) == 72);
+static_assert(sizeof(PeerEntry) == 104);
 
 struct PropEntry {
   char name[kNameBytes];
@@ -76,18 +81,21 @@ struct Header {
   float help_weight;    // β
   float tick;           // lockstep tick length
   char control_host[kHostBytes];
-  std::uint8_t key[kKeyBytes];
-  std::uint32_t peers_offset;   // agent_count PeerEntry
-  std::uint32_t props_offset;   // prop_count PropEntry
-  std::uint32_t groups_offset;  // group_count GroupEntry
-  std::uint32_t images_offset;  // image_count ImageEntry
+  std::uint8_t secret_key[kKeyBytes];       // this agent's own X25519 secret key
+  std::uint8_t host_public_key[kKeyBytes];  // the control host's X25519 public key
+  std::uint32_t peers_offset;               // agent_count PeerEntry
+  std::uint32_t props_offset;               // prop_count PropEntry
+  std::uint32_t groups_offset;              // group_count GroupEntry
+  std::uint32_t images_offset;              // image_count ImageEntry
 };
 
 // A validated, read-only view of a record inside a block.
 class DeploymentView {
  public:
-  // Validates `record` (everything after the marker): version, sizes, CRC, every table and image
-  // range within the record, counts within capacity, indices in range.
+  // Validates `record` (everything after the marker): version, sizes, CRC, every count within
+  // its capacity (before anything is sized by it), every table and image range within the
+  // record, indices in range, the agent itself not revoked and every live peer with a key.
+  // kCapacityExceeded for a count above its capacity (first_count_over_capacity names it).
   [[nodiscard]] static Result<DeploymentView> from_bytes(std::span<const std::uint8_t> record);
 
   [[nodiscard]] const Header& header() const { return *header_; }
@@ -100,9 +108,16 @@ class DeploymentView {
   [[nodiscard]] const GroupEntry& group(std::size_t i) const { return groups_[i]; }
   [[nodiscard]] std::size_t image_count() const { return header_->image_count; }
   [[nodiscard]] std::span<const std::uint8_t> image(std::size_t i) const;
-  [[nodiscard]] std::span<const std::uint8_t, kKeyBytes> key() const {
-    return std::span<const std::uint8_t, kKeyBytes>(header_->key, kKeyBytes);
+  [[nodiscard]] std::span<const std::uint8_t, kKeyBytes> secret_key() const {
+    return std::span<const std::uint8_t, kKeyBytes>(header_->secret_key, kKeyBytes);
   }
+  [[nodiscard]] std::span<const std::uint8_t, kKeyBytes> host_public_key() const {
+    return std::span<const std::uint8_t, kKeyBytes>(header_->host_public_key, kKeyBytes);
+  }
+  [[nodiscard]] std::span<const std::uint8_t, kKeyBytes> public_key(std::size_t i) const {
+    return std::span<const std::uint8_t, kKeyBytes>(peers_[i].public_key, kKeyBytes);
+  }
+  [[nodiscard]] bool revoked(std::size_t i) const { return (peers_[i].flags & kPeerRevoked) != 0; }
 
  private:
   const std::uint8_t* base_ = nullptr;
@@ -112,6 +127,17 @@ class DeploymentView {
   const GroupEntry* groups_ = nullptr;
   const ImageEntry* images_ = nullptr;
 };
+
+// A count of the record and the capacity it exceeds.
+struct CountOverCapacity {
+  const char* field;  // e.g. "agent_count"
+  std::size_t value;
+  std::size_t capacity;
+};
+
+// The first of the header's counts (agent_count, group_count, prop_count, image_count) above its
+// capacity (kMaxAgents, kMaxGroups, kMaxPropositions, kMaxImages), if any.
+[[nodiscard]] std::optional<CountOverCapacity> first_count_over_capacity(const Header& header);
 
 // The NUL-padded name as a view (up to the first NUL or the field's size).
 [[nodiscard]] std::string_view name_view(const char* field, std::size_t size);

@@ -33,7 +33,8 @@ inline constexpr std::size_t kMaxFrameSize = kHeaderSize + kMaxPayload + kTagSiz
 inline constexpr std::size_t kMinFrameSize = kHeaderSize + kTagSize;
 inline constexpr std::uint16_t kHostSender = 0xFFFF;
 
-// The deployment key (baked into every binary) or a per-connection session key (handshake.h).
+// A symmetric frame key: a per-connection session key, or the public handshake frame key
+// (handshake.h).
 struct Key {
   std::array<std::uint8_t, kKeySize> bytes{};
   bool operator==(const Key&) const = default;
@@ -58,7 +59,7 @@ struct FrameView {
 // other function here; calling it again is harmless. kInternal if libsodium cannot start.
 [[nodiscard]] Status init();
 
-// A fresh random deployment key (for `couplet deploy`). Requires init().
+// A fresh random symmetric key. Requires init().
 [[nodiscard]] Key generate_key();
 
 // Parses the fixed header without authenticating it (stream reassembly, logging).

@@ -10,65 +10,139 @@
 namespace couplet::wire {
 namespace {
 
-constexpr unsigned char kHelloPersonal[crypto_generichash_blake2b_PERSONALBYTES] = {
-    'c', 'o', 'u', 'p', 'l', 'e', 't', '-', 'h', 'e', 'l', 'l', 'o', '-', 'v', '1'};
-constexpr unsigned char kSessionPersonal[crypto_generichash_blake2b_PERSONALBYTES] = {
-    'c', 'o', 'u', 'p', 'l', 'e', 't', '-', 's', 'e', 's', 's', 'n', '-', 'v', '1'};
+using Personal = unsigned char[crypto_generichash_blake2b_PERSONALBYTES];
+constexpr Personal kTranscriptPersonal = {'c', 'o', 'u', 'p', 'l', 'e', 't', '-',
+                                          'k', 'k', '-', 'v', '2', 0,   0,   0};
+constexpr Personal kHelloPersonal = {'c', 'o', 'u', 'p', 'l', 'e', 't', '-',
+                                     'h', 'e', 'l', 'l', 'o', '-', 'v', '2'};
+constexpr Personal kSessionPersonal = {'c', 'o', 'u', 'p', 'l', 'e', 't', '-',
+                                       's', 'e', 's', 's', 'n', '-', 'v', '2'};
+constexpr Personal kFramePersonal = {'c', 'o', 'u', 'p', 'l', 'e', 't', '-',
+                                     'h', 's', '-', 'f', 'r', 'a', 'm', 'e'};
+constexpr Personal kFingerprintPersonal = {'c', 'o', 'u', 'p', 'l', 'e', 't', '-',
+                                           'k', 'e', 'y', '-', 'i', 'd', 0,   0};
 
-// side || a || b || nonce_a || nonce_b
-constexpr std::size_t kTranscriptSize = 1 + 2 + 2 + 2 * kNonceSize;
+// a || b || S_a || S_b || E_a || E_b || role || flags
+constexpr std::size_t kTranscriptSize = 2 + 2 + 4 * kPublicKeySize + 1 + 1;
+constexpr std::size_t kDhSize = crypto_scalarmult_BYTES;
 
-std::array<std::uint8_t, kTranscriptSize> transcript(std::uint8_t side, std::uint16_t a,
-                                                     std::uint16_t b, const Nonce& na,
-                                                     const Nonce& nb) {
-  std::array<std::uint8_t, kTranscriptSize> t{};
-  Writer w(t);
-  w.num(side);
-  w.num(a);
-  w.num(b);
-  w.raw(na);
-  w.raw(nb);
-  return t;
+static_assert(kPublicKeySize == crypto_scalarmult_BYTES);
+static_assert(kSecretKeySize == crypto_scalarmult_SCALARBYTES);
+static_assert(kEphemeralSize == kPublicKeySize);
+static_assert(kProofSize == 16, "tags are compared with crypto_verify_16");
+static_assert(kKeySize <= crypto_generichash_blake2b_BYTES_MAX &&
+              kKeySize >= crypto_generichash_blake2b_KEYBYTES_MIN);
+
+// Only fails for out-of-range sizes, which the static_asserts rule out.
+void blake2b(std::span<std::uint8_t> out, std::span<const std::uint8_t> in,
+             std::span<const std::uint8_t> key, const Personal& personal) {
+  (void)crypto_generichash_blake2b_salt_personal(out.data(), out.size(), in.data(), in.size(),
+                                                 key.empty() ? nullptr : key.data(), key.size(),
+                                                 nullptr, personal);
 }
 
-template <std::size_t N>
-std::array<std::uint8_t, N> keyed_hash(const Key& key, const unsigned char* personal,
-                                       std::span<const std::uint8_t> in) {
-  std::array<std::uint8_t, N> out{};
-  // Only fails for out-of-range sizes, which the static_asserts rule out.
-  (void)crypto_generichash_blake2b_salt_personal(
-      out.data(), N, in.data(), in.size(), key.bytes.data(), key.bytes.size(), nullptr, personal);
-  return out;
+Proof tag(const Key& k, std::uint8_t side) {
+  Proof p{};
+  const std::uint8_t in[1] = {side};
+  blake2b(p, in, k.bytes, kHelloPersonal);
+  return p;
 }
 
-static_assert(kProofSize >= crypto_generichash_blake2b_BYTES_MIN && kProofSize == 16);
-static_assert(kKeySize <= crypto_generichash_blake2b_BYTES_MAX);
+PublicKey from_bytes(const Ephemeral& e) {
+  PublicKey k;
+  k.bytes = e;
+  return k;
+}
 
 }  // namespace
 
-Nonce random_nonce() {
-  Nonce n;
-  randombytes_buf(n.data(), n.size());
-  return n;
+bool PublicKey::empty() const {
+  return sodium_is_zero(bytes.data(), bytes.size()) == 1;
 }
 
-Proof handshake_proof(const Key& key, HandshakeSide prover, std::uint16_t initiator,
-                      std::uint16_t responder, const Nonce& nonce_a, const Nonce& nonce_b) {
-  const std::uint8_t side = prover == HandshakeSide::kInitiator ? 'I' : 'R';
-  const auto t = transcript(side, initiator, responder, nonce_a, nonce_b);
-  return keyed_hash<kProofSize>(key, kHelloPersonal, t);
+KeyPair generate_keypair() {
+  KeyPair kp;
+  randombytes_buf(kp.secret_key.bytes.data(), kp.secret_key.bytes.size());
+  (void)crypto_scalarmult_base(kp.public_key.bytes.data(), kp.secret_key.bytes.data());
+  return kp;
 }
 
-Key derive_session_key(const Key& key, std::uint16_t initiator, std::uint16_t responder,
-                       const Nonce& nonce_a, const Nonce& nonce_b) {
-  const auto t = transcript('S', initiator, responder, nonce_a, nonce_b);
-  Key s;
-  s.bytes = keyed_hash<kKeySize>(key, kSessionPersonal, t);
-  return s;
+Result<PublicKey> public_key_of(const SecretKey& secret) {
+  PublicKey pk;
+  if (crypto_scalarmult_base(pk.bytes.data(), secret.bytes.data()) != 0) return Status::kInternal;
+  return pk;
+}
+
+std::array<char, kFingerprintChars + 1> fingerprint(const PublicKey& key) {
+  std::array<std::uint8_t, 32> digest{};
+  blake2b(digest, key.bytes, {}, kFingerprintPersonal);
+  std::array<char, kFingerprintChars + 1> out{};
+  constexpr char kHex[] = "0123456789abcdef";
+  for (std::size_t i = 0; i < kFingerprintChars / 2; ++i) {
+    out[2 * i] = kHex[digest[i] >> 4];
+    out[2 * i + 1] = kHex[digest[i] & 0x0F];
+  }
+  return out;
+}
+
+const Key& handshake_frame_key() {
+  static const Key key = [] {
+    Key k;
+    const std::uint8_t label[] = {'c', 'o', 'u', 'p', 'l', 'e', 't'};
+    blake2b(k.bytes, label, {}, kFramePersonal);
+    return k;
+  }();
+  return key;
+}
+
+Status Handshake::derive(bool initiator) {
+  const std::uint16_t a = initiator ? self_ : peer_;
+  const std::uint16_t b = initiator ? peer_ : self_;
+  const PublicKey& static_a = initiator ? static_.public_key : peer_static_;
+  const PublicKey& static_b = initiator ? peer_static_ : static_.public_key;
+  const PublicKey& eph_a = initiator ? ephemeral_.public_key : peer_ephemeral_;
+  const PublicKey& eph_b = initiator ? peer_ephemeral_ : ephemeral_.public_key;
+
+  std::array<std::uint8_t, kTranscriptSize> t{};
+  Writer w(t);
+  w.num(a);
+  w.num(b);
+  w.raw(static_a.bytes);
+  w.raw(static_b.bytes);
+  w.raw(eph_a.bytes);
+  w.raw(eph_b.bytes);
+  w.num(role_);
+  w.num(flags_);
+  std::array<std::uint8_t, 32> h{};
+  blake2b(h, t, {}, kTranscriptPersonal);
+
+  // ee, se, es: the initiator's view DH(e_a,E_b), DH(s_a,E_b), DH(e_a,S_b); the responder's
+  // DH(e_b,E_a), DH(e_b,S_a), DH(s_b,E_a) are the same three values.
+  std::array<std::uint8_t, 3 * kDhSize> dh{};
+  const SecretKey& e = ephemeral_.secret_key;
+  const SecretKey& se_secret = initiator ? static_.secret_key : ephemeral_.secret_key;
+  const PublicKey& se_public = initiator ? peer_ephemeral_ : peer_static_;
+  const SecretKey& es_secret = initiator ? ephemeral_.secret_key : static_.secret_key;
+  const PublicKey& es_public = initiator ? peer_static_ : peer_ephemeral_;
+  const bool ok =
+      crypto_scalarmult(dh.data(), e.bytes.data(), peer_ephemeral_.bytes.data()) == 0 &&
+      crypto_scalarmult(dh.data() + kDhSize, se_secret.bytes.data(), se_public.bytes.data()) == 0 &&
+      crypto_scalarmult(dh.data() + 2 * kDhSize, es_secret.bytes.data(), es_public.bytes.data()) ==
+          0;
+  if (ok) blake2b(k_.bytes, dh, h, kTranscriptPersonal);
+  sodium_memzero(dh.data(), dh.size());
+  return ok ? Status::kOk : Status::kUnauthenticated;
+}
+
+void Handshake::wipe() {
+  sodium_memzero(static_.secret_key.bytes.data(), static_.secret_key.bytes.size());
+  sodium_memzero(ephemeral_.secret_key.bytes.data(), ephemeral_.secret_key.bytes.size());
+  sodium_memzero(k_.bytes.data(), k_.bytes.size());
 }
 
 Status Handshake::fail(Status s) {
   phase_ = Phase::kFailed;
+  wipe();
   sodium_memzero(session_.bytes.data(), session_.bytes.size());
   return s;
 }
@@ -80,19 +154,23 @@ std::optional<std::uint16_t> Handshake::peer() const {
   return std::nullopt;
 }
 
-Hello Handshake::start_initiator(const Key& key, std::uint16_t self, std::uint16_t expected_peer,
-                                 const Nonce& nonce_a, std::uint8_t flags) {
+Hello Handshake::start_initiator(const KeyPair& self_key, std::uint16_t self,
+                                 std::uint16_t expected_peer, const PublicKey& peer_key,
+                                 const KeyPair& ephemeral, std::uint8_t flags) {
+  wipe();
   *this = Handshake{};
-  side_ = HandshakeSide::kInitiator;
-  key_ = key;
+  static_ = self_key;
+  ephemeral_ = ephemeral;
   self_ = self;
   peer_ = expected_peer;
-  nonce_a_ = nonce_a;
+  peer_static_ = peer_key;
+  role_ = self == kHostSender ? Role::kHost : Role::kAgent;
+  flags_ = flags;
   phase_ = Phase::kAwaitAck;
   Hello h;
   h.agent = self;
-  h.nonce = nonce_a;
-  h.role = self == kHostSender ? Role::kHost : Role::kAgent;
+  h.ephemeral = ephemeral.public_key.bytes;
+  h.role = role_;
   h.flags = flags;
   return h;
 }
@@ -100,41 +178,49 @@ Hello Handshake::start_initiator(const Key& key, std::uint16_t self, std::uint16
 Result<HelloProof> Handshake::on_ack(std::uint16_t frame_sender, const HelloAck& ack) {
   if (phase_ != Phase::kAwaitAck) return fail(Status::kInvalidArgument);
   if (ack.agent != frame_sender) return fail(Status::kCorrupt);
-  if (ack.agent != peer_ || ack.agent == self_) return fail(Status::kUnauthenticated);
-  const Proof expected =
-      handshake_proof(key_, HandshakeSide::kResponder, self_, peer_, nonce_a_, ack.nonce);
+  if (ack.agent != peer_ || ack.agent == self_ || peer_static_.empty())
+    return fail(Status::kUnauthenticated);
+  peer_ephemeral_ = from_bytes(ack.ephemeral);
+  if (const Status st = derive(true); st != Status::kOk) return fail(st);
+  const Proof expected = tag(k_, 'R');
   if (crypto_verify_16(expected.data(), ack.proof.data()) != 0)
     return fail(Status::kUnauthenticated);
-  nonce_b_ = ack.nonce;
-  session_ = derive_session_key(key_, self_, peer_, nonce_a_, nonce_b_);
-  phase_ = Phase::kDone;
   HelloProof p;
   p.agent = self_;
-  p.proof = handshake_proof(key_, HandshakeSide::kInitiator, self_, peer_, nonce_a_, nonce_b_);
+  p.proof = tag(k_, 'I');
+  blake2b(session_.bytes, std::array<std::uint8_t, 1>{'S'}, k_.bytes, kSessionPersonal);
+  phase_ = Phase::kDone;
+  wipe();
   return p;
 }
 
-void Handshake::start_responder(const Key& key, std::uint16_t self, const Nonce& nonce_b) {
+void Handshake::start_responder(const KeyPair& self_key, std::uint16_t self,
+                                const KeyPair& ephemeral) {
+  wipe();
   *this = Handshake{};
-  side_ = HandshakeSide::kResponder;
-  key_ = key;
+  static_ = self_key;
+  ephemeral_ = ephemeral;
   self_ = self;
-  nonce_b_ = nonce_b;
   phase_ = Phase::kAwaitHello;
 }
 
-Result<HelloAck> Handshake::on_hello(std::uint16_t frame_sender, const Hello& hello) {
+Result<HelloAck> Handshake::on_hello(std::uint16_t frame_sender, const Hello& hello,
+                                     const PublicKey& claimed_key) {
   if (phase_ != Phase::kAwaitHello) return fail(Status::kInvalidArgument);
   if (hello.agent != frame_sender) return fail(Status::kCorrupt);
-  if (hello.agent == self_) return fail(Status::kUnauthenticated);
+  if (hello.agent == self_ || claimed_key.empty()) return fail(Status::kUnauthenticated);
   peer_ = hello.agent;
   peer_flags_ = hello.flags;
-  nonce_a_ = hello.nonce;
+  role_ = hello.role;
+  flags_ = hello.flags;
+  peer_static_ = claimed_key;
+  peer_ephemeral_ = from_bytes(hello.ephemeral);
+  if (const Status st = derive(false); st != Status::kOk) return fail(st);
   phase_ = Phase::kAwaitProof;
   HelloAck a;
   a.agent = self_;
-  a.nonce = nonce_b_;
-  a.proof = handshake_proof(key_, HandshakeSide::kResponder, peer_, self_, nonce_a_, nonce_b_);
+  a.ephemeral = ephemeral_.public_key.bytes;
+  a.proof = tag(k_, 'R');
   return a;
 }
 
@@ -142,12 +228,12 @@ Status Handshake::on_proof(std::uint16_t frame_sender, const HelloProof& proof) 
   if (phase_ != Phase::kAwaitProof) return fail(Status::kInvalidArgument);
   if (proof.agent != frame_sender) return fail(Status::kCorrupt);
   if (proof.agent != peer_) return fail(Status::kUnauthenticated);
-  const Proof expected =
-      handshake_proof(key_, HandshakeSide::kInitiator, peer_, self_, nonce_a_, nonce_b_);
+  const Proof expected = tag(k_, 'I');
   if (crypto_verify_16(expected.data(), proof.proof.data()) != 0)
     return fail(Status::kUnauthenticated);
-  session_ = derive_session_key(key_, peer_, self_, nonce_a_, nonce_b_);
+  blake2b(session_.bytes, std::array<std::uint8_t, 1>{'S'}, k_.bytes, kSessionPersonal);
   phase_ = Phase::kDone;
+  wipe();
   return Status::kOk;
 }
 

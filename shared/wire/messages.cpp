@@ -20,7 +20,7 @@ concept Is = std::same_as<std::remove_const_t<M>, T>;
 template <class IO, class M>
 requires Is<M, Hello> Status fields(IO& io, M& m) {
   io.num(m.agent);
-  io.raw(m.nonce);
+  io.raw(m.ephemeral);
   io.num(m.role);
   io.num(m.flags);
   return Status::kOk;
@@ -28,7 +28,7 @@ requires Is<M, Hello> Status fields(IO& io, M& m) {
 template <class IO, class M>
 requires Is<M, HelloAck> Status fields(IO& io, M& m) {
   io.num(m.agent);
-  io.raw(m.nonce);
+  io.raw(m.ephemeral);
   io.raw(m.proof);
   return Status::kOk;
 }

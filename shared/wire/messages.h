@@ -19,7 +19,7 @@
 namespace couplet::wire {
 
 enum class MessageType : std::uint8_t {
-  // Handshake (handshake.h), tagged with the deployment key.
+  // Handshake (handshake.h), tagged with the public handshake frame key.
   kHello = 1,
   kHelloAck = 2,
   kHelloProof = 3,
@@ -45,9 +45,9 @@ enum class MessageType : std::uint8_t {
 [[nodiscard]] bool is_known_type(std::uint8_t type);
 [[nodiscard]] const char* to_string(MessageType type);
 
-inline constexpr std::size_t kNonceSize = 16;
+inline constexpr std::size_t kEphemeralSize = 32;  // an X25519 public key
 inline constexpr std::size_t kProofSize = 16;
-using Nonce = std::array<std::uint8_t, kNonceSize>;
+using Ephemeral = std::array<std::uint8_t, kEphemeralSize>;
 using Proof = std::array<std::uint8_t, kProofSize>;
 
 // Every agent field holds an agent index < kMaxAgents; Hello/HelloAck/HelloProof may also name
@@ -76,26 +76,26 @@ inline constexpr std::uint8_t kHelloRestarted = 0x01;  // sender rebooted (repai
 inline constexpr std::uint8_t kBidAlreadyServing =
     0x01;  // locked helper reuses its lock (Sec. V-B)
 
-// 20 bytes. Opens a connection; `nonce` is the initiator's fresh challenge.
+// 36 bytes. Opens a connection: the initiator's claimed index and its fresh ephemeral key.
 struct Hello {
   static constexpr MessageType kType = MessageType::kHello;
   std::uint16_t agent = 0;  // must equal the frame's sender
-  Nonce nonce{};
+  Ephemeral ephemeral{};
   Role role = Role::kAgent;  // kHost exactly when agent == kHostSender
   std::uint8_t flags = 0;    // kHelloRestarted
   bool operator==(const Hello&) const = default;
 };
 
-// 34 bytes. The responder's challenge and its proof over both nonces.
+// 50 bytes. The responder's ephemeral key and its key-confirmation tag (proves its static key).
 struct HelloAck {
   static constexpr MessageType kType = MessageType::kHelloAck;
   std::uint16_t agent = 0;  // the responder; must equal the frame's sender
-  Nonce nonce{};
+  Ephemeral ephemeral{};
   Proof proof{};
   bool operator==(const HelloAck&) const = default;
 };
 
-// 18 bytes. The initiator's proof over both nonces; completes the handshake.
+// 18 bytes. The initiator's key-confirmation tag (proves its static key); completes the handshake.
 struct HelloProof {
   static constexpr MessageType kType = MessageType::kHelloProof;
   std::uint16_t agent = 0;

@@ -184,9 +184,9 @@ void StreamReassembler::reset() {
   closed_ = ring_.size() < kMaxFrameSize;
 }
 
-void PeerSession::reset(const Key& deployment_key) {
+void PeerSession::reset(const Key& handshake_key) {
   reassembler_.reset();
-  key_ = deployment_key;
+  key_ = handshake_key;
   window_.reset();
   peer_.reset();
   established_ = false;

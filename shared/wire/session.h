@@ -109,15 +109,16 @@ struct RingStorage {
 };
 
 // The receive side of one connection. Until set_session_key() it accepts only handshake
-// messages tagged with the deployment key; afterwards only non-handshake messages tagged with
-// the session key. The sender of the first authenticated frame becomes the connection's peer.
+// messages tagged with the key given to reset() (the public handshake frame key); afterwards only
+// non-handshake messages tagged with the session key. The sender of the first authenticated frame
+// becomes the connection's peer.
 class PeerSession {
  public:
   explicit PeerSession(std::span<std::uint8_t> ring) : reassembler_(ring) {}
 
   // A new connection on this slot: clears buffers, peer, sequence window and key state. The drop
   // counters are kept (they describe the slot); clear them with reset_drops().
-  void reset(const Key& deployment_key);
+  void reset(const Key& handshake_key);
   void set_session_key(const Key& session_key);
   void reset_drops() { drops_ = DropCounters{}; }
 

@@ -60,10 +60,11 @@ void payload(std::span<const std::uint8_t> in) {
   // Drive a handshake with whatever the input decoded to: it must refuse or proceed, not crash.
   Handshake hs;
   if (const auto* hello = std::get_if<Hello>(&*m)) {
-    hs.start_responder(fuzz_key(), 7, Nonce{});
-    (void)hs.on_hello(hello->agent, *hello);
+    hs.start_responder(fuzz_keys()[0], 7, fuzz_keys()[1]);
+    (void)hs.on_hello(hello->agent, *hello, fuzz_keys()[2].public_key);
   } else if (const auto* ack = std::get_if<HelloAck>(&*m)) {
-    (void)hs.start_initiator(fuzz_key(), 7, ack->agent, Nonce{});
+    (void)hs.start_initiator(fuzz_keys()[0], 7, ack->agent, fuzz_keys()[2].public_key,
+                             fuzz_keys()[1]);
     (void)hs.on_ack(ack->agent, *ack);
   } else if (const auto* proof = std::get_if<HelloProof>(&*m)) {
     (void)hs.on_proof(proof->agent, *proof);

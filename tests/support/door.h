@@ -14,6 +14,7 @@
 
 #include "host/automata/buchi.h"
 #include "host/deploy/agents.h"
+#include "host/deploy/deploy.h"
 #include "host/deploy/record_writer.h"
 #include "host/image/image_writer.h"
 #include "host/image/model_data.h"
@@ -197,8 +198,12 @@ inline DoorDeployment make_door_deployment(const std::string& dir) {
   for (std::size_t g = 0; g < s.groups.size(); ++g)
     for (const auto& a : s.groups[g].agents) {
       agent_index[a.id] = static_cast<std::uint32_t>(peers.size());
-      peers.push_back({a.id, "127.0.0.1", static_cast<std::uint16_t>(40000 + peers.size()),
-                       static_cast<std::uint8_t>(g)});
+      peers.push_back({a.id,
+                       "127.0.0.1",
+                       static_cast<std::uint16_t>(40000 + peers.size()),
+                       static_cast<std::uint8_t>(g),
+                       {},
+                       false});
     }
   std::vector<std::vector<std::uint8_t>> images;
   for (std::size_t g = 0; g < s.groups.size(); ++g) {
@@ -214,10 +219,7 @@ inline DoorDeployment make_door_deployment(const std::string& dir) {
           if (l == p) providers |= std::uint64_t{1} << g;
     props.push_back({p, providers});
   }
-  std::array<std::uint8_t, deploy::kKeyBytes> key{};
-  (void)wire::init();
-  const wire::Key k = wire::generate_key();
-  std::copy(k.bytes.begin(), k.bytes.end(), key.begin());
+  const deploy::DeploymentKeys keys = deploy::generate_keys(peers.size());
   for (std::size_t a = 0; a < peers.size(); ++a) {
     deploy::RecordInput in;
     in.agent_index = static_cast<std::uint16_t>(a);
@@ -228,7 +230,6 @@ inline DoorDeployment make_door_deployment(const std::string& dir) {
     in.suffix_weight = static_cast<float>(s.run.suffix_weight);
     in.help_weight = static_cast<float>(s.run.help_weight);
     in.tick = static_cast<float>(s.run.tick);
-    in.key = key;
     in.peers = peers;
     in.props = props;
     for (std::size_t g = 0; g < s.groups.size(); ++g)
@@ -237,7 +238,9 @@ inline DoorDeployment make_door_deployment(const std::string& dir) {
     in.images = images;
     out.records.push_back(in);
   }
+  deploy::assign_keys(out.records, keys);
   out.binaries = deploy::write_agents(dir, COUPLET_AGENT, out.records);
+  (void)deploy::write_host_key(dir, keys.host);
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include "firmware/net/node.h"
 #include "host/run/deployment_info.h"
 #include "tests/support/hostile.h"
+#include "tests/support/impostor.h"
 
 using namespace couplet;
 using namespace couplet::firmware::net;
@@ -40,19 +41,23 @@ bool run_until(asio::io_context& io, Pred pred, int ms) {
   return true;
 }
 
-wire::Key test_key() {
-  (void)wire::init();
-  wire::Key k;
-  for (std::size_t i = 0; i < k.bytes.size(); ++i)
-    k.bytes[i] = static_cast<std::uint8_t>(i * 3 + 1);
-  return k;
+// Agent i's key pair, the same for every node and test of this process (a deployment's table).
+const wire::KeyPair& test_key(std::uint16_t agent) {
+  static const std::vector<wire::KeyPair> keys = [] {
+    (void)wire::init();
+    std::vector<wire::KeyPair> out;
+    for (int i = 0; i < 8; ++i) out.push_back(wire::generate_keypair());
+    return out;
+  }();
+  return keys.at(agent);
 }
 
 NodeConfig config(std::uint16_t self, const std::vector<std::uint16_t>& ports) {
   NodeConfig c;
   c.self = self;
   c.agent_count = static_cast<std::uint16_t>(ports.size());
-  c.key = test_key();
+  c.identity = test_key(self);
+  for (std::uint16_t i = 0; i < ports.size(); ++i) c.peer_keys[i] = test_key(i).public_key;
   for (std::size_t i = 0; i < ports.size(); ++i)
     c.peers[i] = Tcp::endpoint(asio::ip::make_address("127.0.0.1"), ports[i]);
   return c;
@@ -72,19 +77,22 @@ struct KeyHolder {
   wire::Key session;
   bool ok = false;
   std::uint32_t seq = 1;
-  KeyHolder(std::uint16_t port, std::uint16_t self, std::uint16_t responder, const wire::Key& key)
+  KeyHolder(std::uint16_t port, std::uint16_t self, std::uint16_t responder,
+            const wire::KeyPair& key)
       : socket(port) {
     wire::Handshake hs;
-    const wire::Hello hello = hs.start_initiator(key, self, responder, wire::random_nonce());
-    socket.send(testing::frame(key, self, seq++, hello));
+    const wire::Key& frames = wire::handshake_frame_key();
+    const wire::Hello hello = hs.start_initiator(
+        key, self, responder, test_key(responder).public_key, wire::generate_keypair());
+    socket.send(testing::frame(frames, self, seq++, hello));
     const auto bytes = socket.read_for(300);
-    const std::size_t ack_size = wire::kHeaderSize + 34 + wire::kTagSize;
+    const std::size_t ack_size = wire::kHeaderSize + 50 + wire::kTagSize;
     if (bytes.size() < ack_size) return;
-    const auto ack = wire::decode_frame(key, std::span(bytes.data(), ack_size));
+    const auto ack = wire::decode_frame(frames, std::span(bytes.data(), ack_size));
     if (!ack.ok() || !std::holds_alternative<wire::HelloAck>(ack->message)) return;
     const auto proof = hs.on_ack(ack->header.sender, std::get<wire::HelloAck>(ack->message));
     if (!proof.ok()) return;
-    ok = socket.send(testing::frame(key, self, seq++, *proof));
+    ok = socket.send(testing::frame(frames, self, seq++, *proof));
     session = hs.session_key();
   }
 };
@@ -160,7 +168,7 @@ TEST_CASE("strangers, wrong keys, garbage and wrong-direction peers are refused 
     }
     {
       testing::RawClient s(ports[1]);
-      s.send(testing::frame(testing::wrong_key(), 0, 1, wire::Hello{0, wire::Nonce{}}));
+      s.send(testing::frame(testing::wrong_key(), 0, 1, wire::Hello{0, wire::Ephemeral{}}));
       closed += s.closed_within(2000);
     }
     {
@@ -169,7 +177,7 @@ TEST_CASE("strangers, wrong keys, garbage and wrong-direction peers are refused 
       closed += s.closed_within(2000);
     }
     {  // holds the key, but agent 2 must be dialled by agent 1, not dial it
-      KeyHolder k(ports[1], 2, 1, test_key());
+      KeyHolder k(ports[1], 2, 1, test_key(2));
       closed += k.socket.closed_within(2000);
     }
     done = true;
@@ -197,7 +205,7 @@ TEST_CASE("an authenticated peer loses replays and is cut off after too many ref
   REQUIRE(node.start(io, config(1, ports), rec) == Status::kOk);
   std::atomic<bool> done{false}, handshake_ok{false}, cut_off{false};
   std::thread peer([&] {
-    KeyHolder k(ports[1], 0, 1, test_key());
+    KeyHolder k(ports[1], 0, 1, test_key(0));
     handshake_ok = k.ok;
     const auto first = testing::frame(k.session, 0, k.seq++, request(1));
     k.socket.send(first);
@@ -254,4 +262,45 @@ TEST_CASE("a connection that never says Hello is closed after the handshake time
   node.shutdown();
   io.restart();
   io.run_for(std::chrono::milliseconds(100));
+}
+
+TEST_CASE("a second link for an index must prove that index's key; the open link survives") {
+  const auto ports = run::pick_free_ports(3);
+  asio::io_context io;
+  std::vector<std::unique_ptr<Node>> nodes;
+  std::vector<Recorder> rec(3);
+  for (std::uint16_t i = 0; i < 3; ++i) {
+    nodes.push_back(std::make_unique<Node>());
+    REQUIRE(nodes.back()->start(io, config(i, ports), rec[i]) == Status::kOk);
+  }
+  REQUIRE(run_until(
+      io, [&] { return nodes[0]->mesh_complete() && nodes[2]->mesh_complete(); }, 3000));
+  std::atomic<bool> done{false};
+  std::atomic<int> refused{0}, accepted{0};
+  std::thread attacker([&] {
+    // Claims agent 0 towards agent 2: with a fresh key, and with agent 1's genuine key.
+    for (const wire::KeyPair& k : {wire::generate_keypair(), test_key(1)}) {
+      testing::Impostor h(ports[2], 0, k, 2, test_key(2).public_key);
+      accepted += h.acked() && !h.proven() && !h.established() ? 0 : 1;
+      refused += h.socket().closed_within(2000) ? 1 : 0;
+    }
+    done = true;
+  });
+  REQUIRE(run_until(
+      io, [&] { return done.load(); }, 8000));
+  attacker.join();
+  CHECK(accepted == 0);
+  CHECK(refused == 2);
+  CHECK(nodes[2]->stats().handshake_failures >= 2);
+  // The real link from agent 0 was never replaced: still open, one up and no down on agent 2.
+  CHECK(nodes[2]->peer_open(0));
+  CHECK(rec[2].downs.empty());
+  REQUIRE(nodes[0]->send_peer(2, 3, request(42)) == Status::kOk);
+  REQUIRE(run_until(
+      io, [&] { return !rec[2].messages.empty(); }, 2000));
+  CHECK(rec[2].messages.back().first == 0);
+  CHECK(std::get<wire::Request>(rec[2].messages.back().second.message).request_id == 42);
+  for (auto& n : nodes) n->shutdown();
+  io.restart();
+  io.run_for(std::chrono::milliseconds(200));
 }

@@ -202,7 +202,7 @@ TEST_CASE("hostile peers are refused or dropped and the mission runs as without 
     }
     {  // a Hello under a key nobody deployed
       testing::RawClient s(b1);
-      s.send(testing::frame(testing::wrong_key(), 0, 1, wire::Hello{0, wire::Nonce{}}));
+      s.send(testing::frame(testing::wrong_key(), 0, 1, wire::Hello{0, wire::Ephemeral{}}));
       closed.push_back(s.closed_within(5000));
     }
     {  // a flood of frames sealed with the wrong key

@@ -12,8 +12,8 @@
 
 using namespace couplet;
 using namespace couplet::wire;
+using couplet::wire::testing::ephemeral_of;
 using couplet::wire::testing::key_of;
-using couplet::wire::testing::nonce_of;
 using couplet::wire::testing::sample_messages;
 
 namespace {
@@ -61,8 +61,8 @@ TEST_CASE("every message type survives encode, frame and decode with all fields 
 
 TEST_CASE("payload sizes are the documented ones") {
   const std::vector<std::pair<Message, std::size_t>> table = {
-      {Hello{}, 20},
-      {HelloAck{}, 34},
+      {Hello{}, 36},
+      {HelloAck{}, 50},
       {HelloProof{}, 18},
       {Heartbeat{}, 10},
       {Request{0, 0, 1}, 26},
@@ -112,11 +112,11 @@ TEST_CASE("every truncated payload is truncated and every extended one corrupt")
 TEST_CASE("fields outside their domain are corrupt on decode and refused on encode") {
   // Each row starts from a valid message and breaks one field.
   const std::vector<std::pair<const char*, Message>> bad = {
-      {"hello agent too large", Hello{kMaxAgents, nonce_of(1), Role::kAgent, 0}},
-      {"hello host without host id", Hello{3, nonce_of(1), Role::kHost, 0}},
-      {"hello host id as agent", Hello{kHostSender, nonce_of(1), Role::kAgent, 0}},
-      {"hello unknown role", Hello{3, nonce_of(1), static_cast<Role>(2), 0}},
-      {"hello unknown flag", Hello{3, nonce_of(1), Role::kAgent, 0x02}},
+      {"hello agent too large", Hello{kMaxAgents, ephemeral_of(1), Role::kAgent, 0}},
+      {"hello host without host id", Hello{3, ephemeral_of(1), Role::kHost, 0}},
+      {"hello host id as agent", Hello{kHostSender, ephemeral_of(1), Role::kAgent, 0}},
+      {"hello unknown role", Hello{3, ephemeral_of(1), static_cast<Role>(2), 0}},
+      {"hello unknown flag", Hello{3, ephemeral_of(1), Role::kAgent, 0x02}},
       {"ack agent", HelloAck{kMaxAgents, {}, {}}},
       {"proof agent", HelloProof{0xFFFE, {}}},
       {"heartbeat state", Heartbeat{kMaxProductStates, 0, Mode::kNormal}},

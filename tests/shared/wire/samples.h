@@ -20,18 +20,24 @@ inline Key key_of(std::uint8_t seed) {
   return k;
 }
 
-inline Nonce nonce_of(std::uint8_t seed) {
-  Nonce n;
-  for (std::size_t i = 0; i < n.size(); ++i) n[i] = static_cast<std::uint8_t>(seed ^ (i * 13));
-  return n;
+inline Ephemeral ephemeral_of(std::uint8_t seed) {
+  Ephemeral e;
+  for (std::size_t i = 0; i < e.size(); ++i) e[i] = static_cast<std::uint8_t>(seed ^ (i * 13));
+  return e;
+}
+
+inline Proof proof_of(std::uint8_t seed) {
+  Proof p;
+  for (std::size_t i = 0; i < p.size(); ++i) p[i] = static_cast<std::uint8_t>(seed ^ (i * 29));
+  return p;
 }
 
 inline std::vector<Message> sample_messages() {
   std::vector<Message> out;
-  out.push_back(Hello{3, nonce_of(1), Role::kAgent, kHelloRestarted});
-  out.push_back(Hello{kHostSender, nonce_of(2), Role::kHost, 0});
-  out.push_back(HelloAck{7, nonce_of(3), nonce_of(4)});
-  out.push_back(HelloProof{kHostSender, nonce_of(5)});
+  out.push_back(Hello{3, ephemeral_of(1), Role::kAgent, kHelloRestarted});
+  out.push_back(Hello{kHostSender, ephemeral_of(2), Role::kHost, 0});
+  out.push_back(HelloAck{7, ephemeral_of(3), proof_of(4)});
+  out.push_back(HelloProof{kHostSender, proof_of(5)});
   out.push_back(Heartbeat{8191, 0xBEEF, Mode::kLocked, 3, 17});
   out.push_back(Request{0xDEADBEEF, 12, 0x8000000000000003ull, 513, 63, 4096, 123456, 2});
   out.push_back(Bid{77, 12, 63, -123456, 255, kBidAlreadyServing});

@@ -11,8 +11,8 @@
 
 using namespace couplet;
 using namespace couplet::wire;
+using couplet::wire::testing::ephemeral_of;
 using couplet::wire::testing::key_of;
-using couplet::wire::testing::nonce_of;
 using couplet::wire::testing::sample_messages;
 
 namespace {
@@ -357,7 +357,7 @@ TEST_CASE("before the session key only handshake messages pass, afterwards only 
   PeerSessionBuffer<> s;
   s.reset(k);
   Bytes before = frame(k, 3, 1, Heartbeat{});
-  append(before, frame(k, 3, 2, Hello{3, nonce_of(1), Role::kAgent, 0}));
+  append(before, frame(k, 3, 2, Hello{3, ephemeral_of(1), Role::kAgent, 0}));
   Fed fed;
   feed(s, before, before.size(), fed);
   REQUIRE(fed.got.size() == 1);

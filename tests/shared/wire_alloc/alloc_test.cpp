@@ -125,6 +125,9 @@ TEST_CASE("encode, frame, decode, reassembly and the handshake allocate nothing"
   g_session.set_session_key(key);  // this test is about the codec, not the phases
   FrameEncoder enc(5);
   Handshake initiator, responder;
+  // Drawn before the window: key generation is the deploy's and the connection's set-up.
+  const KeyPair keys[2] = {generate_keypair(), generate_keypair()};
+  const KeyPair ephemerals[2] = {generate_keypair(), generate_keypair()};
 
   long allocations = 0;
   {
@@ -142,9 +145,9 @@ TEST_CASE("encode, frame, decode, reassembly and the handshake allocate nothing"
         if (received.message == m) ++equal;
       }
     }
-    const Hello hello = initiator.start_initiator(key, 1, 2, random_nonce());
-    responder.start_responder(key, 2, random_nonce());
-    const Result<HelloAck> ack = responder.on_hello(1, hello);
+    const Hello hello = initiator.start_initiator(keys[0], 1, 2, keys[1].public_key, ephemerals[0]);
+    responder.start_responder(keys[1], 2, ephemerals[1]);
+    const Result<HelloAck> ack = responder.on_hello(1, hello, keys[0].public_key);
     if (ack.ok()) {
       const Result<HelloProof> proof = initiator.on_ack(2, *ack);
       handshake_done = proof.ok() && responder.on_proof(1, *proof) == Status::kOk;
