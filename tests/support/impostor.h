@@ -57,7 +57,7 @@ inline StolenIdentity steal_identity(const std::string& binary_path) {
 }
 
 // The initiator's half of a handshake over a raw socket, as agent `claimed` holding `key`.
-// `established()` tells whether the responder accepted the proof (it hangs up otherwise).
+// A bad proof is still sent, so the responder must refuse it (see hung_up()).
 class Impostor {
  public:
   Impostor(std::uint16_t port, std::uint16_t claimed, const wire::KeyPair& key,
@@ -77,13 +77,13 @@ class Impostor {
     const wire::HelloProof p = proven_ ? *proof : wire::HelloProof{claimed, {}};
     if (!socket_.send(seal(wire::handshake_frame_key(), claimed, p))) return;
     if (proven_) session_ = hs_.session_key();
-    // The responder hangs up at once on a bad proof; a good one leaves the link open.
-    established_ = !socket_.closed_within(300);
   }
 
   [[nodiscard]] bool acked() const { return acked_; }    // the responder answered our Hello
   [[nodiscard]] bool proven() const { return proven_; }  // its tag verified: we hold the key
-  [[nodiscard]] bool established() const { return established_; }
+  // The responder hung up within `ms` (it does so at once on a bad proof; a good one leaves the
+  // link open until the real holder of the key dials again and replaces it).
+  [[nodiscard]] bool hung_up(int ms) { return socket_.closed_within(ms); }
   [[nodiscard]] RawClient& socket() { return socket_; }
 
   // Sends `m` on the authenticated link with the header naming `sender` (normally the claimed
@@ -124,7 +124,6 @@ class Impostor {
   std::uint32_t next_seq_ = 1;
   bool acked_ = false;
   bool proven_ = false;
-  bool established_ = false;
 };
 
 // Peer messages whose agent fields name `victim` instead of the sender: what an impostor holding

@@ -281,8 +281,8 @@ TEST_CASE("a second link for an index must prove that index's key; the open link
     // Claims agent 0 towards agent 2: with a fresh key, and with agent 1's genuine key.
     for (const wire::KeyPair& k : {wire::generate_keypair(), test_key(1)}) {
       testing::Impostor h(ports[2], 0, k, 2, test_key(2).public_key);
-      accepted += h.acked() && !h.proven() && !h.established() ? 0 : 1;
-      refused += h.socket().closed_within(2000) ? 1 : 0;
+      accepted += h.acked() && !h.proven() ? 0 : 1;
+      refused += h.hung_up(2000) ? 1 : 0;
     }
     done = true;
   });

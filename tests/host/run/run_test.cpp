@@ -18,6 +18,7 @@
 #include "tests/support/door.h"
 #include "tests/support/hostile.h"
 #include "tests/support/process.h"
+#include "tests/support/runs.h"
 
 using namespace couplet;
 using nlohmann::json;
@@ -25,20 +26,10 @@ using nlohmann::json;
 namespace {
 
 std::string fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("couplet-run-test-" + std::to_string(getpid()) + "-" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
+  return testing::fresh_dir("couplet-run-test", name);
 }
 
-run::RunOptions lockstep(const std::string& rundir, std::uint32_t ticks) {
-  run::RunOptions opt;
-  opt.ticks = ticks;
-  opt.rundir = rundir;
-  opt.quiet = true;
-  return opt;
-}
+using testing::lockstep;
 
 bool process_gone(int pid) {
   return pid > 0 && ::kill(pid, 0) == -1 && errno == ESRCH;
@@ -51,16 +42,7 @@ std::size_t count(const std::vector<json>& events, const std::string& agent,
   return n;
 }
 
-// The events without what a stranger's visit adds (drop reports, the stats' drop counters).
-std::vector<json> without_drops(const std::vector<json>& events) {
-  std::vector<json> out;
-  for (auto e : events) {
-    if (e["event"] == "dropped") continue;
-    if (e["event"] == "stats") e.erase("dropped");
-    out.push_back(e);
-  }
-  return out;
-}
+using testing::without_drops;
 
 void print_errors(const run::RunResult& r) {
   for (const auto& e : r.errors) MESSAGE(e);
