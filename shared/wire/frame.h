@@ -24,7 +24,7 @@
 namespace couplet::wire {
 
 inline constexpr std::uint16_t kMagic = 0x4C43;
-inline constexpr std::uint8_t kVersion = 1;
+inline constexpr std::uint8_t kVersion = 2;
 inline constexpr std::size_t kHeaderSize = 16;
 inline constexpr std::size_t kTagSize = 16;
 inline constexpr std::size_t kKeySize = 32;

@@ -10,10 +10,11 @@
 //   checks tag_R (only the holder of s_b can compute k)
 //   HelloProof{a, tag_I}                 ─────►         checks tag_I (only the holder of s_a can)
 //
-//   h     = BLAKE2b-256(personal "couplet-kk-v2", a || b || S_a || S_b || E_a || E_b || role ||
-//   flags) k     = BLAKE2b-256(key h, DH(e_a, E_b) || DH(s_a, E_b) || DH(e_a, S_b))
-//   (crypto_scalarmult) tag_X = BLAKE2b-128(key k, personal "couplet-hello-v2", X),  X = 'R' or 'I'
+//   h     = BLAKE2b-256(personal "couplet-kk-v2", a | b | S_a | S_b | E_a | E_b | role | flags)
+//   k     = BLAKE2b-256(key h, personal "couplet-kk-v2", DH(e_a,E_b) | DH(s_a,E_b) | DH(e_a,S_b))
+//   tag_X = BLAKE2b-128(key k, personal "couplet-hello-v2", X), X = 'R' or 'I'
 //   S     = BLAKE2b-256(key k, personal "couplet-sessn-v2", "S")
+//   (| is concatenation; DH is crypto_scalarmult, which the responder computes from its side)
 //
 // Ephemeral keys are fresh per connection, so S is too, and a recorded handshake cannot be
 // replayed (tag_I depends on E_b). A claimed index binds the link to that index's table key: a

@@ -194,7 +194,8 @@ TEST_CASE("hostile peers are refused or dropped and the mission runs as without 
     }
     {  // a header announcing an oversized payload
       testing::RawClient s(c1);
-      std::vector<std::uint8_t> h = {0x43, 0x4C, 1, 5, 0xFF, 0xFF, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0};
+      std::vector<std::uint8_t> h = {
+          0x43, 0x4C, wire::kVersion, 5, 0xFF, 0xFF, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0};
       s.send(h);
       closed.push_back(s.closed_within(5000));
     }

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -118,19 +119,17 @@ TEST_CASE("a second handshake for an index without that index's key is refused; 
   const std::string dir = fresh_dir("second");
   const auto dep = testing::make_door_deployment(dir + "/agents");
   const auto clean =
-      run::run_deployment(dep.scenario, dep.models, dep.binaries, lockstep(dir + "/clean", 60));
+      run::run_deployment(dep.scenario, dep.models, dep.binaries, lockstep(dir + "/clean", 100));
   REQUIRE(clean.ok);
 
-  auto opt = lockstep(dir + "/attacked", 60);
+  auto opt = lockstep(dir + "/attacked", 100);
   std::vector<testing::StolenIdentity> table;
   for (const auto& b : dep.binaries) table.push_back(testing::steal_identity(b.path));
   std::atomic<int> attempts{0}, refused{0};
-  std::vector<std::thread> host_tries;
+  std::mutex mutex;
+  std::vector<std::string> not_refused;
+  std::vector<std::thread> host_tries;  // joined after the run: the host answers them meanwhile
   opt.on_tick = [&](std::uint32_t tick, const run::RunView& v) {
-    if (tick == 50) {
-      for (auto& t : host_tries) t.join();
-      host_tries.clear();
-    }
     if (tick != 10 && tick != 30) return;
     // Claims agent 1 towards agent 2 with a key of its own, then with agent 0's genuine key;
     // claims agent 0 towards agent 1; claims agent 1 towards the host.
@@ -145,7 +144,14 @@ TEST_CASE("a second handshake for an index without that index's key is refused; 
       testing::Impostor i(t.port, t.claimed, t.key, t.responder, t.responder_key);
       ++attempts;
       // It got an answer (the responder is there), could not check it, and was hung up on.
-      if (i.acked() && !i.proven() && i.hung_up(2000)) ++refused;
+      if (i.acked() && !i.proven() && i.hung_up(2000)) {
+        ++refused;
+      } else {
+        const std::lock_guard<std::mutex> lock(mutex);
+        not_refused.push_back("claiming " + std::to_string(t.claimed) + " towards " +
+                              std::to_string(t.responder) + ": acked " + std::to_string(i.acked()) +
+                              ", proven " + std::to_string(i.proven()));
+      }
     };
     attempt({v.agent_ports[2], 1, 2, fresh, table[0].peer_keys[2]});
     attempt({v.agent_ports[2], 1, 2, other, table[0].peer_keys[2]});
@@ -158,6 +164,7 @@ TEST_CASE("a second handshake for an index without that index's key is refused; 
   for (auto& t : host_tries) t.join();
   for (const auto& e : r.errors) MESSAGE(e);
   REQUIRE(r.ok);
+  for (const auto& n : not_refused) MESSAGE(n);
   CHECK(attempts == 8);
   CHECK(refused == 8);
   CHECK(dropped(r, 2, "handshake") >= 4);

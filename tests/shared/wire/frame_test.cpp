@@ -37,7 +37,7 @@ TEST_CASE("the header sits at the documented byte offsets and the tag is keyed B
   const std::vector<std::uint8_t> f =
       frame_of(key, Tick{0x01020304, 0x0506}, 0xA1B2, 0xC1C2C3C4, 0xD1D2D3D4);
   REQUIRE(f.size() == kHeaderSize + 6 + kTagSize);
-  const std::vector<std::uint8_t> header = {0x43, 0x4C, 0x01, 33,   6,    0,    0xB2, 0xA1,
+  const std::vector<std::uint8_t> header = {0x43, 0x4C, 0x02, 33,   6,    0,    0xB2, 0xA1,
                                             0xC4, 0xC3, 0xC2, 0xC1, 0xD4, 0xD3, 0xD2, 0xD1};
   CHECK(std::vector<std::uint8_t>(f.begin(), f.begin() + 16) == header);
   const std::vector<std::uint8_t> payload = {0x04, 0x03, 0x02, 0x01, 0x06, 0x05};
