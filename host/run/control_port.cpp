@@ -34,12 +34,13 @@ void raise_open_file_limit() {
   (void)::setrlimit(RLIMIT_NOFILE, &lim);
 }
 
-ControlPort::ControlPort(asio::io_context& io, const wire::Key& key, std::size_t agents,
-                         Events events)
+ControlPort::ControlPort(asio::io_context& io, const wire::KeyPair& identity,
+                         std::vector<wire::PublicKey> agent_keys, Events events)
     : io_(io),
-      key_(key),
-      agents_(agents),
-      current_(agents, nullptr),
+      identity_(identity),
+      agent_keys_(std::move(agent_keys)),
+      agents_(agent_keys_.size()),
+      current_(agents_, nullptr),
       events_(std::move(events)),
       acceptor_(io),
       accepting_(io),
@@ -112,9 +113,9 @@ void ControlPort::on_accept(const boost::system::error_code& ec) {
   c->source = source_of(c->socket.remote_endpoint(e2).address());
   c->socket.set_option(Tcp::no_delay(true), e2);
   c->rx = std::make_unique<wire::PeerSessionBuffer<kControlRxBytes>>();
-  c->rx->reset(key_);
-  c->tx_key = key_;
-  c->handshake.start_responder(key_, wire::kHostSender, wire::random_nonce());
+  c->rx->reset(wire::handshake_frame_key());
+  c->tx_key = wire::handshake_frame_key();
+  c->handshake.start_responder(identity_, wire::kHostSender, wire::generate_keypair());
   start_read(c);
   if (!c->closed) enforce_caps(c);
   start_accept();
@@ -199,8 +200,14 @@ void ControlPort::on_frame(ControlLink* c, const wire::Received& m) {
 void ControlPort::handshake_step(ControlLink* c, const wire::Received& m) {
   const std::uint16_t sender = m.header.sender;
   if (const auto* hello = std::get_if<wire::Hello>(&m.message)) {
-    const auto ack = c->handshake.on_hello(sender, *hello);
-    if (!ack.ok() || hello->agent >= agents_) {
+    // The agent must prove the key its index has in the peer table; the host proves its own.
+    if (hello->agent >= agents_) {
+      ++stats_.refused;
+      close(c);
+      return;
+    }
+    const auto ack = c->handshake.on_hello(sender, *hello, agent_keys_[hello->agent]);
+    if (!ack.ok()) {
       ++stats_.refused;
       close(c);
       return;

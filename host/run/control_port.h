@@ -71,7 +71,10 @@ class ControlPort {
     std::function<void(ControlLink*)> on_closed;  // an authenticated link ended
   };
 
-  ControlPort(asio::io_context& io, const wire::Key& key, std::size_t agents, Events events);
+  // `identity` is the host's key pair; `agent_keys[i]` the public key agent i's handshake must
+  // prove (from the peer table).
+  ControlPort(asio::io_context& io, const wire::KeyPair& identity,
+              std::vector<wire::PublicKey> agent_keys, Events events);
   ControlPort(const ControlPort&) = delete;
   ControlPort& operator=(const ControlPort&) = delete;
 
@@ -102,7 +105,8 @@ class ControlPort {
   void sweep();
 
   asio::io_context& io_;
-  wire::Key key_;
+  wire::KeyPair identity_;
+  std::vector<wire::PublicKey> agent_keys_;
   std::size_t agents_;
   std::vector<ControlLink*> current_;  // the latest authenticated link of each agent
   Events events_;

@@ -28,6 +28,13 @@
 namespace couplet::run {
 namespace {
 
+// What each agent's control handshake must prove: its public key from the peer table.
+std::vector<wire::PublicKey> agent_public_keys(const DeploymentInfo& info) {
+  std::vector<wire::PublicKey> keys;
+  for (const auto& a : info.agents) keys.push_back(a.public_key);
+  return keys;
+}
+
 namespace asio = boost::asio;
 using Tcp = asio::ip::tcp;
 using Clock = std::chrono::steady_clock;
@@ -93,7 +100,7 @@ class Orchestrator {
         ticks_(ticks),
         duration_(duration),
         control_(
-            io_, info_.key, info_.agents.size(),
+            io_, info_.host_identity, agent_public_keys(info_),
             {[this](ControlLink* c) { on_link(c); },
              [this](ControlLink* c, const wire::Received& m) { on_agent_message(*c->agent, m); },
              [this](ControlLink* c) { on_link_closed(c); }}),
