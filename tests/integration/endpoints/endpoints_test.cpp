@@ -33,6 +33,7 @@
 #include "host/verify/verifier.h"
 #include "tests/support/door.h"
 #include "tests/support/hostile.h"
+#include "tests/support/impostor.h"
 #include "tests/support/process.h"
 
 using namespace couplet;
@@ -237,24 +238,13 @@ TEST_CASE(
 
 namespace {
 
-// Plays agent `self` towards `port` with the deployment key (as if read out of a binary):
-// the initiator's half of the handshake, then silence. Returns the socket, or nullptr.
-std::unique_ptr<testing::RawClient> take_link(std::uint16_t port, std::uint16_t self,
-                                              std::uint16_t responder, const wire::Key& key) {
-  auto s = std::make_unique<testing::RawClient>(port);
-  if (!s->connected()) return nullptr;
-  wire::Handshake hs;
-  std::uint32_t seq = 1;
-  s->send(testing::frame(key, self, seq++,
-                         hs.start_initiator(key, self, responder, wire::random_nonce())));
-  const auto bytes = s->read_for(200);
-  const std::size_t ack_size = wire::kHeaderSize + 34 + wire::kTagSize;
-  if (bytes.size() < ack_size) return nullptr;
-  const auto ack = wire::decode_frame(key, std::span(bytes.data(), ack_size));
-  if (!ack.ok() || !std::holds_alternative<wire::HelloAck>(ack->message)) return nullptr;
-  const auto proof = hs.on_ack(ack->header.sender, std::get<wire::HelloAck>(ack->message));
-  if (!proof.ok() || !s->send(testing::frame(key, self, seq++, *proof))) return nullptr;
-  return s;
+// Plays agent `thief.index` towards `port` with its stolen key pair (as if read out of its
+// binary): the initiator's half of the handshake, then silence. Returns the link, or nullptr.
+std::unique_ptr<testing::Impostor> take_link(std::uint16_t port, const testing::StolenIdentity& thief,
+                                             std::uint16_t responder) {
+  auto s = std::make_unique<testing::Impostor>(port, thief.index, thief.key, responder,
+                                               thief.peer_keys.at(responder));
+  return s->proven() ? std::move(s) : nullptr;
 }
 
 }  // namespace
@@ -269,10 +259,10 @@ TEST_CASE("an impostor that takes a link during lockstep and goes silent does no
   const auto clean = run::run_deployment(dep.scenario, dep.models, dep.binaries, opt);
   REQUIRE(clean.ok);
 
-  wire::Key key;
-  std::copy(dep.records[0].key.begin(), dep.records[0].key.end(), key.bytes.begin());
+  const testing::StolenIdentity thief = testing::steal_identity(dep.binaries[0].path);
+  REQUIRE(thief.index == 0);
   int taken = 0, silent = 0;
-  std::vector<std::unique_ptr<testing::RawClient>> impostors;
+  std::vector<std::unique_ptr<testing::Impostor>> impostors;
   std::vector<int> quiet;
   opt.rundir = dir + "/attacked";
   opt.tick_timeout = 5.0;
@@ -285,7 +275,7 @@ TEST_CASE("an impostor that takes a link during lockstep and goes silent does no
       quiet.push_back(fd);
       ++silent;
     }
-    if (auto s = take_link(v.agent_ports[1], 0, 1, key)) {
+    if (auto s = take_link(v.agent_ports[1], thief, 1)) {
       impostors.push_back(std::move(s));
       ++taken;
     }

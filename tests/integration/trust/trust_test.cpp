@@ -187,7 +187,7 @@ TEST_CASE("an impostor holding agent 0's secret key can be agent 0 only, never a
 
   auto opt = lockstep(dir + "/run", 80);
   bool as_b_refused = false, as_a_in = false;
-  std::size_t forged_sent = 0;
+  std::size_t forged_sent = 0, named_sent = 0;
   opt.on_tick = [&](std::uint32_t tick, const run::RunView& v) {
     if (tick != 20) return;
     // Let the frames of the last tick land before a link is replaced.
@@ -200,9 +200,14 @@ TEST_CASE("an impostor holding agent 0's secret key can be agent 0 only, never a
     // dropped on this link, whatever it carries.
     testing::Impostor a(v.agent_ports[2], 0, stolen.key, 2, stolen.peer_keys[2]);
     as_a_in = a.proven();
-    if (as_a_in)
+    if (as_a_in) {
       for (const wire::Message& m : testing::forged_for(1, 0, 1))
         forged_sent += a.send(m, tick - 1, 1) ? 1 : 0;
+      // On its own link, as itself, but with fields naming agent 1: the agent core refuses
+      // each one (a `forged` event and its counter), whatever the frame's header says.
+      for (const wire::Message& m : testing::forged_for(1, 0, 1))
+        named_sent += a.send(m, tick - 1, 0) ? 1 : 0;
+    }
     // The real agent 0 redials and takes its link back before the next tick.
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   };
@@ -213,6 +218,17 @@ TEST_CASE("an impostor holding agent 0's secret key can be agent 0 only, never a
   CHECK(as_a_in);
   CHECK(forged_sent == testing::forged_for(1, 0, 1).size());
   CHECK(dropped(r, 2, "wrong_sender") >= forged_sent);
+  CHECK(named_sent == testing::forged_for(1, 0, 1).size());
+  CHECK(dropped(r, 2, "forged") == named_sent);
+  std::size_t forged_events = 0;
+  for (const auto& e : r.events)
+    if (e.value("event", "") == "forged") {
+      CHECK(e["agent"] == r.agents.at(2).id);
+      CHECK(e["from"] == r.agents.at(0).id);
+      CHECK(e["claimed"] == r.agents.at(1).id);
+      ++forged_events;
+    }
+  CHECK(forged_events == named_sent);
   const auto report = verify::verify_trace(dep.scenario, dep.nbas, r.events);
   CHECK(report.ok);
   CHECK(report.violations.empty());
