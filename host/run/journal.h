@@ -34,8 +34,7 @@ class TraceJournal {
   // A trace event `sender` sent, stamped `stamp`, as it arrives.
   void add(std::uint16_t sender, std::uint32_t stamp, const wire::Trace& t);
   // The host's `crash` line for an injected crash of `agent` standing at global region `region`.
-  void add_crash(std::uint16_t agent, std::uint32_t stamp, RegionId region,
-                 std::uint32_t time_ms);
+  void add_crash(std::uint16_t agent, std::uint32_t stamp, RegionId region, std::uint32_t time_ms);
   // Writes the lines of every tick before `tick` not written yet.
   void write_before(std::uint32_t tick);
   // Writes the rest, every agent's `stats` line and the `end` line (its `lost` filled in here),

@@ -83,8 +83,8 @@ struct AgentState {
   std::uint32_t done_tick = 0;  // last TickDone
   bool done_current = false;
   std::optional<RegionId> region;  // where its last boot or arrival (or crash) was
-  bool down = false;                    // killed by an injected crash, not restarted (yet)
-  bool restarting = false;              // restarted, its TickDone(0) not in yet
+  bool down = false;               // killed by an injected crash, not restarted (yet)
+  bool restarting = false;         // restarted, its TickDone(0) not in yet
 };
 
 enum class Phase { kBoot, kRunning, kStopping, kDone };

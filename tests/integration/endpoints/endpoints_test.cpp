@@ -240,7 +240,8 @@ namespace {
 
 // Plays agent `thief.index` towards `port` with its stolen key pair (as if read out of its
 // binary): the initiator's half of the handshake, then silence. Returns the link, or nullptr.
-std::unique_ptr<testing::Impostor> take_link(std::uint16_t port, const testing::StolenIdentity& thief,
+std::unique_ptr<testing::Impostor> take_link(std::uint16_t port,
+                                             const testing::StolenIdentity& thief,
                                              std::uint16_t responder) {
   auto s = std::make_unique<testing::Impostor>(port, thief.index, thief.key, responder,
                                                thief.peer_keys.at(responder));
