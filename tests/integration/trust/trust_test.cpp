@@ -187,7 +187,7 @@ TEST_CASE("an impostor holding agent 0's secret key can be agent 0 only, never a
 
   auto opt = lockstep(dir + "/run", 80);
   bool as_b_refused = false, as_a_in = false;
-  std::size_t forged_sent = 0, named_sent = 0;
+  std::size_t forged_sent = 0, named_sent = 0, future_sent = 0;
   opt.on_tick = [&](std::uint32_t tick, const run::RunView& v) {
     if (tick != 20) return;
     // Let the frames of the last tick land before a link is replaced.
@@ -207,6 +207,10 @@ TEST_CASE("an impostor holding agent 0's secret key can be agent 0 only, never a
       // each one (a `forged` event and its counter), whatever the frame's header says.
       for (const wire::Message& m : testing::forged_for(1, 0, 1))
         named_sent += a.send(m, tick - 1, 0) ? 1 : 0;
+      // Stamped far ahead of the run: an honest peer is at most one tick ahead in lockstep, so
+      // these never reach the core or its inbox (dropped as future_stamp, not as forged).
+      for (int k = 0; k < 20; ++k)
+        future_sent += a.send(testing::forged_for(1, 0, 1)[0], tick + 1000, 0) ? 1 : 0;
     }
     // The real agent 0 redials and takes its link back before the next tick.
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
@@ -229,6 +233,8 @@ TEST_CASE("an impostor holding agent 0's secret key can be agent 0 only, never a
       ++forged_events;
     }
   CHECK(forged_events == named_sent);
+  CHECK(future_sent == 20);
+  CHECK(dropped(r, 2, "future_stamp") == future_sent);
   const auto report = verify::verify_trace(dep.scenario, dep.nbas, r.events);
   CHECK(report.ok);
   CHECK(report.violations.empty());
