@@ -9,8 +9,8 @@
 namespace couplet::wire {
 namespace {
 
-// Domain separation: frame tags and handshake proofs use the same key but different
-// personalisations, so one can never stand in for the other.
+// Domain separation: frame tags have a personalisation of their own, distinct from the
+// handshake's tags and key derivations (handshake.cpp), so one can never stand in for another.
 constexpr unsigned char kFramePersonal[crypto_generichash_blake2b_PERSONALBYTES] = {
     'c', 'o', 'u', 'p', 'l', 'e', 't', '-', 'f', 'r', 'a', 'm', 'e', '-', 'v', '1'};
 
