@@ -19,8 +19,11 @@ if(COUPLET_WERROR)
   add_compile_options(-Werror)
 endif()
 if(COUPLET_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  # Not `vptr`: the firmware is built without RTTI (below), so its objects carry no type
+  # information for the check to read when code built with RTTI (the tests) touches them.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 if(COUPLET_SANITIZE_THREAD)
   if(COUPLET_SANITIZE)
@@ -44,6 +47,10 @@ configure_file(shared/core/version.h.in ${CMAKE_BINARY_DIR}/generated/couplet/ve
 # What the firmware rules (fixed capacities, errors as values) mean for the compiler: code the
 # agent runs neither throws nor asks for run-time type information. Applied to shared/ and
 # firmware/ only; the host and the tests keep exceptions, and include shared/ headers freely.
+# Asio names its services by typeid with RTTI and by a static id without; code built both ways
+# in one program (the tests link the firmware and the host) must agree, or one io_context
+# would hold two registries' worth of services. Every target uses the static id.
+add_compile_definitions(BOOST_ASIO_NO_TYPEID)
 function(couplet_firmware_rules target)
   target_compile_options(${target} PRIVATE -fno-exceptions -fno-rtti)
 endfunction()
