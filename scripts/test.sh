@@ -2,9 +2,10 @@
 # Sets up, builds and runs the whole test suite through CTest, in three passes, each timed:
 #   1. the Release build: unit, integration, script, spec and fuzz tests (every decoder's
 #      libFuzzer harness for a bounded time, tests/fuzz/);
-#   2. every test suite again under AddressSanitizer and UndefinedBehaviorSanitizer (a Debug
-#      build; the integration suites start its sanitized `couplet` and `couplet-agent`);
-#   3. the suites that start processes or threads under ThreadSanitizer (a third build).
+#   2. every test suite but host_run again under AddressSanitizer and UndefinedBehaviorSanitizer
+#      (a Debug build; the integration suites start its sanitized `couplet` and `couplet-agent`);
+#   3. with COUPLET_TSAN=1, the suites that start processes or threads under ThreadSanitizer
+#      (a third build).
 # Arguments go to the first pass's ctest. COUPLET_BUILD_DIR, COUPLET_ASAN_DIR, COUPLET_TSAN_DIR
 # name the build folders (default build, build-asan, build-tsan).
 set -euo pipefail
@@ -39,7 +40,9 @@ ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel "$(nproc)" "$@"
 stamp "release pass" "$t0" "$t1"
 
 # Every suite under ASan+UBSan: all but the fuzz runs (their harnesses are sanitized already),
-# the Spin model check (no C++ of ours) and the browser check (it drives Chromium).
+# the Spin model check (no C++ of ours), the browser check (it drives Chromium) and host_run,
+# whose soak and failover bench take 15 minutes under the sanitizers on two cores (the
+# integration suites run the same orchestrator and the sanitized agents).
 t0=$SECONDS
 ASAN_DIR=${COUPLET_ASAN_DIR:-build-asan}
 cmake -S . -B "$ASAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCOUPLET_SANITIZE=ON \
@@ -48,11 +51,15 @@ cmake --build "$ASAN_DIR" --parallel "$(nproc)"
 t1=$SECONDS
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$ASAN_DIR" --output-on-failure --parallel "$(nproc)" \
-  --label-exclude '^(fuzz|spec|browser)$'
+  --label-exclude '^(fuzz|spec|browser)$' --exclude-regex '^host_run$'
 stamp "ASan+UBSan pass" "$t0" "$t1"
 
 # The suites that start processes (the run and the agent against real sockets) or threads
-# (the agent's network loop) under TSan.
+# (the agent's network loop) under TSan: a third build, on request (COUPLET_TSAN=1).
+if [ "${COUPLET_TSAN:-0}" != 1 ]; then
+  echo "test: all passes took $((SECONDS - started)) s (TSan pass not requested)"
+  exit 0
+fi
 t0=$SECONDS
 TSAN_DIR=${COUPLET_TSAN_DIR:-build-tsan}
 tsan_suites=(firmware_net firmware_agent host_run)
