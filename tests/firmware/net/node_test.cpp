@@ -102,6 +102,15 @@ struct KeyHolder {
   }
 };
 
+// Starts one node per port, agent i on ports[i], each reporting to rec[i].
+void start_nodes(asio::io_context& io, const std::vector<std::uint16_t>& ports,
+                 std::vector<std::unique_ptr<Node>>& nodes, std::vector<Recorder>& rec) {
+  for (std::uint16_t i = 0; i < ports.size(); ++i) {
+    nodes.push_back(std::make_unique<Node>());
+    REQUIRE(nodes.back()->start(io, config(i, ports), rec[i]) == Status::kOk);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("three nodes form a mesh, deliver frames in order and reconnect after a peer restarts") {
@@ -109,10 +118,7 @@ TEST_CASE("three nodes form a mesh, deliver frames in order and reconnect after 
   asio::io_context io;
   std::vector<std::unique_ptr<Node>> nodes;
   std::vector<Recorder> rec(3);
-  for (std::uint16_t i = 0; i < 3; ++i) {
-    nodes.push_back(std::make_unique<Node>());
-    REQUIRE(nodes.back()->start(io, config(i, ports), rec[i]) == Status::kOk);
-  }
+  start_nodes(io, ports, nodes, rec);
   const auto all_meshed = [&] {
     for (auto& n : nodes)
       if (!n->mesh_complete()) return false;
@@ -275,10 +281,7 @@ TEST_CASE("a second link for an index must prove that index's key; the open link
   asio::io_context io;
   std::vector<std::unique_ptr<Node>> nodes;
   std::vector<Recorder> rec(3);
-  for (std::uint16_t i = 0; i < 3; ++i) {
-    nodes.push_back(std::make_unique<Node>());
-    REQUIRE(nodes.back()->start(io, config(i, ports), rec[i]) == Status::kOk);
-  }
+  start_nodes(io, ports, nodes, rec);
   REQUIRE(run_until(
       io, [&] { return nodes[0]->mesh_complete() && nodes[2]->mesh_complete(); }, 3000));
   std::atomic<bool> done{false};
