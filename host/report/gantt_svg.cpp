@@ -29,6 +29,35 @@ double nice_step(double min) {
   return 10.0 * p;
 }
 
+// A Gantt mark's outline at (x, cy) and its paint.
+struct MarkShape {
+  std::string d;
+  std::string style;
+};
+
+MarkShape mark_shape(const std::string& kind, double x, double cy) {
+  const std::string colour = mark_color(kind);
+  std::ostringstream d, style;
+  if (kind == "break" || kind == "crash") {
+    d << "M" << num(x - 6) << " " << num(cy - 6) << "l12 12m0 -12l-12 12";
+    style << "stroke=\"" << colour << "\" stroke-width=\"3\" stroke-linecap=\"round\"";
+  } else if (kind == "repair") {
+    d << "M" << num(x - 5) << " " << num(cy) << "l4 4l7 -9";
+    style << "fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2.5\" stroke-linecap=\"round\"";
+  } else if (kind == "warning") {  // an outlined triangle, as a road sign
+    d << "M" << num(x) << " " << num(cy - 7) << "l6 11h-12z";
+    style << "fill=\"#fff\" stroke=\"" << colour << "\" stroke-width=\"2\"";
+  } else if (kind == "model") {  // the bridge into another model: a diamond
+    d << "M" << num(x) << " " << num(cy - 6) << "l5 6l-5 6l-5 -6z";
+    style << "fill=\"" << colour << "\" stroke=\"#fff\"";
+  } else {
+    const double dir = kind == "return" ? 1.0 : -1.0;  // inherit ▲, return ▼
+    d << "M" << num(x) << " " << num(cy + dir * 7) << "l6 " << num(-dir * 11) << "h-12z";
+    style << "fill=\"" << colour << "\" stroke=\"#fff\"";
+  }
+  return {d.str(), style.str()};
+}
+
 }  // namespace
 
 double gantt_scale(double duration) {
@@ -66,7 +95,13 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
     << " class=\"cp-gantt\" width=\"" << num(width) << "\" height=\"" << num(height)
     << "\" viewBox=\"0 0 " << num(width) << " " << num(height) << "\" font-family=\"" << kFont
     << "\" data-left=\"" << num(kLeft) << "\" data-pps=\"" << num(pps) << "\" data-top=\""
-    << num(kTop) << "\" data-bottom=\"" << num(rows_end) << "\">\n";
+    << num(kTop) << "\" data-bottom=\"" << num(rows_end) << "\"";
+  if (opt.replay) {
+    o << " data-row=\"" << num(kRow) << "\" data-rows=\"";
+    for (std::size_t i = 0; i < row_y.size(); ++i) o << (i ? " " : "") << num(row_y[i]);
+    o << "\"";
+  }
+  o << ">\n";
   o << "<title>" << xml_escape(s.name) << ": agent states over time</title>\n";
   o << "<rect width=\"" << num(width) << "\" height=\"" << num(height) << "\" fill=\"#ffffff\"/>\n";
 
@@ -107,10 +142,25 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
   }
   o << "</g>\n";
 
-  // State segments and their labels.
+  // State segments and their labels. On the page (replay) one path per agent and state, whose
+  // tooltips the script writes from its data; in a picture one rect with a title each.
   o << "<g class=\"segments\">\n";
   for (std::size_t i = 0; i < tl.agents.size(); ++i) {
     const auto& a = tl.agents[i];
+    if (opt.replay) {
+      std::map<AgentState, std::ostringstream> bars;
+      for (const auto& sg : a.segments) {
+        const double w = std::max((sg.t1 - sg.t0) * pps, 0.0);
+        bars[sg.state] << "M" << num(x_of(sg.t0)) << " " << num(row_y[i] + kBarTop) << "h"
+                       << num(w) << "v" << num(kBar) << "h" << num(-w) << "z";
+      }
+      for (const auto& [state, d] : bars)
+        o << "<path class=\"segs\" data-agent=\"" << xml_escape(a.id) << "\" data-state=\""
+          << to_string(state) << "\" fill=\"" << state_color(s, a.group, state) << "\""
+          << (state == AgentState::kNormal ? " fill-opacity=\"0.4\"" : "") << " d=\"" << d.str()
+          << "\"/>\n";
+      continue;
+    }
     for (const auto& sg : a.segments) {
       const bool normal = sg.state == AgentState::kNormal;
       const double x0 = x_of(sg.t0), w = std::max((sg.t1 - sg.t0) * pps, 0.0);
@@ -170,62 +220,74 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
       }
     }
     double free_from = -1e9;
+    std::ostringstream helpers, requesters;  // the page's compact form: one group per row
     for (const auto& l : merged) {
       const double x = x_of(l.t) + 1;
       if (x < free_from) continue;
       free_from = x + 5.2 * static_cast<double>(l.text.size()) + 3;
+      if (opt.replay) {
+        (l.helper ? helpers : requesters) << "<text x=\"" << num(x) << "\">" << xml_escape(l.text)
+                                          << "</text>";
+        continue;
+      }
       o << "<text class=\"seg-label\" data-agent=\"" << xml_escape(tl.agents[i].id)
         << "\" data-t=\"" << num(l.t) << "\" x=\"" << num(x) << "\" y=\""
         << num(row_y[i] + kBarTop - 1.5) << "\" fill=\"" << (l.helper ? "#111" : kRequestingColor)
         << "\">" << xml_escape(l.text) << "</text>\n";
     }
+    for (const auto& [texts, fill] : {std::pair{helpers.str(), "#111"},
+                                      std::pair{requesters.str(), kRequestingColor}})
+      if (!texts.empty())
+        o << "<g class=\"seg-labels-row\" data-agent=\"" << xml_escape(tl.agents[i].id)
+          << "\" transform=\"translate(0 " << num(row_y[i] + kBarTop - 1.5) << ")\" fill=\""
+          << fill << "\">" << texts << "</g>\n";
   }
   o << "</g>\n";
 
   // Ties at each Reply: helper row to requester row.
   o << "<g class=\"ties\" stroke=\"" << kLinkColor
     << "\" stroke-width=\"1\" stroke-opacity=\"0.6\">\n";
+  std::ostringstream ties;
   for (const auto& g : tl.engagements) {
     auto r = index.find(g.requester), h = index.find(g.helper);
     if (r == index.end() || h == index.end() || g.t_reply == kNever) continue;
     const double x = x_of(g.t_reply);
     const double y1 = row_y[h->second] + kBarTop + kBar / 2,
                  y2 = row_y[r->second] + kBarTop + kBar / 2;
+    if (opt.replay) {
+      ties << "M" << num(x) << " " << num(y1) << "V" << num(y2);
+      continue;
+    }
     o << "<line class=\"tie\" data-requester=\"" << xml_escape(g.requester) << "\" data-helper=\""
       << xml_escape(g.helper) << "\" x1=\"" << num(x) << "\" x2=\"" << num(x) << "\" y1=\""
       << num(y1) << "\" y2=\"" << num(y2) << "\"><title>" << xml_escape(g.helper) << " replies to "
       << xml_escape(g.requester) << " at " << format_seconds(g.t_reply) << "</title></line>\n";
   }
+  if (!ties.str().empty()) o << "<path class=\"ties\" d=\"" << ties.str() << "\"/>\n";
   o << "</g>\n";
 
-  // Failures, warnings, repairs, inheritances, model switches and returns.
+  // Failures, warnings, repairs, inheritances, model switches and returns: in a picture one
+  // element with a title each, on the page one path per agent and kind.
   o << "<g class=\"marks\">\n";
   for (std::size_t i = 0; i < tl.agents.size(); ++i) {
+    std::map<std::string, std::pair<std::string, std::string>> shapes;  // kind → d, style
     for (const auto& m : tl.agents[i].marks) {
-      const double x = x_of(m.t), cy = row_y[i] + kBarTop + kBar / 2;
+      const MarkShape shape = mark_shape(m.kind, x_of(m.t), row_y[i] + kBarTop + kBar / 2);
+      if (opt.replay) {
+        auto& [d, style] = shapes[m.kind];
+        d += shape.d;
+        style = shape.style;
+        continue;
+      }
       o << "<g class=\"mark\" data-kind=\"" << m.kind << "\" data-agent=\""
         << xml_escape(tl.agents[i].id) << "\" data-t=\"" << num(m.t) << "\"><title>"
-        << format_seconds(m.t) << ": " << xml_escape(m.text) << "</title>";
-      if (m.kind == "break" || m.kind == "crash") {
-        const char* c = m.kind == "crash" ? kCrashedColor : kBrokenColor;
-        o << "<path d=\"M" << num(x - 6) << " " << num(cy - 6) << "l12 12m0 -12l-12 12\" stroke=\""
-          << c << "\" stroke-width=\"3\" stroke-linecap=\"round\"/>";
-      } else if (m.kind == "repair") {
-        o << "<path d=\"M" << num(x - 5) << " " << num(cy) << "l4 4l7 -9\" fill=\"none\" "
-          << "stroke=\"#2ca02c\" stroke-width=\"2.5\" stroke-linecap=\"round\"/>";
-      } else if (m.kind == "warning") {  // an outlined triangle, as a road sign
-        o << "<path d=\"M" << num(x) << " " << num(cy - 7) << "l6 11h-12z\" fill=\"#fff\" "
-          << "stroke=\"" << kBrokenColor << "\" stroke-width=\"2\"/>";
-      } else if (m.kind == "model") {  // the bridge into another model: a diamond
-        o << "<path d=\"M" << num(x) << " " << num(cy - 6) << "l5 6l-5 6l-5 -6z\" fill=\""
-          << kInheritingColor << "\" stroke=\"#fff\"/>";
-      } else {
-        const double dir = m.kind == "return" ? 1.0 : -1.0;  // inherit ▲, return ▼
-        o << "<path d=\"M" << num(x) << " " << num(cy + dir * 7) << "l6 " << num(-dir * 11)
-          << "h-12z\" fill=\"" << kInheritingColor << "\" stroke=\"#fff\"/>";
-      }
-      o << "</g>\n";
+        << format_seconds(m.t) << ": " << xml_escape(m.text) << "</title><path d=\"" << shape.d
+        << "\" " << shape.style << "/></g>\n";
     }
+    for (const auto& [kind, shape] : shapes)
+      o << "<path class=\"mark\" data-kind=\"" << kind << "\" data-agent=\""
+        << xml_escape(tl.agents[i].id) << "\" d=\"" << shape.first << "\" " << shape.second
+        << "/>\n";
   }
   o << "</g>\n";
 

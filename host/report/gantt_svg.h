@@ -13,7 +13,9 @@ namespace couplet::report {
 
 struct GanttOptions {
   bool standalone = true;      // an .svg file (XML header, namespace)
-  bool replay = false;         // add the cursor the HTML page moves
+  // For the HTML page: the cursor it moves, and bars, ties and marks as one path per agent and
+  // kind (the page's script writes their tooltips) rather than an element with a title each.
+  bool replay = false;
   double px_per_second = 0.0;  // 0 = chosen from the duration
 };
 

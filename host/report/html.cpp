@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <numeric>
+#include <set>
 #include <sstream>
 
 #include <couplet/version.h>
 
 #include "host/report/gantt_svg.h"
 #include "host/report/map_svg.h"
+#include "host/report/packed.h"
+#include "host/report/replay_script.h"
 #include "host/report/style.h"
 #include "host/util/text.h"
 
@@ -45,7 +48,7 @@ main { padding:14px 24px 24px; display:grid; gap:16px;
   border-radius:8px; padding:6px; }
 .map-wrap svg { width:100%; height:auto; max-height:68vh; display:block; }
 .cp-map .paths { opacity:.6; }
-.cp-map.hide-paths .paths, .cp-map.hide-paths .marks { display:none; }
+.cp-map.hide-paths .paths { display:none; }
 .cp-map .links { display:none; }
 .cp-map.show-links .links { display:inline; }
 .cp-map.show-links .links line { stroke-opacity:.35; }
@@ -56,6 +59,8 @@ main { padding:14px 24px 24px; display:grid; gap:16px;
 .controls input[type=range] { flex:1; min-width:220px; accent-color:var(--accent); }
 .controls .time { font-variant-numeric:tabular-nums; min-width:150px; font-weight:600; }
 .controls label { color:var(--muted); font-size:13px; }
+.controls.filters { margin-top:6px; gap:8px 14px; }
+.controls .kinds { display:flex; flex-wrap:wrap; gap:4px 10px; }
 .legend { display:grid; grid-template-columns:26px 1fr; gap:5px 8px; align-items:center;
   margin-bottom:12px; }
 .legend .sw { width:22px; height:12px; border-radius:3px; display:inline-block; }
@@ -66,7 +71,9 @@ main { padding:14px 24px 24px; display:grid; gap:16px;
 .live td { padding:2px 4px; border-bottom:1px solid #f0f1f4; white-space:nowrap; }
 .live td.where { color:var(--muted); overflow:hidden; text-overflow:ellipsis; max-width:90px; }
 .dot { display:inline-block; width:10px; height:10px; border-radius:50%; vertical-align:-1px; }
-.gantt-wrap { overflow-x:auto; border:1px solid var(--line); border-radius:8px; }
+.gantt-wrap { overflow-x:auto; border:1px solid var(--line); border-radius:8px; position:relative; }
+.gantt-tip { position:absolute; display:none; pointer-events:none; background:#1d2330; color:#fff;
+  font-size:12px; padding:4px 8px; border-radius:5px; white-space:pre; z-index:2; }
 .gantt-wrap svg { display:block; cursor:crosshair; }
 .hint { color:var(--muted); font-size:12.5px; margin:-4px 0 10px; }
 table.data { border-collapse:collapse; font-size:13px; margin:4px 0 14px; }
@@ -81,151 +88,6 @@ table.data tr.total td { font-weight:700; border-top:2px solid #cfd4db; }
 footer { color:var(--muted); font-size:12px; padding:0 24px 20px; }
 @media (max-width:1000px) { main { grid-template-columns:1fr; } .side, .wide, .replay { grid-column:1; grid-row:auto; } }
 )css";
-
-constexpr const char* kScript = R"js(
-(function () {
-  'use strict';
-  var D = JSON.parse(document.getElementById('cp-data').textContent);
-  var map = document.querySelector('.cp-map');
-  var markers = Array.prototype.slice.call(document.querySelectorAll('#cp-agent-layer .cp-agent'));
-  var links = Array.prototype.slice.call(document.querySelectorAll('#cp-link-layer .cp-link'));
-  var gantt = document.querySelector('.cp-gantt');
-  var ganttWrap = document.getElementById('cp-gantt-wrap');
-  var cursor = document.getElementById('cp-gantt-cursor');
-  var column = document.getElementById('cp-gantt-col');
-  var slider = document.getElementById('cp-slider');
-  var timeText = document.getElementById('cp-time');
-  var playButton = document.getElementById('cp-play');
-  var speed = document.getElementById('cp-speed');
-  var liveRows = Array.prototype.slice.call(document.querySelectorAll('#cp-live tr[data-agent]'));
-  var left = parseFloat(gantt.getAttribute('data-left'));
-  var pps = parseFloat(gantt.getAttribute('data-pps'));
-  var now = 0, playing = false, last = null;
-
-  function lastAtOrBefore(list, t) {
-    var lo = 0, hi = list.length - 1, k = -1;
-    while (lo <= hi) {
-      var mid = (lo + hi) >> 1;
-      if (list[mid][0] <= t) { k = mid; lo = mid + 1; } else { hi = mid - 1; }
-    }
-    return k;
-  }
-  /* Linear between depart and arrive; at rest on the region arrived at. */
-  function place(a, t) {
-    var R = D.regions, k = lastAtOrBefore(a.legs, t), x, y, where;
-    if (k < 0) {
-      x = R[a.start][1]; y = R[a.start][2]; where = R[a.start][0];
-    } else {
-      var l = a.legs[k], p = R[l[2]], q = R[l[3]];
-      if (t >= l[1] || l[1] <= l[0]) {
-        x = q[1]; y = q[2]; where = q[0];
-      } else {
-        var f = (t - l[0]) / (l[1] - l[0]);
-        x = p[1] + f * (q[1] - p[1]); y = p[2] + f * (q[2] - p[2]);
-        where = p[0] + ' \u2192 ' + q[0];
-      }
-    }
-    return { x: x + a.off[0], y: y + a.off[1], where: where };
-  }
-  function segmentAt(a, t) {
-    var k = lastAtOrBefore(a.segs, t);
-    return a.segs[Math.max(k, 0)];
-  }
-  /* An engagement [elected, released); one still open at the end shows to the last instant. */
-  function active(l) {
-    return now >= l[2] && (now < l[4] || (l[4] >= D.duration && now <= l[4]));
-  }
-  function colour(a, state) { return state === 0 ? a.color : D.states[state][1]; }
-
-  function setTime(t) {
-    now = Math.min(Math.max(t, 0), D.duration);
-    slider.value = String(now);
-    timeText.textContent = 't = ' + now.toFixed(2) + ' s / ' + D.duration.toFixed(1) + ' s';
-    var places = [], partners = D.agents.map(function () { return []; });
-    D.links.forEach(function (l) {
-      if (active(l)) {
-        partners[l[0]].push(D.agents[l[1]].id);
-        partners[l[1]].push(D.agents[l[0]].id);
-      }
-    });
-    D.agents.forEach(function (a, i) {
-      var p = place(a, now), s = segmentAt(a, now);
-      places.push(p);
-      var m = markers[i];
-      m.setAttribute('transform', 'translate(' + p.x.toFixed(3) + ' ' + p.y.toFixed(3) + ')');
-      m.querySelector('circle').setAttribute('fill', colour(a, s[2]));
-      var row = liveRows[i];
-      if (row) {
-        row.children[0].firstChild.style.background = colour(a, s[2]);
-        var with_ = partners[i].filter(function (id, k, all) { return all.indexOf(id) === k; });
-        row.children[2].textContent = D.states[s[2]][0] + (with_.length ? ' (' + with_.join(', ') + ')' : '');
-        row.children[3].textContent = p.where;
-      }
-    });
-    D.links.forEach(function (l, k) {
-      var line = links[k];
-      if (!line) return;
-      if (!active(l)) { line.setAttribute('visibility', 'hidden'); return; }
-      var a = places[l[0]], b = places[l[1]];
-      line.setAttribute('x1', a.x); line.setAttribute('y1', a.y);
-      line.setAttribute('x2', b.x); line.setAttribute('y2', b.y);
-      var replied = l[3] >= 0 && now >= l[3];
-      line.setAttribute('stroke-dasharray', replied ? 'none' : (D.unit * 0.2) + ' ' + (D.unit * 0.15));
-      line.setAttribute('stroke-opacity', replied ? '0.95' : '0.7');
-      line.setAttribute('visibility', 'visible');
-    });
-    var x = left + now * pps;
-    cursor.setAttribute('x1', x); cursor.setAttribute('x2', x);
-    column.setAttribute('x', left + Math.floor(now / D.tick + 1e-9) * D.tick * pps);
-    if (playing && (x < ganttWrap.scrollLeft + left || x > ganttWrap.scrollLeft + ganttWrap.clientWidth - 40))
-      ganttWrap.scrollLeft = Math.max(0, x - left - ganttWrap.clientWidth * 0.25);
-  }
-
-  function frame(ts) {
-    if (!playing) return;
-    if (last !== null) {
-      var t = now + (ts - last) / 1000 * parseFloat(speed.value);
-      if (t >= D.duration) { setTime(D.duration); stop(); return; }
-      setTime(t);
-    }
-    last = ts;
-    window.requestAnimationFrame(frame);
-  }
-  function play() {
-    if (now >= D.duration) setTime(0);
-    playing = true; last = null;
-    playButton.textContent = '\u275a\u275a Pause';
-    window.requestAnimationFrame(frame);
-  }
-  function stop() {
-    playing = false;
-    playButton.textContent = '\u25b6 Play';
-  }
-  playButton.addEventListener('click', function () { if (playing) stop(); else play(); });
-  slider.addEventListener('input', function () { setTime(parseFloat(slider.value)); });
-  gantt.addEventListener('click', function (ev) {
-    var r = gantt.getBoundingClientRect();
-    var t = (ev.clientX - r.left - left) / pps;
-    if (t >= 0) setTime(t);
-  });
-  document.addEventListener('keydown', function (ev) {
-    if (ev.key === ' ' && ev.target === document.body) {
-      ev.preventDefault();
-      if (playing) stop(); else play();
-    }
-  });
-  document.getElementById('cp-show-paths').addEventListener('change', function (ev) {
-    map.classList.toggle('hide-paths', !ev.target.checked);
-  });
-  document.getElementById('cp-show-links').addEventListener('change', function (ev) {
-    map.classList.toggle('show-links', ev.target.checked);
-  });
-  /* report.html#t=42 opens the replay at 42 s (a link to a moment for an issue thread). */
-  var m = /[#&]t=([0-9.]+)/.exec(window.location.hash);
-  setTime(m ? parseFloat(m[1]) : 0);
-  window.coupletReport = { setTime: setTime, time: function () { return now; }, ready: true };
-})();
-)js";
 
 std::string td(const std::string& s, bool text = false) {
   return std::string(text ? "<td class=\"text\">" : "<td>") + xml_escape(s) + "</td>";
@@ -242,50 +104,6 @@ std::string messages_text(const std::map<std::string, std::size_t>& m) {
   for (const auto& [type, n] : m)
     if (n > 0) parts.push_back(type + " " + std::to_string(n));
   return parts.empty() ? "–" : join(parts, ", ");
-}
-
-Json replay_data(const scenario::Scenario& s, const Timeline& tl) {
-  // The map's drawing units, so the script places markers exactly on the drawn paths.
-  const scenario::Workspace ws = scaled_workspace(s.workspace, map_scale(s.workspace));
-  const MapGeometry geo = map_geometry(ws);
-  Json d;
-  d["duration"] = tl.duration;
-  d["tick"] = tl.tick > 0.0 ? tl.tick : 1.0;
-  d["unit"] = geo.unit;
-  d["regions"] = Json::array();
-  for (const auto& r : ws.regions) d["regions"].push_back({r.id, r.pos.x(), r.pos.y()});
-  d["states"] = Json::array();
-  for (std::size_t k = 0; k < kStateCount; ++k) {
-    const auto st = static_cast<AgentState>(k);
-    d["states"].push_back(
-        {to_string(st), st == AgentState::kNormal ? std::string() : state_color(s, 0, st)});
-  }
-  d["agents"] = Json::array();
-  for (std::size_t i = 0; i < tl.agents.size(); ++i) {
-    const AgentTimeline& a = tl.agents[i];
-    const Eigen::Vector2d off = agent_offset(geo, i, tl.agents.size());
-    Json legs = Json::array(), segs = Json::array();
-    for (const Leg& l : a.legs) legs.push_back({l.t0, l.t1, l.from, l.to});
-    for (const auto& sg : a.segments)
-      segs.push_back({sg.t0, sg.t1, static_cast<int>(sg.state), join(sg.partners, ", ")});
-    d["agents"].push_back({{"id", a.id},
-                           {"color", group_color(s, a.group)},
-                           {"start", a.start},
-                           {"off", {off.x(), off.y()}},
-                           {"legs", legs},
-                           {"segs", segs}});
-  }
-  std::map<std::string, std::size_t> index;
-  for (std::size_t i = 0; i < tl.agents.size(); ++i) index[tl.agents[i].id] = i;
-  d["links"] = Json::array();
-  for (const auto& g : tl.engagements) {
-    auto r = index.find(g.requester), h = index.find(g.helper);
-    // Unknown ids keep their slot (one line element per engagement) but never show.
-    const bool known = r != index.end() && h != index.end();
-    d["links"].push_back({known ? r->second : 0, known ? h->second : 0, known ? g.t0 : -1.0,
-                          g.t_reply == kNever ? -1.0 : g.t_reply, known ? g.t1 : -2.0});
-  }
-  return d;
 }
 
 std::string legend_html(const scenario::Scenario& s) {
@@ -343,6 +161,36 @@ std::string live_table(const scenario::Scenario& s, const Timeline& tl) {
       << "\"></span></td><td><b>" << xml_escape(a.id)
       << "</b></td><td class=\"state\">normal</td><td class=\"where\"></td></tr>";
   o << "</table>";
+  return o.str();
+}
+
+// What the map shows of the run's history: marks, trails and Reply links of the last seconds
+// (fading with age) or of the whole run, of the chosen kinds of mark and agents.
+std::string filters_html(const scenario::Scenario& s, const Timeline& tl) {
+  static constexpr std::pair<const char*, const char*> kSymbols[] = {
+      {"break", "✕ break"},     {"crash", "✕ crash"}, {"repair", "◆ repair"},
+      {"warning", "◆ warning"}, {"inherit", "◆ inherit"}, {"model", "◆ model"},
+      {"return", "◆ return"}};
+  std::set<std::string> present;
+  for (const auto& a : tl.agents)
+    for (const auto& m : a.marks) present.insert(m.kind);
+  std::ostringstream o;
+  o << "<div class=\"controls filters\"><label>history <select id=\"cp-window\">";
+  for (int w : {10, 30, 60, 120, 300, 600})
+    o << "<option value=\"" << w << "\"" << (w == 60 ? " selected" : "") << ">last " << w
+      << " s</option>";
+  o << "</select></label><label><input type=\"checkbox\" id=\"cp-whole-run\"> whole run</label>"
+    << "<label>agents <select id=\"cp-agent-filter\"><option value=\"\">all</option>";
+  for (std::size_t g = 0; g < s.groups.size(); ++g)
+    o << "<option value=\"g:" << g << "\">group " << xml_escape(s.groups[g].name) << "</option>";
+  for (std::size_t i = 0; i < tl.agents.size(); ++i)
+    o << "<option value=\"a:" << i << "\">" << xml_escape(tl.agents[i].id) << "</option>";
+  o << "</select></label><span class=\"kinds\">";
+  for (const auto& [kind, label] : kSymbols)
+    if (present.count(kind))
+      o << "<label style=\"color:" << mark_color(kind) << "\"><input type=\"checkbox\" "
+        << "class=\"cp-kind\" data-kind=\"" << kind << "\" checked> " << label << "</label>";
+  o << "</span></div>";
   return o.str();
 }
 
@@ -535,8 +383,8 @@ std::string report_html(const RunData& run, const Timeline& tl, const Summary& s
       << "×</option>";
   }
   o << "</select></label><label><input type=\"checkbox\" id=\"cp-show-paths\" checked> paths"
-    << "</label><label><input type=\"checkbox\" id=\"cp-show-links\"> all Reply links</label></div>"
-    << "</section>\n";
+    << "</label><label><input type=\"checkbox\" id=\"cp-show-links\"> Reply links</label></div>"
+    << filters_html(s, tl) << "</section>\n";
   o << "<aside class=\"card side\"><div class=\"side-inner\"><h2>Legend</h2>" << legend_html(s)
     << live_table(s, tl) << "</div></aside>\n";
   o << "<section class=\"card wide\"><h2>Agent states over time</h2><p class=\"hint\">One row "
@@ -548,13 +396,13 @@ std::string report_html(const RunData& run, const Timeline& tl, const Summary& s
   GanttOptions go;
   go.standalone = false;
   go.replay = true;
-  o << gantt_svg(s, tl, go) << "</div></section>\n";
+  o << gantt_svg(s, tl, go) << "<div class=\"gantt-tip\" id=\"cp-gantt-tip\"></div></div></section>\n";
   o << "<section class=\"card wide\"><h2>Summary</h2>" << summary_html(s, tl, sum)
     << "</section>\n</main>\n";
   o << "<footer>couplet " << kVersion << " · run directory " << xml_escape(run.dir)
     << "</footer>\n";
   o << "<script id=\"cp-data\" type=\"application/json\">" << script_safe(replay_data(s, tl))
-    << "</script>\n<script>" << kScript << "</script>\n</body>\n</html>\n";
+    << "</script>\n<script>" << replay_script() << "</script>\n</body>\n</html>\n";
   return o.str();
 }
 

@@ -359,10 +359,7 @@ struct Writer {
         const Eigen::Vector2d p = position_at(a, s.workspace, m.t) + agent_offset(geo, i, n);
         const double r = u() * 0.28;
         const bool failure = m.kind == "break" || m.kind == "crash";
-        const std::string colour = failure ? (m.kind == "crash" ? kCrashedColor : kBrokenColor)
-                                   : m.kind == "repair"  ? "#2ca02c"
-                                   : m.kind == "warning" ? kBrokenColor
-                                                         : kInheritingColor;
+        const std::string colour = mark_color(m.kind);
         o << "<g class=\"mark\" data-kind=\"" << m.kind << "\" data-agent=\"" << xml_escape(a.id)
           << "\"><title>t=" << num(m.t) << " s: " << xml_escape(m.text) << "</title>";
         if (failure)
@@ -408,14 +405,22 @@ struct Writer {
     o << "</g>\n";
   }
 
-  // Elements the page's script moves: one link line per engagement, one marker per agent.
+  // Under the start rings, the layers the page's script fills from the packed data: motion paths
+  // (recent trails or the whole run) and every Reply link.
+  void replay_under_layers() {
+    o << "<g class=\"paths\" id=\"cp-path-layer\" fill=\"none\" stroke-linecap=\"round\" "
+         "stroke-linejoin=\"round\"></g>\n"
+      << "<g class=\"links\" id=\"cp-links-all\" stroke=\"" << kLinkColor << "\" stroke-width=\""
+      << num(u() * 0.05) << "\" stroke-opacity=\"0.45\"></g>\n";
+  }
+
+  // Above them: failure marks and the engaged links (built by the script), and one marker per
+  // agent that the script moves.
   void replay_layers() {
     const Timeline& tl = *opt.timeline;
-    o << "<g id=\"cp-link-layer\" stroke=\"" << kLinkColor << "\" stroke-width=\""
-      << num(u() * 0.08) << "\" stroke-linecap=\"round\">\n";
-    for (std::size_t k = 0; k < tl.engagements.size(); ++k)
-      o << "<line class=\"cp-link\" data-link=\"" << k << "\" visibility=\"hidden\"/>\n";
-    o << "</g>\n";
+    o << "<g class=\"marks\" id=\"cp-mark-layer\"></g>\n"
+      << "<g id=\"cp-link-layer\" stroke=\"" << kLinkColor << "\" stroke-width=\""
+      << num(u() * 0.08) << "\" stroke-linecap=\"round\"></g>\n";
     o << "<g id=\"cp-agent-layer\" font-family=\"" << kFont << "\" text-anchor=\"middle\">\n";
     for (std::size_t i = 0; i < tl.agents.size(); ++i) {
       const AgentTimeline& a = tl.agents[i];
@@ -582,13 +587,17 @@ std::string map_svg(const Scenario& original, const MapOptions& opt) {
   }
   w.belts();
   w.labels();
-  if (opt.timeline != nullptr) {
+  // A picture draws every path, link and mark; the page's replay draws them from its data.
+  const bool picture = opt.timeline != nullptr && !opt.replay;
+  const bool replay = opt.timeline != nullptr && opt.replay;
+  if (picture) {
     w.paths();
     w.static_links();
   }
+  if (replay) w.replay_under_layers();
   w.starts();
-  if (opt.timeline != nullptr) w.marks();
-  if (opt.timeline != nullptr && opt.replay) w.replay_layers();
+  if (picture) w.marks();
+  if (replay) w.replay_layers();
   double height = w.geo.max_y - w.geo.min_y;
   if (opt.standalone) height = w.legend(w.geo.max_y) - w.geo.min_y;
 

@@ -34,7 +34,9 @@ struct MapGeometry {
 struct MapOptions {
   bool standalone = true;              // an .svg file: XML header, pixel size, a legend below
   const Timeline* timeline = nullptr;  // draw motion paths, marks and links from it
-  bool replay = false;                 // add the markers and link lines the HTML page animates
+  // For the HTML page: the layers its script fills and animates (agent markers, paths, marks,
+  // links) instead of the picture's paths, marks and links.
+  bool replay = false;
 };
 
 [[nodiscard]] std::string map_svg(const scenario::Scenario& scenario, const MapOptions& options);

@@ -31,6 +31,13 @@ std::string state_color(const scenario::Scenario& s, std::size_t g, AgentState s
   return group_color(s, g);
 }
 
+const char* mark_color(std::string_view kind) {
+  if (kind == "break" || kind == "warning") return kBrokenColor;
+  if (kind == "crash") return kCrashedColor;
+  if (kind == "repair") return kRepairColor;
+  return kInheritingColor;
+}
+
 const char* state_label(AgentState state) {
   switch (state) {
     case AgentState::kNormal:

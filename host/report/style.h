@@ -17,6 +17,7 @@ inline constexpr const char* kLockedColor = "#1b1b1b";      // black: replying /
 inline constexpr const char* kBrokenColor = "#ff7f0e";
 inline constexpr const char* kInheritingColor = "#9b4dca";
 inline constexpr const char* kCrashedColor = "#7a7a7a";
+inline constexpr const char* kRepairColor = "#2ca02c";
 inline constexpr const char* kLinkColor = "#e0201b";  // request–reply links (Fig. 1b's red lines)
 
 // The display colour of group g: its own `color` when set, otherwise from a fixed palette that
@@ -25,6 +26,12 @@ inline constexpr const char* kLinkColor = "#e0201b";  // request–reply links (
 // The colour of `state` for an agent of group g.
 [[nodiscard]] std::string state_color(const scenario::Scenario& scenario, std::size_t g,
                                       AgentState state);
+// The colour of a failure mark of `kind` (a Mark's kind): break, crash, repair, warning, and the
+// inheritance family (inherit, model, return).
+[[nodiscard]] const char* mark_color(std::string_view kind);
+// Every kind a Mark may have, in the order legends and filters list them.
+inline constexpr const char* kMarkKinds[] = {"break",   "crash", "repair", "warning",
+                                             "inherit", "model", "return"};
 // Human name of a state for legends ("replying / locked").
 [[nodiscard]] const char* state_label(AgentState state);
 

@@ -16,6 +16,7 @@
 #include "host/util/text.h"
 #include "tests/host/report/complete.h"
 #include "tests/host/report/rundir.h"
+#include "tests/host/report/unpack.h"
 #include "tests/support/process.h"
 
 using namespace couplet;
@@ -50,6 +51,7 @@ struct Depot {
   testing::RunFixture run;
   scenario::Scenario scenario;
   std::string html;
+  std::string map_svg, gantt_svg;  // the pictures of `couplet report --svg`
   json scenario_json;
 };
 
@@ -62,6 +64,9 @@ const Depot& depot() {
     x.scenario = scenario::load_scenario(x.dir + "/scenario.json");
     report::write_report(x.dir, x.dir + "/report.html");
     x.html = testing::read_file(x.dir + "/report.html");
+    report::write_svgs(x.dir, x.dir + "/svg");
+    x.map_svg = testing::read_file(x.dir + "/svg/map.svg");
+    x.gantt_svg = testing::read_file(x.dir + "/svg/gantt.svg");
     std::ifstream in(x.dir + "/scenario.json");
     x.scenario_json = json::parse(in);
     return x;
@@ -89,6 +94,20 @@ std::map<std::string, std::vector<Seg>> gantt_segments(const std::string& svg) {
   for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator();
        ++it)
     out[(*it)[1]].push_back({(*it)[2], std::stod((*it)[3]), std::stod((*it)[4]), (*it)[5]});
+  return out;
+}
+
+// The Gantt chart's segments per agent as the page's script reads them from its data (state
+// names and colours from the data's tables).
+std::map<std::string, std::vector<Seg>> page_segments(const std::string& html) {
+  const json d = testing::page_data(html);
+  std::map<std::string, std::vector<Seg>> out;
+  const auto u = testing::unpack(d);
+  for (std::size_t i = 0; i < u.agents.size(); ++i)
+    for (const auto& s : u.agents[i].segs) {
+      const std::string fill = s.state == 0 ? d["agents"][i]["color"] : d["states"][s.state][1];
+      out[u.agents[i].id].push_back({d["states"][s.state][0], s.t0, s.t1, fill});
+    }
   return out;
 }
 
@@ -143,8 +162,8 @@ TEST_CASE("the report draws every region and every agent of the depot") {
       const std::string id = attr_value(a.id);
       CHECK(html.find("class=\"cp-agent\" data-agent=" + id) != std::string::npos);  // replay
       CHECK(html.find("class=\"start\" data-agent=" + id) != std::string::npos);
-      CHECK(html.find("class=\"path\" data-agent=" + id) != std::string::npos);
-      CHECK(html.find("class=\"seg\" data-agent=" + id) != std::string::npos);  // Gantt row
+      CHECK(d.map_svg.find("class=\"path\" data-agent=" + id) != std::string::npos);
+      CHECK(html.find("class=\"segs\" data-agent=" + id) != std::string::npos);  // Gantt row
       CHECK(html.find("<tr data-agent=" + id) != std::string::npos);  // live and summary rows
     }
   }
@@ -165,7 +184,7 @@ TEST_CASE("the report draws every region and every agent of the depot") {
 
 TEST_CASE("Gantt segment boundaries are the trace's state changes") {
   const Depot& d = depot();
-  const auto segs = gantt_segments(d.html);
+  const auto segs = gantt_segments(d.gantt_svg);
   const auto changes = mode_changes(d.run.events);
   std::size_t checked = 0;
   for (const auto& g : d.scenario.groups)
@@ -200,7 +219,7 @@ TEST_CASE("segments, paths and markers are coloured by state") {
                                                  {"inheriting", "#9b4dca"},
                                                  {"crashed", "#7a7a7a"}};
   std::set<std::string> seen;
-  for (const auto& [agent, list] : gantt_segments(d.html))
+  for (const auto& [agent, list] : gantt_segments(d.gantt_svg))
     for (const auto& s : list) {
       INFO(agent << " " << s.state);
       seen.insert(s.state);
@@ -213,20 +232,33 @@ TEST_CASE("segments, paths and markers are coloured by state") {
       "<polyline class=\"path\" data-agent=\"([^\"]+)\" data-state=\"([^\"]+)\" "
       "stroke=\"([^\"]+)\"");
   std::size_t paths = 0;
-  for (auto it = std::sregex_iterator(d.html.begin(), d.html.end(), path_re);
+  for (auto it = std::sregex_iterator(d.map_svg.begin(), d.map_svg.end(), path_re);
        it != std::sregex_iterator(); ++it, ++paths) {
     const std::string state = (*it)[2];
     CHECK((*it)[3] == (state == "normal" ? group_colour.at((*it)[1]) : fixed.at(state)));
   }
   CHECK(paths > d.scenario.agent_count());
   // The replay's state colours, as the page's script reads them.
-  const auto start = d.html.find("<script id=\"cp-data\" type=\"application/json\">");
-  REQUIRE(start != std::string::npos);
-  const auto body = start + std::string("<script id=\"cp-data\" type=\"application/json\">").size();
-  const json data = json::parse(d.html.substr(body, d.html.find("</script>", body) - body));
+  const json data = testing::page_data(d.html);
+  REQUIRE(data.is_object());
   for (const auto& st : data["states"])
     if (st[0] != "normal") CHECK(st[1] == fixed.at(st[0]));
   for (const auto& a : data["agents"]) CHECK(a["color"] == group_colour.at(a["id"]));
+  for (const auto& g : d.scenario_json["groups"]) {
+    bool listed = false;
+    for (const auto& dg : data["groups"]) listed = listed || (dg[0] == g["name"] && dg[1] == g["color"]);
+    CHECK(listed);
+  }
+  // The page's Gantt bars: one path per agent and state, in that state's colour.
+  static const std::regex bars_re(
+      "<path class=\"segs\" data-agent=\"([^\"]+)\" data-state=\"([^\"]+)\" fill=\"([^\"]+)\"");
+  std::size_t bars = 0;
+  for (auto it = std::sregex_iterator(d.html.begin(), d.html.end(), bars_re);
+       it != std::sregex_iterator(); ++it, ++bars) {
+    const std::string state = (*it)[2];
+    CHECK((*it)[3] == (state == "normal" ? group_colour.at((*it)[1]) : fixed.at(state)));
+  }
+  CHECK(bars >= d.scenario.agent_count());
 }
 
 TEST_CASE("the report fetches nothing: no external URL anywhere in the page") {
@@ -531,7 +563,7 @@ TEST_CASE("couplet report writes the HTML, --svg the pictures, --png renders or 
   CHECK(map.find("class=\"legend\"") != std::string::npos);
   CHECK(map.find("cp-agent-layer") == std::string::npos);  // no replay parts in a picture
   CHECK(gantt_segments(gantt).size() == d.scenario.agent_count());
-  CHECK(gantt_segments(gantt) == gantt_segments(d.html));
+  CHECK(gantt_segments(gantt) == page_segments(d.html));
 
   r = testing::couplet("report " + d.dir + " -o " + scratch("cli/png.html") + " --svg " +
                        scratch("cli/png") + " --png");
