@@ -43,7 +43,8 @@ MarkShape mark_shape(const std::string& kind, double x, double cy) {
     style << "stroke=\"" << colour << "\" stroke-width=\"3\" stroke-linecap=\"round\"";
   } else if (kind == "repair") {
     d << "M" << num(x - 5) << " " << num(cy) << "l4 4l7 -9";
-    style << "fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2.5\" stroke-linecap=\"round\"";
+    style << "fill=\"none\" stroke=\"" << colour
+          << "\" stroke-width=\"2.5\" stroke-linecap=\"round\"";
   } else if (kind == "warning") {  // an outlined triangle, as a road sign
     d << "M" << num(x) << " " << num(cy - 7) << "l6 11h-12z";
     style << "fill=\"#fff\" stroke=\"" << colour << "\" stroke-width=\"2\"";
@@ -151,8 +152,8 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
       std::map<AgentState, std::ostringstream> bars;
       for (const auto& sg : a.segments) {
         const double w = std::max((sg.t1 - sg.t0) * pps, 0.0);
-        bars[sg.state] << "M" << num(x_of(sg.t0)) << " " << num(row_y[i] + kBarTop) << "h"
-                       << num(w) << "v" << num(kBar) << "h" << num(-w) << "z";
+        bars[sg.state] << "M" << num(x_of(sg.t0)) << " " << num(row_y[i] + kBarTop) << "h" << num(w)
+                       << "v" << num(kBar) << "h" << num(-w) << "z";
       }
       for (const auto& [state, d] : bars)
         o << "<path class=\"segs\" data-agent=\"" << xml_escape(a.id) << "\" data-state=\""
@@ -226,8 +227,8 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
       if (x < free_from) continue;
       free_from = x + 5.2 * static_cast<double>(l.text.size()) + 3;
       if (opt.replay) {
-        (l.helper ? helpers : requesters) << "<text x=\"" << num(x) << "\">" << xml_escape(l.text)
-                                          << "</text>";
+        (l.helper ? helpers : requesters)
+            << "<text x=\"" << num(x) << "\">" << xml_escape(l.text) << "</text>";
         continue;
       }
       o << "<text class=\"seg-label\" data-agent=\"" << xml_escape(tl.agents[i].id)
@@ -235,12 +236,12 @@ std::string gantt_svg(const scenario::Scenario& s, const Timeline& tl, const Gan
         << num(row_y[i] + kBarTop - 1.5) << "\" fill=\"" << (l.helper ? "#111" : kRequestingColor)
         << "\">" << xml_escape(l.text) << "</text>\n";
     }
-    for (const auto& [texts, fill] : {std::pair{helpers.str(), "#111"},
-                                      std::pair{requesters.str(), kRequestingColor}})
+    for (const auto& [texts, fill] :
+         {std::pair{helpers.str(), "#111"}, std::pair{requesters.str(), kRequestingColor}})
       if (!texts.empty())
         o << "<g class=\"seg-labels-row\" data-agent=\"" << xml_escape(tl.agents[i].id)
-          << "\" transform=\"translate(0 " << num(row_y[i] + kBarTop - 1.5) << ")\" fill=\""
-          << fill << "\">" << texts << "</g>\n";
+          << "\" transform=\"translate(0 " << num(row_y[i] + kBarTop - 1.5) << ")\" fill=\"" << fill
+          << "\">" << texts << "</g>\n";
   }
   o << "</g>\n";
 

@@ -12,7 +12,7 @@
 namespace couplet::report {
 
 struct GanttOptions {
-  bool standalone = true;      // an .svg file (XML header, namespace)
+  bool standalone = true;  // an .svg file (XML header, namespace)
   // For the HTML page: the cursor it moves, and bars, ties and marks as one path per agent and
   // kind (the page's script writes their tooltips) rather than an element with a title each.
   bool replay = false;

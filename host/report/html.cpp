@@ -168,7 +168,7 @@ std::string live_table(const scenario::Scenario& s, const Timeline& tl) {
 // (fading with age) or of the whole run, of the chosen kinds of mark and agents.
 std::string filters_html(const scenario::Scenario& s, const Timeline& tl) {
   static constexpr std::pair<const char*, const char*> kSymbols[] = {
-      {"break", "✕ break"},     {"crash", "✕ crash"}, {"repair", "◆ repair"},
+      {"break", "✕ break"},     {"crash", "✕ crash"},     {"repair", "◆ repair"},
       {"warning", "◆ warning"}, {"inherit", "◆ inherit"}, {"model", "◆ model"},
       {"return", "◆ return"}};
   std::set<std::string> present;
@@ -396,7 +396,8 @@ std::string report_html(const RunData& run, const Timeline& tl, const Summary& s
   GanttOptions go;
   go.standalone = false;
   go.replay = true;
-  o << gantt_svg(s, tl, go) << "<div class=\"gantt-tip\" id=\"cp-gantt-tip\"></div></div></section>\n";
+  o << gantt_svg(s, tl, go)
+    << "<div class=\"gantt-tip\" id=\"cp-gantt-tip\"></div></div></section>\n";
   o << "<section class=\"card wide\"><h2>Summary</h2>" << summary_html(s, tl, sum)
     << "</section>\n</main>\n";
   o << "<footer>couplet " << kVersion << " · run directory " << xml_escape(run.dir)

@@ -246,7 +246,8 @@ TEST_CASE("segments, paths and markers are coloured by state") {
   for (const auto& a : data["agents"]) CHECK(a["color"] == group_colour.at(a["id"]));
   for (const auto& g : d.scenario_json["groups"]) {
     bool listed = false;
-    for (const auto& dg : data["groups"]) listed = listed || (dg[0] == g["name"] && dg[1] == g["color"]);
+    for (const auto& dg : data["groups"])
+      listed = listed || (dg[0] == g["name"] && dg[1] == g["color"]);
     CHECK(listed);
   }
   // The page's Gantt bars: one path per agent and state, in that state's colour.

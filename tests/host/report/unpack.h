@@ -71,8 +71,8 @@ inline Unpacked unpack(const nlohmann::json& d) {
     t = 0;
     for (std::size_t i = 0; i + 2 < a["marks"].size(); i += 3) {
       t += a["marks"][i].get<long long>();
-      u.marks.push_back({at(t), d["kinds"][a["marks"][i + 1].get<std::size_t>()][0],
-                         a["marks"][i + 2]});
+      u.marks.push_back(
+          {at(t), d["kinds"][a["marks"][i + 1].get<std::size_t>()][0], a["marks"][i + 2]});
     }
     out.agents.push_back(u);
   }
