@@ -2,9 +2,13 @@
 // Opens a couplet report in headless Chromium through chromedriver (W3C WebDriver over HTTP,
 // Node's built-in modules only) and checks what a person would: the page renders (screenshot not
 // blank), logs no JavaScript error, and dragging the time slider moves the agents on the map and
-// the cursor on the Gantt chart; Play advances the replay.
+// the cursor on the Gantt chart; Play advances the replay. With --history yes (a long run with
+// failures) also what the map shows of the past: at t = 0 no mark of a later event, at a later
+// time exactly the marks of the last window before it, every mark with "whole run", and only the
+// chosen agent's or kinds' marks under the filters.
 //
 // node report_check.js --chromedriver PATH --chromium PATH --report FILE --screenshot OUT.png
+//   [--history yes]
 
 const childProcess = require('child_process');
 const fs = require('fs');
@@ -118,6 +122,73 @@ function pictureStats(png) {
   return { width, height, nonWhite: nonWhite / (width * height), colours: colours.size };
 }
 
+// The map's failure marks as [time, agent, kind, shown] (the page builds them from its data).
+const marksJs =
+  'return Array.from(document.querySelectorAll("#cp-mark-layer .mark")).map(function (m) {' +
+  '  return [parseFloat(m.getAttribute("data-t")), m.getAttribute("data-agent"),' +
+  '          m.getAttribute("data-kind"), m.getAttribute("display") !== "none"]; });';
+// Sets a control as a person would and lets the page react.
+const setControl = (js, selector, value) => js(
+  'var c = document.querySelector(arguments[0]);' +
+  'if (c.type === "checkbox") c.checked = arguments[1]; else c.value = arguments[1];' +
+  'c.dispatchEvent(new Event("change")); return true;', selector, value);
+
+async function historyChecks(js, check) {
+  const span = parseFloat(await js('return document.getElementById("cp-window").value;'));
+  await setControl(js, '#cp-whole-run', false);
+  await js('window.coupletReport.setTime(0);');
+  let marks = await js(marksJs);
+  const future = marks.filter((m) => m[3] && m[0] > 0);
+  check(marks.length >= 50, 'the long run has failure marks on the map (' + marks.length + ')');
+  check(future.length === 0, 'at t = 0 the map shows no mark from the future (' + future.length +
+        ' of ' + marks.length + ' shown)');
+
+  // Just after the middle mark: the marks of the last window before it, and only those.
+  const times = marks.map((m) => m[0]).sort((a, b) => a - b);
+  const t = times[Math.floor(times.length / 2)] + 1;
+  await js('window.coupletReport.setTime(arguments[0]);', t);
+  marks = await js(marksJs);
+  const due = marks.filter((m) => m[0] <= t && m[0] >= t - span);
+  const wrong = marks.filter((m) => m[3] !== (m[0] <= t && m[0] >= t - span));
+  check(due.length > 0 && wrong.length === 0,
+        'at t = ' + t + ' s the map shows the ' + due.length + ' marks of the last ' + span +
+        ' s and no other (' + wrong.length + ' wrong)');
+  const faded = await js('return Array.from(document.querySelectorAll("#cp-mark-layer .mark"))' +
+                         '.filter(function (m) { return m.getAttribute("display") !== "none"; })' +
+                         '.map(function (m) { return parseFloat(m.getAttribute("opacity")); });');
+  check(faded.every((o) => o > 0 && o <= 1),
+        'shown marks fade with age (opacities ' + Math.min(...faded) + '..' + Math.max(...faded) + ')');
+
+  await setControl(js, '#cp-whole-run', true);
+  marks = await js(marksJs);
+  check(marks.every((m) => m[3]), 'with "whole run" every mark of the run is shown (' +
+        marks.filter((m) => m[3]).length + ' of ' + marks.length + ')');
+
+  // The agent filter: only the chosen agent's marks stay.
+  const ids = await js('return Array.from(document.querySelectorAll("#cp-agent-layer .cp-agent"))' +
+                       '.map(function (g) { return g.getAttribute("data-agent"); });');
+  const agent = marks[0][1], index = ids.indexOf(agent);
+  await setControl(js, '#cp-agent-filter', 'a:' + index);
+  marks = await js(marksJs);
+  const mine = marks.filter((m) => m[1] === agent);
+  check(mine.length > 0 && mine.every((m) => m[3]) && marks.every((m) => m[3] === (m[1] === agent)),
+        'the agent filter shows ' + agent + "'s " + mine.length + ' marks and hides the other ' +
+        (marks.length - mine.length));
+  const trails = await js('return Array.from(document.querySelectorAll("#cp-path-layer .whole"))' +
+                          '.filter(function (g) { return g.getAttribute("display") !== "none"; })' +
+                          '.map(function (g) { return g.getAttribute("data-agent"); });');
+  check(trails.length === 1 && trails[0] === agent, 'and only its path (' + trails.join(',') + ')');
+  await setControl(js, '#cp-agent-filter', '');
+
+  // The kind filter: no crash marks once crashes are unticked, the others stay.
+  await setControl(js, '.cp-kind[data-kind=crash]', false);
+  marks = await js(marksJs);
+  check(marks.some((m) => m[2] === 'crash') && marks.every((m) => m[3] === (m[2] !== 'crash')),
+        'unticking "crash" hides the crash marks only');
+  await setControl(js, '.cp-kind[data-kind=crash]', true);
+  await setControl(js, '#cp-whole-run', false);
+}
+
 async function main() {
   const opt = options();
   const failures = [];
@@ -213,6 +284,8 @@ async function main() {
     await js('document.getElementById("cp-play").click();');
     const t2 = await js('return window.coupletReport.time();');
     check(t2 > t, 'Play advanced the replay (' + t + ' -> ' + t2 + ' s)');
+
+    if (opt.history === 'yes') await historyChecks(js, check);
 
     const log = await wd('POST', '/se/log', { type: 'browser' });
     const errors = log.filter((e) => e.level === 'SEVERE');
