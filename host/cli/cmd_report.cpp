@@ -29,8 +29,10 @@ int run_report(const Args& args) {
       "couplet report RUNDIR [-o report.html] [--svg DIR] [--png]",
       "Writes one self-contained HTML file (no network access needed to view it) with the "
       "workspace map and each agent's motion path coloured by state, request-reply links, an "
-      "animated replay, a Gantt chart of agent states and the summary with the verification "
-      "verdict (from RUNDIR/verify.json, else computed from the trace). Prints the paths written.",
+      "animated replay (the map shows failure marks, trails and Reply links of the last minute, "
+      "or of the whole run, filtered by kind and by agent), a Gantt chart of agent states and the "
+      "summary with the verification verdict (from RUNDIR/verify.json, else computed from the "
+      "trace). Prints the paths written.",
       options, positional, args);
   if (!vm) return kExitOk;
   const std::string rundir = (*vm)["rundir"].as<std::string>();
