@@ -30,6 +30,12 @@ constexpr std::size_t kMaxJointAgents = 16;
 // Bound on the (state in SCC, set of agents seen accepting) table of one cycle search.
 constexpr std::uint64_t kMaxCycleTable = std::uint64_t{1} << 27;
 
+// An FTS weight as the agents' planner holds it (single precision, planner::EdgeInput), so a
+// joint cost is a sum of the very weights `couplet plan` sums and the two compare exactly.
+double planner_weight(double metres) {
+  return static_cast<double>(static_cast<float>(metres));
+}
+
 // ---- exact decimal arithmetic, base 10^9 limbs, least significant first ----
 
 using Limbs = std::vector<std::uint32_t>;
@@ -125,7 +131,8 @@ class JointModel {
           for (const FtsEdge& e : gm.fts.out[r])
             for (const automata::BuchiEdge& be : gm.nba->edges[q])
               gm.moves[r * q_count + q].push_back(
-                  {static_cast<std::uint32_t>(e.to * q_count + be.target), e.weight, &be.guard});
+                  {static_cast<std::uint32_t>(e.to * q_count + be.target), planner_weight(e.weight),
+                   &be.guard});
       gm.region_label = region_labels(scenario.workspace, gm.nba->props);
       groups_.push_back(std::move(gm));
     }
@@ -594,6 +601,29 @@ class CycleSearch {
   std::vector<std::uint64_t> touched_;
 };
 
+// The best lasso so far, ranked by total cost, then prefix cost (as in shared/planner/lasso.h;
+// the prefix decides which of two equally cheap lassos is reported).
+struct BestLasso {
+  double total = kInf;
+  double prefix = kInf;
+  std::uint32_t loop = kNone;
+  Cycle cycle;
+
+  [[nodiscard]] bool found() const { return loop != kNone; }
+  // Whether a lasso of this total and prefix cost would replace the best one.
+  [[nodiscard]] bool beaten_by(double t, double p) const {
+    return !found() || t < total || (t == total && p < prefix);
+  }
+  void offer(double p, double alpha, std::uint32_t s, const Cycle& c) {
+    const double t = p + alpha * c.cost;
+    if (!beaten_by(t, p)) return;
+    total = t;
+    prefix = p;
+    loop = s;
+    cycle = c;
+  }
+};
+
 std::string joint_count_context(const Scenario& scenario) {
   return scenario.path.empty() ? std::string("centralized") : scenario.path;
 }
@@ -711,54 +741,60 @@ CentralizedResult solve_centralized(const Scenario& scenario, const std::vector<
       bounds.to_accepting.push_back(distance_from_accepting(back, graph, comp, i));
     }
   }
-  std::vector<double> cycle_bound(graph.size(), 0.0);
-  for (std::uint32_t s = 0; s < graph.size(); ++s) cycle_bound[s] = bounds.remaining(s, s, 0);
+  // Loop states: a joint state where some agent is accepting, in a component that can close a
+  // cycle meeting every agent's accepting states.
   std::vector<std::uint32_t> candidates;
   std::vector<double> lower(graph.size(), kInf);
-  for (std::uint32_t s = 0; s < graph.size(); ++s)
-    if (comp_cyclic[comp[s]] && comp_accepting[comp[s]] == full && cycle_bound[s] < kInf) {
-      candidates.push_back(s);
-      lower[s] = prefix.dist[s] + alpha * cycle_bound[s];
-    }
+  for (std::uint32_t s = 0; s < graph.size(); ++s) {
+    if (graph.accepting[s] == 0 || !comp_cyclic[comp[s]] || comp_accepting[comp[s]] != full)
+      continue;
+    const double bound = bounds.remaining(s, s, graph.accepting[s]);
+    if (bound == kInf) continue;
+    candidates.push_back(s);
+    lower[s] = prefix.dist[s] + alpha * bound;
+  }
   std::sort(candidates.begin(), candidates.end(), [&](std::uint32_t a, std::uint32_t b) {
     if (lower[a] != lower[b]) return lower[a] < lower[b];
     return prefix.dist[a] != prefix.dist[b] ? prefix.dist[a] < prefix.dist[b] : a < b;
   });
 
-  double best = kInf;
-  std::uint32_t best_loop = kNone;
-  Cycle best_cycle_found;
+  // The lowest (total, prefix cost), as shared/planner/lasso.h ranks lassos.
+  BestLasso best;
   CycleSearch cycles(graph, comp, pos, full, bounds);
   for (std::uint32_t s : candidates) {
-    if (lower[s] >= best) break;
+    const double p = prefix.dist[s];
+    if (!best.beaten_by(lower[s], p)) break;  // nor is it by any later candidate
     if (members[comp[s]].size() * (std::uint64_t{full} + 1) > kMaxCycleTable)
       throw UserError(
           ctx + ": the joint product's component of " + std::to_string(members[comp[s]].size()) +
           " states is too large to search for a cycle with " + std::to_string(n) + " agents");
-    const double bound = alpha > 0.0 ? (best - prefix.dist[s]) / alpha : kInf;
-    Cycle c = cycles.run(members[comp[s]], s, bound);
-    if (c.states.empty()) continue;
-    const double total = prefix.dist[s] + alpha * c.cost;
-    if (total < best || best_loop == kNone) {
-      best = total;
-      best_loop = s;
-      best_cycle_found = c;
+    double limit = kInf;
+    if (best.found() && alpha > 0.0) {
+      // Cycles dearer than this cannot win; the slack keeps rounding from discarding a tie with
+      // a lower prefix (the exact comparison decides).
+      limit = (best.total - p) / alpha;
+      limit += limit * 1e-9 + 1e-12;
     }
-    // Every state on the cycle can loop on it too (rotated): one with a cheaper prefix lowers
-    // the bound for the remaining candidates at no search cost.
+    const Cycle c = cycles.run(members[comp[s]], s, limit);
+    if (c.states.empty()) continue;
+    best.offer(p, alpha, s, c);
+    // Every loop state on the cycle can close it too (rotated): one with a cheaper prefix may
+    // win at no search cost, and lowers the bar for the remaining candidates.
     for (std::size_t k = 0; k + 1 < c.states.size(); ++k) {
       const std::uint32_t t = c.states[k];
-      if (prefix.dist[t] + alpha * c.cost < best) {
-        best = prefix.dist[t] + alpha * c.cost;
-        best_loop = t;
-        best_cycle_found.cost = c.cost;
-        best_cycle_found.states.assign(c.states.begin() + static_cast<std::ptrdiff_t>(k) + 1,
-                                       c.states.end());
-        best_cycle_found.states.insert(best_cycle_found.states.end(), c.states.begin(),
-                                       c.states.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-      }
+      if (graph.accepting[t] == 0 ||
+          !best.beaten_by(prefix.dist[t] + alpha * c.cost, prefix.dist[t]))
+        continue;
+      Cycle rotated;
+      rotated.cost = c.cost;
+      rotated.states.assign(c.states.begin() + static_cast<std::ptrdiff_t>(k) + 1, c.states.end());
+      rotated.states.insert(rotated.states.end(), c.states.begin(),
+                            c.states.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+      best.offer(prefix.dist[t], alpha, t, rotated);
     }
   }
+  const std::uint32_t best_loop = best.loop;
+  const Cycle& best_cycle_found = best.cycle;
 
   if (best_loop != kNone) {
     result.found = true;
@@ -789,7 +825,7 @@ CentralizedResult solve_centralized(const Scenario& scenario, const std::vector<
             const std::uint32_t from = model.region(i, pl);
             const std::uint32_t to = model.region(i, l);
             for (const FtsEdge& e : gm.fts.out[from])
-              if (e.to == to) cost += e.weight;
+              if (e.to == to) cost += planner_weight(e.weight);
           }
           prev = s;
         }

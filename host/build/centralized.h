@@ -70,21 +70,27 @@ struct CentralizedResult {
 // The optimal joint lasso. A joint state holds every agent's (region, NBA state); a joint step
 // moves every agent along one edge of its FTS (waiting is the self-loop) and one NBA edge whose
 // guard holds on the global label of the joint state being left, restricted to its task's
-// propositions. The step costs the sum of the agents' edge weights (a waiting agent pays
-// run.self_loop_weight). A joint lasso is a prefix from the initial joint state to some joint
-// state s and a nonempty cycle back to s along which every agent is in an accepting NBA state at
-// least once: generalized Büchi acceptance over agents, searched per set of agents seen
-// accepting (states × 2^agents) rather than degeneralized with a counter, which fixes the order
-// in which a cycle must meet the agents' accepting states and so can miss the cheapest cycle
-// through a given joint state. The optimum minimises
-// cost(prefix) + α·cost(cycle), α = run.suffix_weight, over every loop state s: a Dijkstra gives
-// the prefixes, and the loop states of components that hold every agent's accepting states are
-// tried by increasing lower bound, each with an A* for its cycle, until no bound can beat the
-// best lasso (bounds: per-agent distances to accepting states in the joint graph, and the sum
-// over agents of their distances in relaxations of their own products). Equal optima are broken by
-// that order (bound, prefix cost, state discovery order), so the answer is deterministic. Throws
-// UserError when the joint state count exceeds limits.max_states (with the exact figure) or the
-// reachable graph exceeds limits.max_edges. `per_group[g]` is the NBA of group g's task.
+// propositions. The step costs the sum of the agents' edge weights, each as the agents' planner
+// holds it (single precision; a waiting agent pays run.self_loop_weight).
+//
+// The lasso is `couplet plan`'s (docs/design.md §3.7, §3.12) for a team: a prefix from the initial
+// joint state to a loop state s at which SOME agent is accepting, and a nonempty cycle from s back
+// to s along which every agent is accepting at least once (s itself counts), minimising
+// cost(prefix) + α·cost(cycle), α = run.suffix_weight. It is the lasso of the generalized Büchi
+// product degeneralized from whichever agent's accepting set gives the cheapest one, so the
+// optimum does not depend on the order of the agents; for one agent it is exactly plan_lasso's
+// objective. Equal totals go to the lower prefix cost, as in shared/planner/lasso.h.
+//
+// Search: a Dijkstra gives the prefixes; the candidate loop states (in components that hold
+// every agent's accepting states) are tried by increasing lower bound, each with an A* over
+// (state, set of agents seen accepting) for its cycle, until no bound can beat the best lasso
+// (bounds: per-agent distances to accepting states in the joint graph, and the sum over agents of
+// their distances in relaxations of their own products). Tracking the set rather than
+// degeneralizing with a counter leaves the order in which a cycle meets the agents free. Equal
+// optima are broken by that order (bound, prefix cost, state discovery order), so the answer is
+// deterministic. Throws UserError when the joint state count exceeds limits.max_states (with the
+// exact figure) or the reachable graph exceeds limits.max_edges. `per_group[g]` is the NBA of
+// group g's task.
 [[nodiscard]] CentralizedResult solve_centralized(const scenario::Scenario& scenario,
                                                   const std::vector<automata::Buchi>& per_group,
                                                   const CentralizedLimits& limits = {});

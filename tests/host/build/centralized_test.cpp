@@ -124,7 +124,8 @@ struct JointRef {
 };
 
 // Exhaustive enumeration: every walk of at most `depth` steps from the initial state, every way
-// to read it as prefix + cycle (s_j = s_k, j < k) with all agents accepting on s_j..s_{k-1}.
+// to read it as prefix + cycle (s_j = s_k, j < k) with some agent accepting at the loop state s_k
+// and all agents accepting on s_j..s_{k-1}.
 double enumerate_lassos(const JointRef& ref, int depth, double alpha) {
   const std::uint32_t full = (1u << ref.agents.size()) - 1;
   double best = kInf;
@@ -132,8 +133,9 @@ double enumerate_lassos(const JointRef& ref, int depth, double alpha) {
   std::vector<double> cost{0.0};
   std::function<void()> dfs = [&] {
     const std::size_t k = path.size() - 1;
+    const bool loop_state = ref.accepting(path[k]) != 0;
     std::uint32_t acc = 0;
-    for (std::size_t j = k; j-- > 0;) {
+    for (std::size_t j = k; loop_state && j-- > 0;) {
       acc |= ref.accepting(path[j]);
       if (path[j] == path[k] && acc == full)
         best = std::min(best, cost[j] + alpha * (cost[k] - cost[j]));
@@ -152,8 +154,8 @@ double enumerate_lassos(const JointRef& ref, int depth, double alpha) {
 }
 
 // A straightforward optimum: the reachable joint graph numbered breadth-first, Dijkstra for the
-// prefix, then for every reachable state a Dijkstra over (state, agents seen accepting) for its
-// cheapest cycle; no pruning, no components, no bounds.
+// prefix, then for every reachable state where some agent is accepting a Dijkstra over (state,
+// agents seen accepting) for its cheapest cycle; no pruning, no components, no bounds.
 double reference_optimum(const JointRef& ref, double alpha) {
   using State = JointRef::State;
   const std::uint32_t full = (1u << ref.agents.size()) - 1;
@@ -190,6 +192,7 @@ double reference_optimum(const JointRef& ref, double alpha) {
   double best = kInf;
   std::vector<double> cd(n * sets);
   for (std::size_t s = 0; s < n; ++s) {
+    if (acc[s] == 0) continue;  // not a loop state
     std::fill(cd.begin(), cd.end(), kInf);
     const std::size_t start = s * sets + acc[s];
     cd[start] = 0.0;
@@ -234,7 +237,8 @@ void check_lasso(const JointRef& ref, const build::CentralizedResult& r) {
     }
   }
   CHECK(seq.front() == ref.initial());
-  CHECK(seq.back() == seq[r.prefix_length]);  // the cycle closes on the loop state
+  CHECK(seq.back() == seq[r.prefix_length]);        // the cycle closes on the loop state
+  CHECK(ref.accepting(seq[r.prefix_length]) != 0);  // where some agent is accepting
   double prefix = 0.0, suffix = 0.0;
   for (std::size_t t = 0; t + 1 < len; ++t) {
     bool step = false;
@@ -382,9 +386,9 @@ TEST_CASE(
   CHECK(r.cost == doctest::Approx(reference_optimum(JointRef(s, nbas), 1.0)));
   check_lasso(JointRef(s, nbas), r);
 
-  // []<> a && []<> !a: p2 must leave a and come back, and p1 follows the same letters. The best
-  // loop state is the initial one, where p1 is not accepting: its cycle bound must count the a
-  // that p2 provides, or that loop state would be pruned.
+  // []<> a && []<> !a: p2 must leave a and come back, and p1 reads the same letters; p1 is
+  // accepting only thanks to p2's labels, so its cycle bound must count the a that p2 provides,
+  // or the loop states would be pruned.
   const auto s2 = ScenarioBuilder()
                       .region("x0", 0, 0)
                       .region("a1", 5, 0, {"a"})
@@ -404,10 +408,13 @@ TEST_CASE(
                                                    .build()};
   const build::CentralizedResult r2 = build::solve_centralized(s2, alternate);
   REQUIRE(r2.found);
-  CHECK(r2.prefix_length == 0);
-  // A 3-step cycle from the start (p1 waits 3 x 1; p2 moves 2, waits 1, moves 2) costs 8;
-  // looping after p2's first move instead costs 9.
-  CHECK(r2.cost == doctest::Approx(8.0));
+  // The cheapest cycle, 3 steps through the start (p1 waits 3 x 1; p2 moves 2, waits 1, moves 2:
+  // 8), has nobody accepting at the start, so it cannot close there. Best: 2 steps to p2 back on
+  // a1 with both accepting (6), then the 2-step cycle a1 -> y1 -> a1 (6). The 3-step cycle closed
+  // where both accept (p2 waiting on y1) costs 5 + 8.
+  CHECK(r2.prefix_length == 2);
+  CHECK(r2.prefix_cost == doctest::Approx(6.0));
+  CHECK(r2.cost == doctest::Approx(12.0));
   CHECK(r2.cost == doctest::Approx(reference_optimum(JointRef(s2, alternate), 1.0)));
   check_lasso(JointRef(s2, alternate), r2);
 }
