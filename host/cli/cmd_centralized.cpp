@@ -1,6 +1,7 @@
 // `couplet centralized SCENARIO [--max-states N] [--json]`: the paper's centralized baseline, the
 // joint product of all agents' models under true global labels, searched for an optimal joint
-// lasso. It prints the joint state count first and refuses products above --max-states.
+// lasso of `plan`'s kind (docs/design.md §3.12). It prints the joint state count first and
+// refuses products above --max-states.
 #include <cstdint>
 #include <iostream>
 #include <stdexcept>
@@ -46,8 +47,11 @@ int run_centralized(const Args& args) {
   const auto vm = parse_args(kUsage,
                              "Builds the joint product of every agent's FTS and Büchi automaton "
                              "with the true global labels (no couple-edges) and searches it for an "
-                             "optimal joint lasso: the baseline the decentralized planner is "
-                             "compared against. Exit 1 when no joint lasso exists.",
+                             "optimal joint lasso: a prefix to a joint state where some agent is "
+                             "accepting and a cycle back to it on which every agent is accepting, "
+                             "minimising cost(prefix) + α·cost(cycle); for one agent, exactly "
+                             "`couplet plan`'s objective. The baseline the decentralized planner "
+                             "is compared against. Exit 1 when no joint lasso exists.",
                              options, positional, args);
   if (!vm) return kExitOk;
   if (!vm->count("scenario"))
