@@ -624,6 +624,130 @@ struct BestLasso {
   }
 };
 
+// The optimal joint lasso (centralized.h) over the candidate loop states, given the prefixes,
+// the components and the cycle bounds. Throws UserError when a cycle search would be too large.
+BestLasso search_lassos(const JointGraph& graph, const ShortestPaths& prefix,
+                        const std::vector<std::uint32_t>& comp, std::uint32_t comp_count,
+                        const AcceptingDistances& bounds, std::size_t n, double alpha,
+                        const std::string& ctx) {
+  const std::uint32_t full = static_cast<std::uint32_t>((std::uint64_t{1} << n) - 1);
+  // A component can hold a lasso's cycle when it has an internal edge and every agent is
+  // accepting in one of its states.
+  std::vector<std::uint32_t> comp_accepting(comp_count, 0);
+  std::vector<bool> comp_cyclic(comp_count, false);
+  std::vector<std::vector<std::uint32_t>> members(comp_count);
+  std::vector<std::uint32_t> pos(graph.size(), 0);
+  for (std::uint32_t s = 0; s < graph.size(); ++s) {
+    comp_accepting[comp[s]] |= graph.accepting[s];
+    pos[s] = static_cast<std::uint32_t>(members[comp[s]].size());
+    members[comp[s]].push_back(s);
+    for (std::uint64_t e = graph.offsets[s]; e < graph.offsets[s + 1]; ++e)
+      if (comp[graph.targets[e]] == comp[s]) comp_cyclic[comp[s]] = true;
+  }
+  // Loop states: a joint state where some agent is accepting, in a component that can close a
+  // cycle meeting every agent's accepting states.
+  std::vector<std::uint32_t> candidates;
+  std::vector<double> lower(graph.size(), kInf);
+  for (std::uint32_t s = 0; s < graph.size(); ++s) {
+    if (graph.accepting[s] == 0 || !comp_cyclic[comp[s]] || comp_accepting[comp[s]] != full)
+      continue;
+    const double bound = bounds.remaining(s, s, graph.accepting[s]);
+    if (bound == kInf) continue;
+    candidates.push_back(s);
+    lower[s] = prefix.dist[s] + alpha * bound;
+  }
+  std::sort(candidates.begin(), candidates.end(), [&](std::uint32_t a, std::uint32_t b) {
+    if (lower[a] != lower[b]) return lower[a] < lower[b];
+    return prefix.dist[a] != prefix.dist[b] ? prefix.dist[a] < prefix.dist[b] : a < b;
+  });
+
+  // The lowest (total, prefix cost), as shared/planner/lasso.h ranks lassos.
+  BestLasso best;
+  CycleSearch cycles(graph, comp, pos, full, bounds);
+  for (std::uint32_t s : candidates) {
+    const double p = prefix.dist[s];
+    if (!best.beaten_by(lower[s], p)) break;  // nor is it by any later candidate
+    if (members[comp[s]].size() * (std::uint64_t{full} + 1) > kMaxCycleTable)
+      throw UserError(
+          ctx + ": the joint product's component of " + std::to_string(members[comp[s]].size()) +
+          " states is too large to search for a cycle with " + std::to_string(n) + " agents");
+    double limit = kInf;
+    if (best.found() && alpha > 0.0) {
+      // Cycles dearer than this cannot win; the slack keeps rounding from discarding a tie with
+      // a lower prefix (the exact comparison decides).
+      limit = (best.total - p) / alpha;
+      limit += limit * 1e-9 + 1e-12;
+    }
+    const Cycle c = cycles.run(members[comp[s]], s, limit);
+    if (c.states.empty()) continue;
+    best.offer(p, alpha, s, c);
+    // Every loop state on the cycle can close it too (rotated): one with a cheaper prefix may
+    // win at no search cost, and lowers the bar for the remaining candidates.
+    for (std::size_t k = 0; k + 1 < c.states.size(); ++k) {
+      const std::uint32_t t = c.states[k];
+      if (graph.accepting[t] == 0 ||
+          !best.beaten_by(prefix.dist[t] + alpha * c.cost, prefix.dist[t]))
+        continue;
+      Cycle rotated;
+      rotated.cost = c.cost;
+      rotated.states.assign(c.states.begin() + static_cast<std::ptrdiff_t>(k) + 1, c.states.end());
+      rotated.states.insert(rotated.states.end(), c.states.begin(),
+                            c.states.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+      best.offer(prefix.dist[t], alpha, t, rotated);
+    }
+  }
+  return best;
+}
+
+// Fills result's costs and every agent's share of the lasso `best`.
+void write_lasso(const Scenario& scenario, const JointModel& model, const JointGraph& graph,
+                 const ShortestPaths& prefix, const BestLasso& best, double alpha,
+                 CentralizedResult& result) {
+  const std::size_t n = model.agents().size();
+  const std::uint32_t best_loop = best.loop;
+  const Cycle& best_cycle_found = best.cycle;
+  if (best_loop != kNone) {
+    result.found = true;
+    std::vector<std::uint32_t> path;
+    for (std::uint32_t s = best_loop; s != kNone; s = prefix.pred[s]) path.push_back(s);
+    std::reverse(path.begin(), path.end());
+    result.prefix_cost = prefix.dist[best_loop];
+    result.suffix_cost = best_cycle_found.cost;
+    result.cost = result.prefix_cost + alpha * result.suffix_cost;
+    result.prefix_length = path.size() - 1;
+    result.suffix_length = best_cycle_found.states.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const JointAgent& ja = model.agents()[i];
+      AgentLasso lasso;
+      lasso.agent = ja.id;
+      lasso.group = scenario.groups[ja.group].name;
+      const GroupModel& gm = model.group(ja.group);
+      auto visit = [&](const std::vector<std::uint32_t>& states, std::uint32_t before,
+                       std::vector<std::string>& names, std::vector<std::uint32_t>& qs,
+                       double& cost) {
+        std::uint32_t prev = before;
+        for (std::uint32_t s : states) {
+          const std::uint32_t l = model.local(graph.codes[s], i);
+          names.push_back(scenario.workspace.regions[model.global_region(i, l)].id);
+          qs.push_back(model.buchi(i, l));
+          if (prev != kNone) {
+            const std::uint32_t pl = model.local(graph.codes[prev], i);
+            const std::uint32_t from = model.region(i, pl);
+            const std::uint32_t to = model.region(i, l);
+            for (const FtsEdge& e : gm.fts.out[from])
+              if (e.to == to) cost += planner_weight(e.weight);
+          }
+          prev = s;
+        }
+      };
+      visit(path, kNone, lasso.prefix, lasso.prefix_buchi, lasso.prefix_cost);
+      visit(best_cycle_found.states, best_loop, lasso.suffix, lasso.suffix_buchi,
+            lasso.suffix_cost);
+      result.agents.push_back(std::move(lasso));
+    }
+  }
+}
+
 std::string joint_count_context(const Scenario& scenario) {
   return scenario.path.empty() ? std::string("centralized") : scenario.path;
 }
@@ -704,24 +828,9 @@ CentralizedResult solve_centralized(const Scenario& scenario, const std::vector<
   result.reachable_states = graph.size();
   result.reachable_edges = graph.targets.size();
   const std::size_t n = model.agents().size();
-  const std::uint32_t full = static_cast<std::uint32_t>((std::uint64_t{1} << n) - 1);
-
   const ShortestPaths prefix = dijkstra(graph, 0);
   std::uint32_t comp_count = 0;
   const std::vector<std::uint32_t> comp = components(graph, comp_count);
-  // A component can hold a lasso's cycle when it has an internal edge and every agent is
-  // accepting in one of its states.
-  std::vector<std::uint32_t> comp_accepting(comp_count, 0);
-  std::vector<bool> comp_cyclic(comp_count, false);
-  std::vector<std::vector<std::uint32_t>> members(comp_count);
-  std::vector<std::uint32_t> pos(graph.size(), 0);
-  for (std::uint32_t s = 0; s < graph.size(); ++s) {
-    comp_accepting[comp[s]] |= graph.accepting[s];
-    pos[s] = static_cast<std::uint32_t>(members[comp[s]].size());
-    members[comp[s]].push_back(s);
-    for (std::uint64_t e = graph.offsets[s]; e < graph.offsets[s + 1]; ++e)
-      if (comp[graph.targets[e]] == comp[s]) comp_cyclic[comp[s]] = true;
-  }
   // Lower bounds on the cycle through s: in the joint graph, for every agent, the way from s to
   // one of its accepting states and back; in the relaxed products, the sum over agents of their
   // own such ways. Candidates are tried by increasing prefix + α·bound, so the search stops at
@@ -741,101 +850,8 @@ CentralizedResult solve_centralized(const Scenario& scenario, const std::vector<
       bounds.to_accepting.push_back(distance_from_accepting(back, graph, comp, i));
     }
   }
-  // Loop states: a joint state where some agent is accepting, in a component that can close a
-  // cycle meeting every agent's accepting states.
-  std::vector<std::uint32_t> candidates;
-  std::vector<double> lower(graph.size(), kInf);
-  for (std::uint32_t s = 0; s < graph.size(); ++s) {
-    if (graph.accepting[s] == 0 || !comp_cyclic[comp[s]] || comp_accepting[comp[s]] != full)
-      continue;
-    const double bound = bounds.remaining(s, s, graph.accepting[s]);
-    if (bound == kInf) continue;
-    candidates.push_back(s);
-    lower[s] = prefix.dist[s] + alpha * bound;
-  }
-  std::sort(candidates.begin(), candidates.end(), [&](std::uint32_t a, std::uint32_t b) {
-    if (lower[a] != lower[b]) return lower[a] < lower[b];
-    return prefix.dist[a] != prefix.dist[b] ? prefix.dist[a] < prefix.dist[b] : a < b;
-  });
-
-  // The lowest (total, prefix cost), as shared/planner/lasso.h ranks lassos.
-  BestLasso best;
-  CycleSearch cycles(graph, comp, pos, full, bounds);
-  for (std::uint32_t s : candidates) {
-    const double p = prefix.dist[s];
-    if (!best.beaten_by(lower[s], p)) break;  // nor is it by any later candidate
-    if (members[comp[s]].size() * (std::uint64_t{full} + 1) > kMaxCycleTable)
-      throw UserError(
-          ctx + ": the joint product's component of " + std::to_string(members[comp[s]].size()) +
-          " states is too large to search for a cycle with " + std::to_string(n) + " agents");
-    double limit = kInf;
-    if (best.found() && alpha > 0.0) {
-      // Cycles dearer than this cannot win; the slack keeps rounding from discarding a tie with
-      // a lower prefix (the exact comparison decides).
-      limit = (best.total - p) / alpha;
-      limit += limit * 1e-9 + 1e-12;
-    }
-    const Cycle c = cycles.run(members[comp[s]], s, limit);
-    if (c.states.empty()) continue;
-    best.offer(p, alpha, s, c);
-    // Every loop state on the cycle can close it too (rotated): one with a cheaper prefix may
-    // win at no search cost, and lowers the bar for the remaining candidates.
-    for (std::size_t k = 0; k + 1 < c.states.size(); ++k) {
-      const std::uint32_t t = c.states[k];
-      if (graph.accepting[t] == 0 ||
-          !best.beaten_by(prefix.dist[t] + alpha * c.cost, prefix.dist[t]))
-        continue;
-      Cycle rotated;
-      rotated.cost = c.cost;
-      rotated.states.assign(c.states.begin() + static_cast<std::ptrdiff_t>(k) + 1, c.states.end());
-      rotated.states.insert(rotated.states.end(), c.states.begin(),
-                            c.states.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-      best.offer(prefix.dist[t], alpha, t, rotated);
-    }
-  }
-  const std::uint32_t best_loop = best.loop;
-  const Cycle& best_cycle_found = best.cycle;
-
-  if (best_loop != kNone) {
-    result.found = true;
-    std::vector<std::uint32_t> path;
-    for (std::uint32_t s = best_loop; s != kNone; s = prefix.pred[s]) path.push_back(s);
-    std::reverse(path.begin(), path.end());
-    result.prefix_cost = prefix.dist[best_loop];
-    result.suffix_cost = best_cycle_found.cost;
-    result.cost = result.prefix_cost + alpha * result.suffix_cost;
-    result.prefix_length = path.size() - 1;
-    result.suffix_length = best_cycle_found.states.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const JointAgent& ja = model.agents()[i];
-      AgentLasso lasso;
-      lasso.agent = ja.id;
-      lasso.group = scenario.groups[ja.group].name;
-      const GroupModel& gm = model.group(ja.group);
-      auto visit = [&](const std::vector<std::uint32_t>& states, std::uint32_t before,
-                       std::vector<std::string>& names, std::vector<std::uint32_t>& qs,
-                       double& cost) {
-        std::uint32_t prev = before;
-        for (std::uint32_t s : states) {
-          const std::uint32_t l = model.local(graph.codes[s], i);
-          names.push_back(scenario.workspace.regions[model.global_region(i, l)].id);
-          qs.push_back(model.buchi(i, l));
-          if (prev != kNone) {
-            const std::uint32_t pl = model.local(graph.codes[prev], i);
-            const std::uint32_t from = model.region(i, pl);
-            const std::uint32_t to = model.region(i, l);
-            for (const FtsEdge& e : gm.fts.out[from])
-              if (e.to == to) cost += planner_weight(e.weight);
-          }
-          prev = s;
-        }
-      };
-      visit(path, kNone, lasso.prefix, lasso.prefix_buchi, lasso.prefix_cost);
-      visit(best_cycle_found.states, best_loop, lasso.suffix, lasso.suffix_buchi,
-            lasso.suffix_cost);
-      result.agents.push_back(std::move(lasso));
-    }
-  }
+  const BestLasso best = search_lassos(graph, prefix, comp, comp_count, bounds, n, alpha, ctx);
+  write_lasso(scenario, model, graph, prefix, best, alpha, result);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
