@@ -530,6 +530,28 @@ TEST_CASE("the centralized optimum equals a straightforward reference on 300 ran
   CHECK(found < 300);
 }
 
+TEST_CASE("the centralized optimum does not depend on the order of the groups") {
+  // The loop state needs some agent accepting, not a fixed one, so listing the groups the other
+  // way round gives the same figure.
+  std::mt19937 rng(20261218);
+  int found = 0;
+  for (int i = 0; i < 200; ++i) {
+    CAPTURE(i);
+    const Random inst = random_instance(rng);
+    Random flipped = inst;
+    std::reverse(flipped.s.groups.begin(), flipped.s.groups.end());
+    std::reverse(flipped.nbas.begin(), flipped.nbas.end());
+    const build::CentralizedResult r = build::solve_centralized(inst.s, inst.nbas);
+    const build::CentralizedResult f = build::solve_centralized(flipped.s, flipped.nbas);
+    REQUIRE(r.found == f.found);
+    if (!r.found) continue;
+    ++found;
+    CHECK(r.cost == f.cost);
+    CHECK(r.prefix_cost == f.prefix_cost);
+  }
+  CHECK(found > 30);
+}
+
 TEST_CASE("Lemma 2 in practice: each agent's part of the joint lasso is a lasso of its C_n") {
   // The depot's door in miniature: a collector crosses d (leaving it needs o and o2) between g
   // and r; two switch holders with patrol tasks hold o and o2.
