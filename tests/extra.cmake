@@ -48,3 +48,9 @@ foreach(check core failures)
   set_tests_properties(spec_protocol_${check} PROPERTIES LABELS spec TIMEOUT 300
                        SKIP_RETURN_CODE 77)
 endforeach()
+
+# `couplet translate --spin` checked by Spin (tests/host/automata/spin, label `spec`): skipped (77)
+# without spin.
+if(TEST host_automata_spin)
+  set_tests_properties(host_automata_spin PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "host/automata/translate.h"
+#include "host/build/task.h"
 #include "host/image/image_writer.h"
 #include "host/util/measure.h"
 
@@ -54,7 +54,7 @@ BuildResult build_models(const scenario::Scenario& s, bool images) {
   std::vector<automata::Buchi> nbas;
   for (std::size_t g = 0; g < s.groups.size(); ++g) {
     const auto t0 = std::chrono::steady_clock::now();
-    out.groups[g].nba = automata::translate(s.groups[g].task);
+    out.groups[g].nba = task_automaton(s.groups[g]);
     out.groups[g].translate_seconds = seconds_since(t0);
     nbas.push_back(out.groups[g].nba);
   }

@@ -13,7 +13,7 @@
 #include "host/cli/command.h"
 #include "host/util/error.h"
 
-#include "host/automata/translate.h"
+#include "host/build/task.h"
 #include "host/scenario/loader.h"
 
 namespace couplet::cli {
@@ -61,7 +61,7 @@ int run_centralized(const Args& args) {
   std::vector<automata::Buchi> per_group;
   for (std::size_t g = 0; g < sc.groups.size(); ++g) {
     try {
-      per_group.push_back(automata::translate(sc.groups[g].task));
+      per_group.push_back(build::task_automaton(sc.groups[g]));
     } catch (const UserError& e) {
       throw UserError(sc.path + ": /groups/" + std::to_string(g) + "/task: " + e.what());
     }

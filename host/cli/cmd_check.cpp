@@ -189,6 +189,7 @@ json to_json(const sc::Scenario& s, const std::vector<GroupFacts>& facts,
                              {"remote", facts[i].remote},
                              {"color", g.color},
                              {"unreachable", unreachable}});
+    if (!g.task_hoa.empty()) out["groups"].back()["task_hoa"] = g.task_hoa;
     if (graph) {
       json members = json::array();
       for (auto r : g.regions) members.push_back(rid(s, r));
@@ -247,7 +248,7 @@ void print_text(const sc::Scenario& s, const std::vector<GroupFacts>& facts,
               << "  agents (" << g.agents.size() << "): " << join(agents, ", ") << "\n"
               << "  speed " << format_number(g.speed) << " m/s, importance " << g.importance
               << ", inherits: " << list_or_none(g.inherits) << "\n"
-              << "  task: " << g.task << "\n"
+              << "  task: " << (g.task_hoa.empty() ? g.task : "HOA file " + g.task_hoa) << "\n"
               << "  propositions: local " << list_or_none(facts[i].local) << "; remote "
               << list_or_none(facts[i].remote) << "\n";
   }

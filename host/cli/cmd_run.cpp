@@ -29,15 +29,18 @@ void write_scenario_copy(const std::string& from, const std::string& to,
   std::ifstream in(from);
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) throw UserError(from + ": cannot read the scenario again");
-  if (j.contains("workspace") && j["workspace"].is_object() && j["workspace"].contains("map") &&
-      j["workspace"]["map"].is_string()) {
-    const std::filesystem::path map = j["workspace"]["map"].get<std::string>();
-    if (map.is_relative())
-      j["workspace"]["map"] =
-          std::filesystem::absolute(std::filesystem::path(from).parent_path() / map)
-              .lexically_normal()
-              .string();
-  }
+  // Files the scenario names relative to itself must still be found from the run directory.
+  const auto absolute = [&](nlohmann::ordered_json& v, const char* key) {
+    if (!v.is_object() || !v.contains(key) || !v[key].is_string()) return;
+    const std::filesystem::path file = v[key].get<std::string>();
+    if (file.is_relative())
+      v[key] = std::filesystem::absolute(std::filesystem::path(from).parent_path() / file)
+                   .lexically_normal()
+                   .string();
+  };
+  if (j.contains("workspace")) absolute(j["workspace"], "map");
+  if (j.contains("groups") && j["groups"].is_array())
+    for (auto& g : j["groups"]) absolute(g, "task_hoa");
   if (failures.empty())
     j.erase("failures");
   else

@@ -1,5 +1,5 @@
-// `couplet translate`: LTL formula(s) to Büchi automata, printed as HOA (default), DOT, JSON or
-// one line of sizes.
+// `couplet translate`: LTL formula(s) to Büchi automata, printed as HOA (default), a Spin never
+// claim, DOT, JSON or one line of sizes.
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -8,6 +8,7 @@
 #include "host/automata/dot.h"
 #include "host/automata/hoa.h"
 #include "host/automata/json.h"
+#include "host/automata/never_claim.h"
 #include "host/automata/translate.h"
 #include "host/cli/command.h"
 #include "host/util/error.h"
@@ -17,7 +18,7 @@ namespace couplet::cli {
 
 namespace {
 
-enum class Format { kHoa, kDot, kJson, kStats };
+enum class Format { kHoa, kSpin, kDot, kJson, kStats };
 
 struct Job {
   std::string text;
@@ -33,8 +34,10 @@ std::optional<std::string> run_one(const Job& job, Format format, bool batch,
   const ltl::ParseResult parsed = ltl::parse(job.text, arena);
   if (!parsed.ok()) return "invalid formula: " + ltl::format_error(parsed.errors.front(), job.text);
   automata::Buchi b;
+  std::string claim;
   try {
     b = automata::translate(parsed, options);
+    if (format == Format::kSpin) claim = automata::write_never_claim(b, job.text);
   } catch (const UserError& e) {
     return std::string(e.what());
   }
@@ -43,6 +46,9 @@ std::optional<std::string> run_one(const Job& job, Format format, bool batch,
   switch (format) {
     case Format::kHoa:
       std::cout << automata::write_hoa(b, job.text);
+      break;
+    case Format::kSpin:
+      std::cout << claim;
       break;
     case Format::kDot:
       std::cout << automata::write_dot(b, job.text);
@@ -87,7 +93,10 @@ int run_translate(const Args& args) {
   po::options_description opts("options");
   opts.add_options()("formula", po::value<std::string>(), "the LTL formula (quote it)")(
       "file,F", po::value<std::string>(), "read formulas from FILE, one per line ('-': stdin)")(
-      "hoa", "HOA v1 output (the default)")("dot", "Graphviz DOT output")(
+      "hoa", "HOA v1 output (the default)")(
+      "spin",
+      "a Spin never claim accepting the formula, laid out as ltl2ba prints it (give it "
+      "the negated property, as with spin -f / ltl2ba -f)")("dot", "Graphviz DOT output")(
       "json", "JSON output (one object per line with -F)")(
       "stats", "one line: states, edges, accepting states, propositions, time")(
       "no-simplify", "translate the formula as written (no rewriting)")(
@@ -95,20 +104,22 @@ int run_translate(const Args& args) {
   po::positional_options_description pos;
   pos.add("formula", 1);
   const auto vm = parse_args(
-      "couplet translate 'FORMULA' [--hoa|--dot|--json|--stats]  |  couplet translate -F FILE",
+      "couplet translate 'FORMULA' [--hoa|--spin|--dot|--json|--stats]  |  couplet translate -F "
+      "FILE",
       "Translates LTL (Spin, Spot or ltl2ba syntax) to a state-based Büchi automaton.\n"
       "Blank lines and lines starting with # are skipped in FILE.",
       opts, pos, args);
   if (!vm) return kExitOk;
   Format format = Format::kHoa;
   int chosen = 0;
-  for (auto [name, f] : {std::pair{"hoa", Format::kHoa}, std::pair{"dot", Format::kDot},
-                         std::pair{"json", Format::kJson}, std::pair{"stats", Format::kStats}})
+  for (auto [name, f] : {std::pair{"hoa", Format::kHoa}, std::pair{"spin", Format::kSpin},
+                         std::pair{"dot", Format::kDot}, std::pair{"json", Format::kJson},
+                         std::pair{"stats", Format::kStats}})
     if (vm->count(name)) {
       format = f;
       ++chosen;
     }
-  if (chosen > 1) throw UserError("choose one of --hoa, --dot, --json and --stats");
+  if (chosen > 1) throw UserError("choose one of --hoa, --spin, --dot, --json and --stats");
   const bool has_formula = vm->count("formula") > 0, has_file = vm->count("file") > 0;
   if (has_formula == has_file)
     throw UserError(has_formula
@@ -135,7 +146,8 @@ int run_translate(const Args& args) {
 }
 
 const bool registered = register_command(
-    {"translate", "translate LTL formulas to Büchi automata (HOA, DOT, JSON)", &run_translate});
+    {"translate", "translate LTL formulas to Büchi automata (HOA, Spin never claim, DOT, JSON)",
+     &run_translate});
 
 }  // namespace
 

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "host/automata/translate.h"
+#include "host/build/task.h"
 #include "host/cli/command.h"
 #include "host/run/rundir.h"
 #include "host/scenario/loader.h"
@@ -101,7 +101,7 @@ int run_verify(const Args& args) {
   }
   const auto s = scenario::load_scenario(scenario_path);
   std::vector<automata::Buchi> nbas;
-  for (const auto& g : s.groups) nbas.push_back(automata::translate(g.task));
+  for (const auto& g : s.groups) nbas.push_back(build::task_automaton(g));
   const std::string trace_path = (rundir / "trace.jsonl").string();
   const trace::Journal journal = read_events(trace_path);
   check_scenario(journal.events, trace_path, scenario_path);

@@ -1,5 +1,7 @@
-// Formulas back to text, in Spot's syntax (G F X & | U R W M, constants 1 and 0) or Spin's
-// ([] <> X && || U V W, true and false). The output parses back to the same formula.
+// Formulas back to text, in Spot's syntax (G F X & | U R W M ^, constants 1 and 0) or Spin's
+// ([] <> X && || U V W, true and false). Spot text parses back to the same formula. Spin has no
+// M and no xor, so Spin text writes a M b as b U (a && b) and a ^ b as !(a <-> b): it parses back
+// to an equivalent formula, not the same one.
 #pragma once
 
 #include <string>

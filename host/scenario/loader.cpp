@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "host/automata/hoa.h"
 #include "host/scenario/analysis.h"
 #include "host/scenario/grid_map.h"
 #include "host/scenario/input_file.h"
@@ -436,6 +437,31 @@ class Loader {
     }
   }
 
+  // A group's task: LTL in "task", or an automaton in the HOA file "task_hoa" names (relative to
+  // the scenario file); exactly one of the two.
+  void task(const json& v, const std::string& ptr, Group& g) const {
+    const bool ltl = v.contains("task"), hoa = v.contains("task_hoa");
+    if (ltl == hoa) {
+      fail(ptr, ltl ? "a group has either 'task' (LTL) or 'task_hoa' (an HOA file), not both"
+                    : "missing required key 'task' (or 'task_hoa') in a group");
+    }
+    if (ltl) {
+      g.task = string(v.at("task"), json_child(ptr, "task"), false);
+      return;
+    }
+    const std::string hp = json_child(ptr, "task_hoa");
+    const std::string path = string(v.at("task_hoa"), hp, false);
+    const fs::path rel(path);
+    g.task_hoa =
+        rel.is_absolute() || base_dir_.empty() ? path : (fs::path(base_dir_) / rel).string();
+    try {
+      g.automaton =
+          automata::read_hoa_automaton(read_input_file(g.task_hoa, "HOA file"), g.task_hoa);
+    } catch (const UserError& e) {
+      fail(hp, e.what());
+    }
+  }
+
   void grid_workspace(const json& v, const std::string& ptr) {
     object(v, ptr, "a grid workspace", {"map"}, {"connectivity", "cell_size", "labels"});
     Workspace& ws = sc_.workspace;
@@ -545,8 +571,8 @@ class Loader {
     std::unordered_map<std::string, std::size_t> names;
     for (std::size_t i = 0; i < a.size(); ++i) {
       const std::string p = json_child(ptr, i);
-      object(a[i], p, "a group", {"name", "workspace", "task", "agents"},
-             {"speed", "importance", "inherits", "color"});
+      object(a[i], p, "a group", {"name", "workspace", "agents"},
+             {"task", "task_hoa", "speed", "importance", "inherits", "color"});
       Group g;
       const std::string np = json_child(p, "name");
       g.name = string(a[i].at("name"), np, false);
@@ -559,7 +585,7 @@ class Loader {
       }
       names.emplace(g.name, i);
       g.regions = partial_workspace(a[i].at("workspace"), json_child(p, "workspace"));
-      g.task = string(a[i].at("task"), json_child(p, "task"), false);
+      task(a[i], p, g);
       if (a[i].contains("speed")) {
         g.speed = speed(a[i].at("speed"), json_child(p, "speed"));
       }

@@ -83,24 +83,24 @@ TEST_CASE("the reader takes general labels, comments and all-accepting automata"
   CHECK_FALSE(accepts(b, {{}, {0b00}}));
 }
 
-TEST_CASE("malformed HOA is a UserError naming the line") {
+TEST_CASE("malformed HOA is a UserError naming the line and column") {
   struct Bad {
     const char* text;
     const char* fragment;
   };
   const Bad rows[] = {
-      {"HOA: v2\n", "line 1: expected version v1"},
+      {"HOA: v2\n", "line 1, column 6: expected version v1"},
       {"HOA: v1\nStates: 1\nStart: 0\nAP: 0\n--BODY--\n", "missing Acceptance"},
-      {"HOA: v1\nStates: 1\nStart: 0\nAP: 0\nAcceptance: 2 Inf(0)&Inf(1)\n", "only Buchi"},
+      {"HOA: v1\nStates: 1\nStart: 0\nAP: 0\nAcceptance: 2 Inf(0)|Inf(1)\n",
+       "unsupported acceptance"},
       {"HOA: v1\nStates: 1\nStart: 0\nAP: 1 \"a\"\nAcceptance: 1 Inf(0)\n--BODY--\nState: 0\n[1] "
        "0\n--END--",
-       "line 8: proposition index out of range"},
+       "line 8, column 2: proposition index out of range"},
       {"HOA: v1\nStates: 1\nStart: 0\nAP: 0\nAcceptance: 1 Inf(0)\n--BODY--\nState: 0\n[t] "
        "3\n--END--",
        "edge target out of range"},
-      {"HOA: v1\nStates: 1\nStart: 0\nAP: 0\nAcceptance: 1 Inf(0)\n--BODY--\nState: 0\n[t] 0 "
-       "{0}\n--END--",
-       "transition-based"},
+      {"HOA: v1\nStates: 1\nStart: 0\nAP: 0\nAcceptance: 1 Inf(0)\n--BODY--\nState: 0\n0\n--END--",
+       "implicit labels"},
       {"HOA: v1\nStates: 1\nStart: 0\nAP: 0\nAcceptance: 1 Inf(0)\n--BODY--\nState: 0\n[t 0\n",
        "expected ']'"},
       {"HOA: v1\nStates: 1\nStart: 0\nAP: 1 \"a\nAcceptance: 1 Inf(0)\n", "unterminated string"},
