@@ -76,8 +76,8 @@ TEST_CASE("state marks of a generalized automaton count for every edge leaving t
   // Set 0 on state 1 (a was read), set 1 on the edge that reads b.
   const std::string text =
       "HOA: v1\nStates: 2\nStart: 0\nAP: 2 \"a\" \"b\"\nAcceptance: 2 Inf(0)&Inf(1)\n--BODY--\n"
-      "State: 0\n[0] 1\n[!0&1] 0 {1}\n[!0&!1] 0\n"
-      "State: 1 {0}\n[0] 1\n[!0&1] 0 {1}\n[!0&!1] 0\n--END--\n";
+      "State: 0\n[0&1] 1 {1}\n[0&!1] 1\n[!0&1] 0 {1}\n[!0&!1] 0\n"
+      "State: 1 {0}\n[0&1] 1 {1}\n[0&!1] 1\n[!0&1] 0 {1}\n[!0&!1] 0\n--END--\n";
   same_language(read_hoa_automaton(text), "[]<> a && []<> b", 0);
 }
 

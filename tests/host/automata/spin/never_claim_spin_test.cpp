@@ -177,10 +177,10 @@ std::string with_t0_init(std::string claim) {
 TEST_CASE("the claim is laid out as ltl2ba prints it") {
   require_spin();
   const std::string gf = claim_of("[]<> p");
-  CHECK(gf.rfind("never { /* []<> p */\nT0_init:\n\tif\n", 0) == 0);
-  CHECK(gf.find("\tfi;\naccept_S") != std::string::npos);
-  CHECK(gf.find(":: (p) -> goto accept_S") != std::string::npos);
-  CHECK(gf.find(":: (1) -> goto T0_init") != std::string::npos);
+  CHECK(gf.rfind("never { /* []<> p */\naccept_init:\n\tif\n", 0) == 0);
+  CHECK(gf.find(":: (p) -> goto accept_init\n") != std::string::npos);
+  CHECK(gf.find(":: (1) -> goto T0_S1\n\tfi;\nT0_S1:\n\tif\n") != std::string::npos);
+  CHECK(claim_of("[]<> p && !p").rfind("never { /* []<> p && !p */\nT0_init:\n", 0) == 0);
   CHECK(gf.substr(gf.size() - 2) == "}\n");
   const std::string f = claim_of("<> (p && !q)");
   CHECK(f.find(":: (p && !q) -> goto accept_all\n") != std::string::npos);
