@@ -33,6 +33,11 @@ if(COUPLET_SANITIZE_THREAD)
   add_link_options(-fsanitize=thread)
 endif()
 
+# Debian's interpreter when there is one: a pyenv or venv `python3` earlier on PATH has neither
+# python3-dev nor the Debian packages the Python module and its tests use.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python 3 interpreter")
+endif()
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -63,3 +68,5 @@ couplet_firmware_rules(couplet-agent)
 
 enable_testing()
 add_subdirectory(tests)
+# `import couplet` (python/), when Python's development headers and pybind11 are present.
+add_subdirectory(python)

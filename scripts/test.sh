@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 # Test-only tools: clang's libFuzzer runtime for the decoder fuzz run; Python 3 for the script
 # checks (citations, configs); the JSON Schema validator that checks configs/ against
 # configs/schema.json; Spin for the protocol model (spec/).
-test_packages=(clang-14 libclang-rt-14-dev python3 python3-jsonschema spin)
+test_packages=(clang-14 libclang-rt-14-dev python3 python3-jsonschema spin python3-pytest)
 missing=()
 for p in "${test_packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
