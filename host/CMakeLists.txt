@@ -5,6 +5,10 @@ list(FILTER COUPLET_HOST_SOURCES EXCLUDE REGEX "/host/cli/")
 add_library(couplet_host STATIC ${COUPLET_HOST_SOURCES})
 target_link_libraries(couplet_host PUBLIC couplet_shared Eigen3::Eigen nlohmann_json::nlohmann_json
                                           Boost::boost Threads::Threads)
+# ROS and Open-RMF maps (host/scenario/ros_map.h, rmf_graph.h): YAML and PNG readers.
+find_package(yaml-cpp 0.6 REQUIRED)
+find_package(PNG REQUIRED)
+target_link_libraries(couplet_host PRIVATE yaml-cpp PNG::PNG)
 
 file(GLOB COUPLET_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(couplet ${COUPLET_CLI_SOURCES})

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake ninja-build pkg-config libboost-dev libboost-program-options-dev
-          libeigen3-dev nlohmann-json3-dev doctest-dev libsodium-dev)
+          libeigen3-dev nlohmann-json3-dev doctest-dev libsodium-dev libyaml-cpp-dev libpng-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
