@@ -165,6 +165,10 @@ json to_json(const sc::Scenario& s, const std::vector<GroupFacts>& facts,
     w["height"] = ws.grid_height;
     w["connectivity"] = ws.connectivity;
     w["cell_size"] = ws.cell_size;
+    w["origin"] = {ws.grid_origin.x(), ws.grid_origin.y()};
+  } else if (!ws.map_path.empty()) {
+    w["kind"] = "nav_graph";
+    w["map"] = ws.map_path;
   } else {
     w["kind"] = "explicit";
   }
@@ -233,6 +237,8 @@ void print_text(const sc::Scenario& s, const std::vector<GroupFacts>& facts,
   if (ws.connectivity != 0) {
     std::cout << " (grid " << ws.map_path << ", " << ws.grid_width << "x" << ws.grid_height << ", "
               << ws.connectivity << "-connected, cell " << format_number(ws.cell_size) << " m)";
+  } else if (!ws.map_path.empty()) {
+    std::cout << " (nav graph " << ws.map_path << ")";
   }
   std::cout << "\n"
             << s.groups.size() << (s.groups.size() == 1 ? " group, " : " groups, ")

@@ -132,8 +132,9 @@ struct Writer {
       for (std::size_t r = 0; r < ws.blocked.size(); ++r)
         for (std::size_t c = 0; c < ws.blocked[r].size(); ++c)
           if (ws.blocked[r][c]) {
-            d << "M" << num(static_cast<double>(c) * cs) << " " << num(static_cast<double>(r) * cs)
-              << "h" << num(cs) << "v" << num(cs) << "h" << num(-cs) << "z";
+            d << "M" << num(ws.grid_origin.x() + static_cast<double>(c) * cs) << " "
+              << num(ws.grid_origin.y() + static_cast<double>(r) * cs) << "h" << num(cs) << "v"
+              << num(cs) << "h" << num(-cs) << "z";
             ++n;
           }
       if (n > 0)
@@ -489,10 +490,10 @@ MapGeometry map_geometry(const Workspace& ws) {
   if (ws.connectivity != 0) {
     g.unit = ws.cell_size;
     g.cells = true;
-    g.min_x = -0.3 * g.unit;
-    g.min_y = -0.3 * g.unit;
-    g.max_x = ws.grid_width * ws.cell_size + 0.3 * g.unit;
-    g.max_y = ws.grid_height * ws.cell_size + 0.3 * g.unit;
+    g.min_x = ws.grid_origin.x() - 0.3 * g.unit;
+    g.min_y = ws.grid_origin.y() - 0.3 * g.unit;
+    g.max_x = ws.grid_origin.x() + ws.grid_width * ws.cell_size + 0.3 * g.unit;
+    g.max_y = ws.grid_origin.y() + ws.grid_height * ws.cell_size + 0.3 * g.unit;
     return g;
   }
   // The typical spacing: the shortest edge lengths, or the nearest neighbours without edges.
@@ -559,6 +560,7 @@ Workspace scaled_workspace(const Workspace& ws, double scale) {
   for (auto& r : out.regions) r.pos *= scale;
   for (auto& e : out.edges) e.weight *= scale;
   out.cell_size *= scale;
+  out.grid_origin *= scale;
   return out;
 }
 

@@ -16,6 +16,10 @@
 #include "host/scenario/grid_map.h"
 #include "host/scenario/input_file.h"
 #include "host/scenario/json_text.h"
+#include "host/scenario/key_set.h"
+#include "host/scenario/rmf_graph.h"
+#include "host/scenario/ros_map.h"
+#include "host/scenario/yaml_text.h"
 #include "host/util/error.h"
 #include "host/util/text.h"
 
@@ -180,15 +184,11 @@ class Loader {
               std::initializer_list<const char*> required,
               std::initializer_list<const char*> optional) const {
     if (!v.is_object()) fail(ptr, "expected " + what + " (a JSON object), got " + describe(v));
+    const KeySet keys{required, optional};
     for (const auto& [key, value] : v.items()) {
-      bool known = false;
-      for (const char* k : required) known = known || key == k;
-      for (const char* k : optional) known = known || key == k;
-      if (!known) {
-        std::vector<std::string> keys(required.begin(), required.end());
-        keys.insert(keys.end(), optional.begin(), optional.end());
+      if (!keys.has(key)) {
         fail(json_child(ptr, key), "unknown key " + quote(key) + " in " + what +
-                                       " (expected one of: " + join(keys, ", ") + ")");
+                                       " (expected one of: " + keys.listed() + ")");
       }
     }
     for (const char* k : required) {
@@ -305,8 +305,10 @@ class Loader {
     }
     if (!v.contains("regions")) {
       object(v, ptr, "the workspace", {},
-             {"regions", "edges", "map", "connectivity", "cell_size", "labels"});
-      if (v.contains("connectivity") || v.contains("cell_size") || v.contains("labels")) {
+             {"regions", "edges", "map", "connectivity", "cell_size", "labels", "free_fraction",
+              "level"});
+      if (v.contains("connectivity") || v.contains("cell_size") || v.contains("labels") ||
+          v.contains("free_fraction") || v.contains("level")) {
         fail(ptr, "missing required key 'map' in a grid workspace");
       }
       fail(ptr, "missing required key 'regions' in the workspace (or 'map' for a grid workspace)");
@@ -437,10 +439,23 @@ class Loader {
   }
 
   void grid_workspace(const json& v, const std::string& ptr) {
-    object(v, ptr, "a grid workspace", {"map"}, {"connectivity", "cell_size", "labels"});
+    object(v, ptr, "a map workspace", {"map"},
+           {"connectivity", "cell_size", "labels", "free_fraction", "level"});
     Workspace& ws = sc_.workspace;
     const std::string mp = json_child(ptr, "map");
     const std::string map = string(v.at("map"), mp, false);
+    const fs::path rel(map);
+    const std::string resolved =
+        rel.is_absolute() || base_dir_.empty() ? map : (fs::path(base_dir_) / rel).string();
+    const MapKind kind = map_kind(resolved, mp);
+    only_for(v, ptr, "level", kind == MapKind::kNavGraph, "an Open-RMF nav graph");
+    only_for(v, ptr, "free_fraction", kind == MapKind::kRosMap, "a ROS map");
+    if (kind == MapKind::kNavGraph) {
+      only_for(v, ptr, "connectivity", false, "a grid map");
+      only_for(v, ptr, "cell_size", false, "a grid map");
+      nav_graph_workspace(v, ptr, resolved);
+      return;
+    }
     int connectivity = 4;
     if (v.contains("connectivity")) {
       const std::string cp = json_child(ptr, "connectivity");
@@ -448,29 +463,137 @@ class Loader {
       if (c != 4 && c != 8) fail(cp, "expected connectivity 4 or 8, got " + std::to_string(c));
       connectivity = static_cast<int>(c);
     }
+    if (kind == MapKind::kRosMap && !v.contains("cell_size")) {
+      fail(ptr,
+           "missing required key 'cell_size' for a ROS map (the side of a region in metres, "
+           "a whole multiple of the map's resolution)");
+    }
     double cell_size = 1.0;
     if (v.contains("cell_size")) {
       cell_size = bounded(v.at("cell_size"), json_child(ptr, "cell_size"), "a cell size", 0.0, true,
                           kMaxCellSize, "m");
     }
-    const fs::path rel(map);
-    const std::string resolved =
-        rel.is_absolute() || base_dir_.empty() ? map : (fs::path(base_dir_) / rel).string();
     GridMap grid;
-    try {
-      grid = read_grid_map(resolved);
-    } catch (const UserError& e) {
-      // Syntax errors already name the map file with line:column; say which scenario key led
-      // there only for files that cannot be opened at all.
-      const std::string what = e.what();
-      if (what.rfind("cannot read", 0) == 0 || what.rfind("map file", 0) == 0) fail(mp, what);
-      throw;
+    Eigen::Vector2d origin{0.0, 0.0};
+    if (kind == MapKind::kRosMap) {
+      grid = ros_grid(v, ptr, resolved, cell_size, origin);
+    } else {
+      try {
+        grid = read_grid_map(resolved);
+      } catch (const UserError& e) {
+        // Syntax errors already name the map file with line:column; say which scenario key led
+        // there only for files that cannot be opened at all.
+        const std::string what = e.what();
+        if (what.rfind("cannot read", 0) == 0 || what.rfind("map file", 0) == 0) fail(mp, what);
+        throw;
+      }
     }
     if (grid.free_cells == 0) fail(mp, "the map " + quote(resolved) + " has no free cell");
     grid_to_workspace(grid, connectivity, cell_size, ws);
+    for (auto& r : ws.regions) r.pos += origin;
+    ws.grid_origin = origin;
     ws.map_path = resolved;
     ws.connectivity = connectivity;
     if (v.contains("labels")) grid_labels(v.at("labels"), json_child(ptr, "labels"), grid);
+  }
+
+  // ---- ROS maps and Open-RMF nav graphs (host/scenario/ros_map.h, rmf_graph.h) ---------------
+
+  enum class MapKind { kMovingAi, kRosMap, kNavGraph };
+
+  // A YAML map is a nav graph when it has 'levels', else a ROS map; anything else is MovingAI.
+  MapKind map_kind(const std::string& resolved, const std::string& mp) const {
+    const std::string ext = fs::path(resolved).extension().string();
+    if (ext != ".yaml" && ext != ".yml") return MapKind::kMovingAi;
+    const std::string text = map_text(resolved, mp);
+    if (yaml_has_top_key(text, resolved, "levels")) return MapKind::kNavGraph;
+    if (yaml_has_top_key(text, resolved, "image")) return MapKind::kRosMap;
+    fail(mp, "expected " + quote(resolved) +
+                 " to be a ROS map_server map (with 'image') or an Open-RMF nav graph (with "
+                 "'levels')");
+  }
+
+  std::string map_text(const std::string& resolved, const std::string& mp) const {
+    try {
+      return read_input_file(resolved, "map file");
+    } catch (const UserError& e) {
+      fail(mp, e.what());
+    }
+  }
+
+  void only_for(const json& v, const std::string& ptr, const char* key, bool applies,
+                const std::string& kind) const {
+    if (v.contains(key) && !applies) {
+      fail(json_child(ptr, key), quote(key) + " applies to " + kind + " only");
+    }
+  }
+
+  GridMap ros_grid(const json& v, const std::string& ptr, const std::string& resolved,
+                   double cell_size, Eigen::Vector2d& origin) const {
+    const RosMapInfo info =
+        parse_ros_map_yaml(map_text(resolved, json_child(ptr, "map")), resolved);
+    double free_fraction = 1.0;
+    if (v.contains("free_fraction")) {
+      free_fraction = bounded(v.at("free_fraction"), json_child(ptr, "free_fraction"),
+                              "a free fraction", 0.0, true, 1.0);
+    }
+    const auto k = pixels_per_cell(info.resolution, cell_size);
+    if (!k) {
+      fail(json_child(ptr, "cell_size"),
+           "expected a cell size that is a whole multiple of the map's resolution (" +
+               num(info.resolution) + " m), got " + num(cell_size));
+    }
+    const MapImage image = read_ros_map_image(info);
+    const int rows = (image.height + *k - 1) / *k;
+    const int cols = (image.width + *k - 1) / *k;
+    if (rows > kMaxGridSide || cols > kMaxGridSide) {
+      fail(json_child(ptr, "cell_size"), "a cell size of " + num(cell_size) +
+                                             " m makes a grid of " + std::to_string(cols) + " x " +
+                                             std::to_string(rows) + " cells (at most " +
+                                             std::to_string(kMaxGridSide) + " a side)");
+    }
+    GridMap grid = ros_region_grid(image, info, *k, free_fraction);
+    if (grid.free_cells > kMaxGridFreeCells) {
+      fail(json_child(ptr, "cell_size"),
+           "the grid has more than " + std::to_string(kMaxGridFreeCells) + " free cells");
+    }
+    origin = {info.origin_x, info.origin_y};
+    return grid;
+  }
+
+  void nav_graph_workspace(const json& v, const std::string& ptr, const std::string& resolved) {
+    std::optional<std::string> level;
+    const std::string lp = json_child(ptr, "level");
+    if (v.contains("level")) level = string(v.at("level"), lp, false);
+    NavGraphLevel g =
+        parse_rmf_nav_graph(map_text(resolved, json_child(ptr, "map")), resolved, level);
+    if (!g.found && level) {
+      fail(lp, "no level " + quote(*level) + " in " + quote(resolved) +
+                   " (levels: " + join(g.levels, ", ") + ")");
+    }
+    if (!g.found) {
+      fail(ptr, "the nav graph " + quote(resolved) + " has levels " + join(g.levels, ", ") +
+                    ": choose one with 'level'");
+    }
+    g.ws.map_path = resolved;
+    sc_.workspace = std::move(g.ws);
+    if (v.contains("labels")) region_labels(v.at("labels"), json_child(ptr, "labels"));
+  }
+
+  // Labels added to named regions: [{"region": id, "labels": [...]}].
+  void region_labels(const json& v, const std::string& ptr) {
+    const auto& a = array(v, ptr, 0, "region labels");
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string p = json_child(ptr, i);
+      object(a[i], p, "a region label", {"region", "labels"}, {});
+      const RegionId r = region_ref(a[i].at("region"), json_child(p, "region"));
+      auto& to = sc_.workspace.regions[r].labels;
+      for (const auto& l : labels(a[i].at("labels"), json_child(p, "labels"))) add_unique(to, l);
+      if (to.size() > kMaxLabelsPerRegion) {
+        fail(p, "region " + quote(sc_.workspace.regions[r].id) + " gets more than " +
+                    std::to_string(kMaxLabelsPerRegion) + " distinct labels");
+      }
+    }
   }
 
   int cell_coord(const json& v, const std::string& ptr, bool row, const GridMap& grid) const {
@@ -504,13 +627,17 @@ class Loader {
     const auto& a = array(v, ptr, 0, "cell labels");
     for (std::size_t i = 0; i < a.size(); ++i) {
       const std::string p = json_child(ptr, i);
-      object(a[i], p, "a cell label", {"labels"}, {"cell", "rect"});
+      object(a[i], p, "a cell label", {"labels"}, {"cell", "rect", "area"});
       const bool cell = a[i].contains("cell");
-      if (cell == a[i].contains("rect")) {
-        fail(p, "expected exactly one of 'cell' ([row, col]) or 'rect' ([row0, col0, row1, col1])");
+      if (int{cell} + int{a[i].contains("rect")} + int{a[i].contains("area")} != 1) {
+        fail(p,
+             "expected exactly one of 'cell' ([row, col]), 'rect' ([row0, col0, row1, col1]) or "
+             "'area' ([x0, y0, x1, y1] in metres)");
       }
       const auto props = labels(a[i].at("labels"), json_child(p, "labels"));
-      if (cell) {
+      if (a[i].contains("area")) {
+        area_labels(a[i].at("area"), json_child(p, "area"), props, grid);
+      } else if (cell) {
         const std::string cp = json_child(p, "cell");
         const auto& rc = array(a[i].at("cell"), cp, 2, "cell coordinates [row, col]");
         if (rc.size() != 2) fail(cp, "expected a cell [row, col] (2 integers)");
@@ -532,6 +659,26 @@ class Loader {
           for (int c = c0; c <= c1; ++c) label_cell(r, c, props, rp, grid);
       }
     }
+  }
+
+  // Labels on every free cell whose centre lies in a rectangle given in metres (the map's frame).
+  void area_labels(const json& v, const std::string& ptr, const std::vector<std::string>& props,
+                   const GridMap& grid) {
+    const auto& rc = array(v, ptr, 4, "area corners [x0, y0, x1, y1]");
+    if (rc.size() != 4) fail(ptr, "expected an area [x0, y0, x1, y1] in metres (4 numbers)");
+    double c[4];
+    for (std::size_t k = 0; k < 4; ++k) c[k] = number(rc[k], json_child(ptr, k));
+    if (c[2] < c[0]) fail(json_child(ptr, 2), "expected x1 >= x0 (" + num(c[0]) + ")");
+    if (c[3] < c[1]) fail(json_child(ptr, 3), "expected y1 >= y0 (" + num(c[1]) + ")");
+    bool any = false;
+    for (std::size_t r = 0; r < sc_.workspace.regions.size(); ++r) {
+      const auto& pos = sc_.workspace.regions[r].pos;
+      if (pos.x() < c[0] || pos.x() > c[2] || pos.y() < c[1] || pos.y() > c[3]) continue;
+      const auto cell = sc_.workspace.cells[r];
+      label_cell(cell.row, cell.col, props, ptr, grid);
+      any = true;
+    }
+    if (!any) fail(ptr, "the area holds no free cell's centre");
   }
 
   // ---- groups -------------------------------------------------------------------------------

@@ -43,8 +43,9 @@ struct Workspace {
   int grid_width = 0;
   int grid_height = 0;
   double cell_size = 1.0;
+  Eigen::Vector2d grid_origin{0.0, 0.0};   // metres: the lower corner of cell (0, 0)
   std::vector<std::vector<bool>> blocked;  // [row][col] for grid workspaces: true = obstacle
-  std::string map_path;  // the .map file as resolved at load time (grid workspaces only)
+  std::string map_path;  // the map file as resolved at load time (map workspaces only)
   int connectivity = 0;  // 4 or 8 for grid workspaces, 0 for explicit regions
 
   [[nodiscard]] std::optional<RegionId> find(const std::string& id) const {
