@@ -1,0 +1,5 @@
+building_name: demo
+level:
+  L1:
+    vertices:
+    - [0.0, 0.0, {name: a}]
