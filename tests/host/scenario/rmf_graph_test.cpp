@@ -9,14 +9,14 @@
 #include "host/scenario/loader.h"
 #include "host/scenario/rmf_graph.h"
 #include "host/util/error.h"
+#include "tests/host/scenario/load_text.h"
 
 using namespace couplet::scenario;
+using couplet::scenario::testing::data_dir;
+using couplet::scenario::testing::error_of;
+using couplet::scenario::testing::load_text;
 
 namespace {
-
-std::string data_dir() {
-  return std::string(COUPLET_SOURCE_DIR) + "/tests/data/scenario";
-}
 
 std::string graph_scenario(const std::string& map, const std::string& extra,
                            const std::string& start = "hall") {
@@ -24,19 +24,6 @@ std::string graph_scenario(const std::string& map, const std::string& extra,
          R"(}, "groups": [{"name": "g", "workspace": [{"all": true}], "task": "[]<> a",
              "agents": [{"id": "x", "start": ")" +
          start + R"("}]}]})";
-}
-
-Scenario load_text(const std::string& text) {
-  return load_scenario_from_string(text, "t.json", data_dir());
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    (void)load_text(text);
-  } catch (const couplet::UserError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 std::string graph_error(const std::string& yaml) {

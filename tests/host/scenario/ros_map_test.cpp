@@ -11,14 +11,14 @@
 #include "host/scenario/map_image.h"
 #include "host/scenario/ros_map.h"
 #include "host/util/error.h"
+#include "tests/host/scenario/load_text.h"
 
 using namespace couplet::scenario;
+using couplet::scenario::testing::data_dir;
+using couplet::scenario::testing::error_of;
+using couplet::scenario::testing::load_text;
 
 namespace {
-
-std::string data_dir() {
-  return std::string(COUPLET_SOURCE_DIR) + "/tests/data/scenario";
-}
 
 std::string maps() {
   return data_dir() + "/maps/";
@@ -28,19 +28,6 @@ std::string ros_scenario(const std::string& map, const std::string& extra) {
   return R"({"name": "t", "workspace": {"map": "maps/)" + map + R"(")" + extra +
          R"(}, "groups": [{"name": "g", "workspace": [{"all": true}], "task": "[]<> a",
              "agents": [{"id": "x", "start": "r0c0"}]}]})";
-}
-
-Scenario load_text(const std::string& text) {
-  return load_scenario_from_string(text, "t.json", data_dir());
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    (void)load_text(text);
-  } catch (const couplet::UserError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 std::string yaml_error(const std::string& text) {
