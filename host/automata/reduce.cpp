@@ -237,23 +237,21 @@ Tgba sba_filter(const Tgba& a, bool transient_accepting) {
 
 namespace {
 
-// sim[s][t]: t simulates s (every run from s is matched from t, with at least its marks).
-std::vector<std::vector<bool>> direct_simulation(const Tgba& a) {
-  const std::size_t n = a.state_count();
-  logic::BddManager& bdd = *a.bdd;
-  std::vector<std::vector<bool>> sim(n, std::vector<bool>(n, true));
-  if (a.state_based)
-    for (std::size_t s = 0; s < n; ++s)
-      for (std::size_t t = 0; t < n; ++t)
-        if (a.accepting[s] && !a.accepting[t]) sim[s][t] = false;
+// sim[s][t]: t simulates s along `step` (every run from s is matched from t, with at least
+// its marks), starting from `sim` (pairs already known not to hold are false). With a's own
+// edges this is direct simulation; with the reversed edges, backward simulation.
+std::vector<std::vector<bool>> greatest_simulation(const std::vector<std::vector<TEdge>>& step,
+                                                   logic::BddManager& bdd,
+                                                   std::vector<std::vector<bool>> sim) {
+  const std::size_t n = step.size();
   std::vector<std::vector<std::uint32_t>> pred(n);
   for (std::uint32_t s = 0; s < n; ++s)
-    for (const TEdge& e : a.out[s])
+    for (const TEdge& e : step[s])
       if (pred[e.dst].empty() || pred[e.dst].back() != s) pred[e.dst].push_back(s);
   auto holds = [&](std::size_t s, std::size_t t) {
-    for (const TEdge& e : a.out[s]) {
+    for (const TEdge& e : step[s]) {
       Bdd cover = kBddFalse;
-      for (const TEdge& f : a.out[t])
+      for (const TEdge& f : step[t])
         if ((e.marks & ~f.marks) == 0 && sim[e.dst][f.dst]) cover = bdd.bdd_or(cover, f.guard);
       if (!bdd.implies(e.guard, cover)) return false;
     }
@@ -296,17 +294,42 @@ std::vector<std::vector<bool>> direct_simulation(const Tgba& a) {
   return sim;
 }
 
-}  // namespace
-
-Tgba simulation_reduce(const Tgba& a, PropSet monotone, std::size_t max_states) {
+// The relation every simulation starts from: a state-based accepting state is simulated only
+// by accepting ones.
+std::vector<std::vector<bool>> acceptance_respecting(const Tgba& a) {
   const std::size_t n = a.state_count();
-  if (n <= 1 || n > max_states) return a;
-  logic::BddManager& bdd = *a.bdd;
-  const std::vector<std::vector<bool>> sim = direct_simulation(a);
+  std::vector<std::vector<bool>> sim(n, std::vector<bool>(n, true));
+  if (a.state_based)
+    for (std::size_t s = 0; s < n; ++s)
+      for (std::size_t t = 0; t < n; ++t)
+        if (a.accepting[s] && !a.accepting[t]) sim[s][t] = false;
+  return sim;
+}
 
-  // Classes of mutual simulation; rep[c] is the first member.
+std::vector<std::vector<bool>> direct_simulation(const Tgba& a) {
+  return greatest_simulation(a.out, *a.bdd, acceptance_respecting(a));
+}
+
+// bsim[s][t]: t simulates s backwards: every finite run into s is matched by one into t, from
+// the initial state, with at least the same acceptance at every position. The initial state is
+// simulated by itself only (the automaton has one).
+std::vector<std::vector<bool>> backward_simulation(const Tgba& a) {
+  const std::size_t n = a.state_count();
+  std::vector<std::vector<TEdge>> in(n);
+  for (std::uint32_t s = 0; s < n; ++s)
+    for (const TEdge& e : a.out[s]) in[e.dst].push_back({s, e.guard, e.marks});
+  std::vector<std::vector<bool>> sim = acceptance_respecting(a);
+  for (std::size_t t = 0; t < n; ++t)
+    if (t != a.initial) sim[a.initial][t] = false;
+  return greatest_simulation(in, *a.bdd, std::move(sim));
+}
+
+// Classes of mutual simulation, numbered in order of their first member.
+std::vector<std::uint32_t> mutual_classes(const std::vector<std::vector<bool>>& sim,
+                                          std::vector<std::uint32_t>& rep) {
+  const std::size_t n = sim.size();
   std::vector<std::uint32_t> cls(n);
-  std::vector<std::uint32_t> rep;
+  rep.clear();
   for (std::uint32_t s = 0; s < n; ++s) {
     bool found = false;
     for (std::uint32_t c = 0; c < rep.size(); ++c)
@@ -320,6 +343,20 @@ Tgba simulation_reduce(const Tgba& a, PropSet monotone, std::size_t max_states) 
       rep.push_back(s);
     }
   }
+  return cls;
+}
+
+}  // namespace
+
+Tgba simulation_reduce(const Tgba& a, PropSet monotone, std::size_t max_states) {
+  const std::size_t n = a.state_count();
+  if (n <= 1 || n > max_states) return a;
+  logic::BddManager& bdd = *a.bdd;
+  const std::vector<std::vector<bool>> sim = direct_simulation(a);
+
+  // Classes of mutual simulation; rep[c] is the first member.
+  std::vector<std::uint32_t> rep;
+  const std::vector<std::uint32_t> cls = mutual_classes(sim, rep);
   const std::size_t m = rep.size();
   auto le = [&](std::uint32_t c, std::uint32_t d) { return sim[rep[c]][rep[d]]; };
 
@@ -382,12 +419,40 @@ Tgba simulation_reduce(const Tgba& a, PropSet monotone, std::size_t max_states) 
   return keep_states(q, reach);
 }
 
+Tgba backward_simulation_reduce(const Tgba& a, std::size_t max_states) {
+  const std::size_t n = a.state_count();
+  if (n <= 1 || n > max_states) return a;
+  logic::BddManager& bdd = *a.bdd;
+  std::vector<std::uint32_t> rep;
+  const std::vector<std::uint32_t> cls = mutual_classes(backward_simulation(a), rep);
+  if (rep.size() == n) return a;
+  Tgba q;
+  q.bdd = a.bdd;
+  q.num_sets = a.num_sets;
+  q.state_based = a.state_based;
+  q.initial = cls[a.initial];
+  q.out.resize(rep.size());
+  if (a.state_based) {
+    q.accepting.resize(rep.size());
+    for (std::size_t c = 0; c < rep.size(); ++c) q.accepting[c] = a.accepting[rep[c]];
+  }
+  std::vector<std::map<std::pair<std::uint32_t, Marks>, Bdd>> merged(rep.size());
+  for (std::uint32_t s = 0; s < n; ++s)
+    for (const TEdge& e : a.out[s]) {
+      auto [it, fresh] = merged[cls[s]].emplace(std::make_pair(cls[e.dst], e.marks), kBddFalse);
+      it->second = bdd.bdd_or(it->second, e.guard);
+    }
+  for (std::size_t c = 0; c < rep.size(); ++c)
+    for (const auto& [key, g] : merged[c]) q.out[c].push_back({key.first, g, key.second});
+  return q;
+}
+
 Tgba reduce_tgba(const Tgba& a, PropSet monotone) {
   Tgba r = scc_filter(a);
   for (int round = 0; round < 8; ++round) {
     const std::size_t states = r.state_count(), edges = r.edge_count();
     const int sets = r.num_sets;
-    r = scc_filter(simulation_reduce(r, monotone));
+    r = scc_filter(backward_simulation_reduce(simulation_reduce(r, monotone)));
     if (r.state_count() == states && r.edge_count() == edges && r.num_sets == sets) break;
   }
   return r;
@@ -397,7 +462,7 @@ Tgba reduce_sba(const Tgba& a, PropSet monotone, bool transient_accepting) {
   Tgba r = sba_filter(a, transient_accepting);
   for (int round = 0; round < 8; ++round) {
     const std::size_t states = r.state_count(), edges = r.edge_count();
-    r = sba_filter(simulation_reduce(r, monotone), transient_accepting);
+    r = sba_filter(backward_simulation_reduce(simulation_reduce(r, monotone)), transient_accepting);
     if (r.state_count() == states && r.edge_count() == edges) break;
   }
   return r;

@@ -22,9 +22,16 @@ namespace couplet::automata {
 // Direct-simulation quotient with little-brother pruning; works for both kinds (a state-based
 // automaton's edges carry their source's acceptance as marks). Automata larger than
 // `max_states` are returned unchanged (the relation is quadratic).
-[[nodiscard]] Tgba simulation_reduce(const Tgba& a, PropSet monotone, std::size_t max_states = 1000);
+[[nodiscard]] Tgba simulation_reduce(const Tgba& a, PropSet monotone,
+                                     std::size_t max_states = 1000);
 
-// Repeats filtering and simulation until the size stops shrinking.
+// Merges states that simulate each other backwards (every finite run into one is matched by a
+// run into the other with the same acceptance at every position; Somenzi and Bloem's reverse
+// simulation): the quotient keeps the language. Above `max_states` the automaton is returned
+// unchanged.
+[[nodiscard]] Tgba backward_simulation_reduce(const Tgba& a, std::size_t max_states = 1000);
+
+// Repeats filtering and the two simulations until the size stops shrinking.
 [[nodiscard]] Tgba reduce_tgba(const Tgba& a, PropSet monotone);
 [[nodiscard]] Tgba reduce_sba(const Tgba& a, PropSet monotone, bool transient_accepting = false);
 

@@ -35,18 +35,37 @@ PropSet positive_only(Formula f, const std::vector<std::string>& props) {
 namespace {
 
 bool smaller(const Tgba& a, const Tgba& b) {
-  return a.state_count() < b.state_count() ||
-         (a.state_count() == b.state_count() && a.edge_count() < b.edge_count());
+  const std::size_t ca = 3 * a.state_count() + a.edge_count();
+  const std::size_t cb = 3 * b.state_count() + b.edge_count();
+  return ca < cb || (ca == cb && a.state_count() < b.state_count());
 }
 
-// The reductions on a generalized automaton; among the degeneralization choices the smallest
-// result.
+bool same_automaton(const Tgba& a, const Tgba& b) {
+  if (a.initial != b.initial || a.accepting != b.accepting || a.out.size() != b.out.size())
+    return false;
+  for (std::size_t s = 0; s < a.out.size(); ++s) {
+    if (a.out[s].size() != b.out[s].size()) return false;
+    for (std::size_t i = 0; i < a.out[s].size(); ++i) {
+      const TEdge &x = a.out[s][i], &y = b.out[s][i];
+      if (x.dst != y.dst || x.guard != y.guard || x.marks != y.marks) return false;
+    }
+  }
+  return true;
+}
+
+// The reductions on a generalized automaton, then every degeneralization choice, each reduced
+// with transient states accepting and not, keeping the smallest (a state weighs three edges).
+// The choices: the order in which the counter visits the sets (all orders for up to four sets,
+// or five on small automata; otherwise the given order and its reverse), and whether a
+// component is entered at its accepting level or at the bottom. Different choices often give
+// the same automaton: each distinct one is reduced once.
 Tgba reduce_to_sba(Tgba tgba, PropSet monotone) {
   tgba = reduce_tgba(tgba, monotone);
   std::vector<std::vector<int>> orders;
   std::vector<int> order(static_cast<std::size_t>(tgba.num_sets));
   for (int i = 0; i < tgba.num_sets; ++i) order[static_cast<std::size_t>(i)] = i;
-  if (tgba.num_sets <= 3 && tgba.state_count() <= 300) {
+  if ((tgba.num_sets <= 4 && tgba.state_count() <= 300) ||
+      (tgba.num_sets == 5 && tgba.state_count() <= 150)) {
     do orders.push_back(order);
     while (std::next_permutation(order.begin(), order.end()));
   } else {
@@ -54,20 +73,27 @@ Tgba reduce_to_sba(Tgba tgba, PropSet monotone) {
     std::reverse(order.begin(), order.end());
     orders.push_back(order);
   }
-  // Entering components at the accepting level and leaving transient states non-accepting were
-  // never worse on the benchmark than the alternatives; the order of the sets does matter.
   Tgba best;
   bool have = false;
-  for (const std::vector<int>& o : orders) {
-    DegeneralizeOptions d;
-    d.order = o;
-    d.enter_at_top = true;
-    Tgba r = reduce_sba(degeneralize(tgba, d), monotone);
-    if (!have || smaller(r, best)) {
-      best = std::move(r);
-      have = true;
+  std::vector<Tgba> seen;
+  for (const std::vector<int>& o : orders)
+    for (bool top : {true, false}) {
+      DegeneralizeOptions d;
+      d.order = o;
+      d.enter_at_top = top;
+      Tgba sba = degeneralize(tgba, d);
+      if (std::any_of(seen.begin(), seen.end(),
+                      [&](const Tgba& t) { return same_automaton(t, sba); }))
+        continue;
+      for (bool transient : {false, true}) {
+        Tgba r = reduce_sba(sba, monotone, transient);
+        if (!have || smaller(r, best)) {
+          best = std::move(r);
+          have = true;
+        }
+      }
+      seen.push_back(std::move(sba));
     }
-  }
   return best;
 }
 

@@ -4,6 +4,7 @@
 
 #include "host/automata/emptiness.h"
 #include "host/automata/lasso.h"
+#include "host/automata/reduce.h"
 #include "host/automata/translate.h"
 #include "host/automata/wdba.h"
 #include "host/ltl/parser.h"
@@ -93,4 +94,54 @@ TEST_CASE("a recurrence property's candidate is refuted") {
   for (const ltl::LassoWord& word : sample_accepted(w->automaton))
     if (!accepts(a, word)) refuted = true;
   CHECK(refuted);
+}
+
+TEST_CASE("merging states that simulate each other backwards keeps the language") {
+  testing::Rng rng(33);
+  const std::vector<std::string> props{"a", "b", "c"};
+  TranslateOptions raw;
+  raw.reduce = false;
+  int merged = 0, words = 0;
+  for (int i = 0; i < 300; ++i) {
+    ltl::Arena arena;
+    const ltl::Formula f = testing::random_formula(rng, arena, props, 5);
+    CAPTURE(i);
+    logic::BddManager bdd(3);
+    const Tgba a = from_buchi(translate(f, props, raw), bdd);
+    const Tgba na = from_buchi(translate(arena.make_not(f), props, raw), bdd);
+    const Tgba r = backward_simulation_reduce(a);
+    CHECK(r.state_count() <= a.state_count());
+    merged += r.state_count() < a.state_count() ? 1 : 0;
+    // Nothing more (no word of the negation), nothing less (every sampled word of the original).
+    CHECK(intersection_is_empty(r, na) == true);
+    for (const ltl::LassoWord& w : sample_accepted(a, 8)) {
+      ++words;
+      CHECK(accepts(r, w));
+    }
+  }
+  CHECK(merged > 10);  // the reduction does something on unreduced translations
+  CHECK(words > 100);
+}
+
+TEST_CASE("two states entered on the same letters from the same states become one") {
+  // 0 -a-> 1, 0 -a-> 2, 1 -b-> 3, 2 -c-> 3, 3 -true-> 3 (3 accepting): 1 and 2 have the same
+  // past and different futures (forward simulation keeps them apart).
+  logic::BddManager bdd(3);
+  const logic::Bdd a = bdd.var(0), b = bdd.var(1), c = bdd.var(2);
+  Tgba t;
+  t.bdd = &bdd;
+  t.num_sets = 1;
+  t.state_based = true;
+  t.accepting = {false, false, false, true};
+  t.out = {{{1, a, 0}, {2, a, 0}}, {{3, b, 0}}, {{3, c, 0}}, {{3, logic::kBddTrue, 1}}};
+  CHECK(simulation_reduce(t, 0).state_count() == 4);
+  const Tgba r = backward_simulation_reduce(t);
+  REQUIRE(r.state_count() == 3);
+  CHECK(r.accepting == std::vector<bool>{false, false, true});
+  REQUIRE(r.out[0].size() == 1);
+  REQUIRE(r.out[1].size() == 1);
+  CHECK(r.out[1][0].guard == bdd.bdd_or(b, c));  // the merged state goes on on b or c
+  // Entered on different letters, the two pasts differ: nothing merges.
+  t.out[0][1].guard = b;
+  CHECK(backward_simulation_reduce(t).state_count() == 4);
 }

@@ -105,10 +105,17 @@ TEST_CASE("the random benchmark formulas and their negations agree with the eval
   CHECK(s.mismatches == 0);
 }
 
-// Ceilings at the sizes measured with the delayed choice under X and simulation up to 1000 states
-// (before: hkrss 736 states and 2416 edges, random 18270 and 115533); lower them when a reduction
-// improves on them.
-TEST_CASE("no family grows past its pinned size") {
+// Ceilings at the sizes measured with the delayed choice under X, direct and backward simulation
+// up to 1000 states and the degeneralization choices of translate.cpp (before: hkrss 736 states
+// and 2416 edges, random 18270 and 115533); lower them when a reduction improves on them.
+// Sizes do not depend on the build, so the sanitizer builds leave this to the release build
+// (it translates 1000 formulas many ways each: 25 s there, ten times that under AddressSanitizer).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitizedBuild = true;
+#else
+constexpr bool kSanitizedBuild = false;
+#endif
+TEST_CASE("no family grows past its pinned size" * doctest::skip(kSanitizedBuild)) {
   struct Ceiling {
     ltl::FormulaFamily family;
     std::size_t states, edges;
@@ -129,7 +136,7 @@ TEST_CASE("no family grows past its pinned size") {
   Sizes s;
   for (const std::string& text : bench_random_texts()) add(s, text, rng, 0, false);
   CHECK(s.formulas == 1000);
-  CHECK(s.states <= 16011);
-  CHECK(s.edges <= 79018);
+  CHECK(s.states <= 15220);
+  CHECK(s.edges <= 75092);
   MESSAGE("random: " << s.states << " states, " << s.edges << " edges");
 }
