@@ -32,6 +32,13 @@ if(COUPLET_SANITIZE_THREAD)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
+# A sanitized build is optimised a little and keeps line tables only, whatever the build type:
+# at -O0 the instrumented agents and runs are several times slower (the process suites could not
+# run in the test command's time), and -O1 -g1 also compiles faster than -O0 -g. Reports still
+# name file and line; -fno-omit-frame-pointer keeps their stacks whole.
+if(COUPLET_SANITIZE OR COUPLET_SANITIZE_THREAD)
+  add_compile_options(-O1 -g1)
+endif()
 
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

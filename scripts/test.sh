@@ -2,10 +2,10 @@
 # Sets up, builds and runs the whole test suite through CTest, in three passes, each timed:
 #   1. the Release build: unit, integration, script, spec and fuzz tests (every decoder's
 #      libFuzzer harness for a bounded time, tests/fuzz/);
-#   2. every test suite but host_run again under AddressSanitizer and UndefinedBehaviorSanitizer
-#      (a Debug build; the integration suites start its sanitized `couplet` and `couplet-agent`);
-#   3. with COUPLET_TSAN=1, the suites that start processes or threads under ThreadSanitizer
-#      (a third build).
+#   2. every test suite again under AddressSanitizer and UndefinedBehaviorSanitizer (a build at
+#      -O1; the integration suites start its sanitized `couplet` and `couplet-agent`);
+#   3. the suites that start processes or threads under ThreadSanitizer (a third build of just
+#      those suites and the two binaries they start). COUPLET_TSAN=0 leaves it out.
 # Arguments go to the first pass's ctest. COUPLET_BUILD_DIR, COUPLET_ASAN_DIR, COUPLET_TSAN_DIR
 # name the build folders (default build, build-asan, build-tsan).
 set -euo pipefail
@@ -39,10 +39,11 @@ BUILD_DIR=${COUPLET_BUILD_DIR:-build}
 ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel "$(nproc)" "$@"
 stamp "release pass" "$t0" "$t1"
 
-# Every suite under ASan+UBSan: all but the fuzz runs (their harnesses are sanitized already),
-# the Spin model check (no C++ of ours), the browser check (it drives Chromium) and host_run,
-# whose soak and failover bench take 15 minutes under the sanitizers on two cores (the
-# integration suites run the same orchestrator and the sanitized agents).
+# Every suite under ASan+UBSan but the fuzz runs (their harnesses are sanitized already), the
+# Spin model check (no C++ of ours), the browser check (it drives Chromium), the Python module's
+# tests (an ASan-built extension cannot load into Debian's uninstrumented python3) and the .deb
+# check (it packages the build's binaries: a sanitized package is not the one shipped). The
+# sanitized builds shorten the chaos soak (tests/extra.cmake); every other case runs as in Release.
 t0=$SECONDS
 ASAN_DIR=${COUPLET_ASAN_DIR:-build-asan}
 cmake -S . -B "$ASAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCOUPLET_SANITIZE=ON \
@@ -51,26 +52,33 @@ cmake --build "$ASAN_DIR" --parallel "$(nproc)"
 t1=$SECONDS
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$ASAN_DIR" --output-on-failure --parallel "$(nproc)" \
-  --label-exclude '^(fuzz|spec|browser)$' --exclude-regex '^host_run$'
+  --label-exclude '^(fuzz|spec|browser|python|package)$'
 stamp "ASan+UBSan pass" "$t0" "$t1"
 
-# The suites that start processes (the run and the agent against real sockets) or threads
-# (the agent's network loop) under TSan: a third build, on request (COUPLET_TSAN=1).
-if [ "${COUPLET_TSAN:-0}" != 1 ]; then
-  echo "test: all passes took $((SECONDS - started)) s (TSan pass not requested)"
+# The suites that start processes or threads under TSan: every suite labelled `integration`
+# (whole runs, agents and meshes as processes; their test threads) and firmware_net (the agent's
+# network loop), with the TSan `couplet` and `couplet-agent` they start. Reports in our code are
+# fixed, not suppressed; tests/tsan.supp holds only third-party false positives, each with why.
+if [ "${COUPLET_TSAN:-1}" = 0 ]; then
+  echo "test: all passes took $((SECONDS - started)) s (TSan pass left out: COUPLET_TSAN=0)"
   exit 0
 fi
 t0=$SECONDS
 TSAN_DIR=${COUPLET_TSAN_DIR:-build-tsan}
-tsan_suites=(firmware_net firmware_agent host_run)
+tsan_suites=(firmware_net)
+while IFS= read -r label; do
+  dir=${label#tests/}
+  dir=${dir%/LABEL}
+  if [ "$(tr -d '[:space:]' <"$label")" = integration ]; then tsan_suites+=("${dir//\//_}"); fi
+done < <(find tests -name LABEL | sort)
 cmake -S . -B "$TSAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCOUPLET_SANITIZE_THREAD=ON \
   -DCOUPLET_FUZZ=OFF >/dev/null
-targets=()
+targets=(couplet couplet-agent)
 for s in "${tsan_suites[@]}"; do targets+=("test_$s"); done
 cmake --build "$TSAN_DIR" --parallel "$(nproc)" --target "${targets[@]}"
 t1=$SECONDS
 regex="^($(IFS='|'; echo "${tsan_suites[*]}"))\$"
-TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/tsan.supp" \
   ctest --test-dir "$TSAN_DIR" --output-on-failure --parallel "$(nproc)" -R "$regex"
 stamp "TSan pass" "$t0" "$t1"
 echo "test: all passes took $((SECONDS - started)) s"

@@ -2,6 +2,22 @@
 include(${CMAKE_CURRENT_LIST_DIR}/fuzz/fuzz.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/browser/browser.cmake)
 
+# The longest suites start first when CTest runs two at a time, so none is left alone at the
+# end. A sanitized build (scripts/test.sh's second and third passes) runs the chaos soak over
+# 720 simulated seconds instead of 3000: still one failure a minute, every check scaled
+# (tests/host/run/soak/soak_test.cpp); the other cases keep their Release lengths.
+set(cost 1000)
+foreach(t host_run_soak host_run integration_trust integration_endpoints firmware_agent
+          host_run_bench integration_durable)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES COST ${cost})
+  endif()
+  math(EXPR cost "${cost} - 100")
+endforeach()
+if(COUPLET_SANITIZE OR COUPLET_SANITIZE_THREAD)
+  set_tests_properties(host_run_soak PROPERTIES ENVIRONMENT "COUPLET_SOAK_SECONDS=720")
+endif()
+
 # The scenarios in configs/ (label `scripts`): each one loads and checks with `couplet check`
 # (exit 0, no warnings; none of them is meant to be refused), each one matches configs/schema.json
 # by an independent validator (scripts/scenario_lint.py, python3-jsonschema), and the generated
