@@ -6,6 +6,7 @@
 #      -O1; the integration suites start its sanitized `couplet` and `couplet-agent`);
 #   3. the suites that start processes or threads under ThreadSanitizer (a third build of just
 #      those suites and the two binaries they start). COUPLET_TSAN=0 leaves it out.
+# Every pass runs even when an earlier one has failing tests; the script then fails at the end.
 # Arguments go to the first pass's ctest. COUPLET_BUILD_DIR, COUPLET_ASAN_DIR, COUPLET_TSAN_DIR
 # name the build folders (default build, build-asan, build-tsan).
 set -euo pipefail
@@ -28,6 +29,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 started=$SECONDS
+failed=()  # the passes whose tests failed: every pass still runs, the script fails at the end
 stamp() {  # stamp PASS START BUILT: how long the pass took, split into build and run
   echo "test: $1 took $((SECONDS - $2)) s (build $(($3 - $2)) s, run $((SECONDS - $3)) s)"
 }
@@ -36,7 +38,7 @@ t0=$SECONDS
 scripts/setup.sh
 t1=$SECONDS
 BUILD_DIR=${COUPLET_BUILD_DIR:-build}
-ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel "$(nproc)" "$@"
+ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel "$(nproc)" "$@" || failed+=(release)
 stamp "release pass" "$t0" "$t1"
 
 # Every suite under ASan+UBSan but the fuzz runs (their harnesses are sanitized already), the
@@ -52,33 +54,38 @@ cmake --build "$ASAN_DIR" --parallel "$(nproc)"
 t1=$SECONDS
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$ASAN_DIR" --output-on-failure --parallel "$(nproc)" \
-  --label-exclude '^(fuzz|spec|browser|python|package)$'
+  --label-exclude '^(fuzz|spec|browser|python|package)$' || failed+=(ASan+UBSan)
 stamp "ASan+UBSan pass" "$t0" "$t1"
 
 # The suites that start processes or threads under TSan: every suite labelled `integration`
 # (whole runs, agents and meshes as processes; their test threads) and firmware_net (the agent's
 # network loop), with the TSan `couplet` and `couplet-agent` they start. Reports in our code are
 # fixed, not suppressed; tests/tsan.supp holds only third-party false positives, each with why.
-if [ "${COUPLET_TSAN:-1}" = 0 ]; then
-  echo "test: all passes took $((SECONDS - started)) s (TSan pass left out: COUPLET_TSAN=0)"
-  exit 0
+if [ "${COUPLET_TSAN:-1}" != 0 ]; then
+  t0=$SECONDS
+  TSAN_DIR=${COUPLET_TSAN_DIR:-build-tsan}
+  tsan_suites=(firmware_net)
+  while IFS= read -r label; do
+    dir=${label#tests/}
+    dir=${dir%/LABEL}
+    if [ "$(tr -d '[:space:]' <"$label")" = integration ]; then tsan_suites+=("${dir//\//_}"); fi
+  done < <(find tests -name LABEL | sort)
+  cmake -S . -B "$TSAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCOUPLET_SANITIZE_THREAD=ON \
+    -DCOUPLET_FUZZ=OFF >/dev/null
+  targets=(couplet couplet-agent)
+  for s in "${tsan_suites[@]}"; do targets+=("test_$s"); done
+  cmake --build "$TSAN_DIR" --parallel "$(nproc)" --target "${targets[@]}"
+  t1=$SECONDS
+  regex="^($(IFS='|'; echo "${tsan_suites[*]}"))\$"
+  TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/tsan.supp" \
+    ctest --test-dir "$TSAN_DIR" --output-on-failure --parallel "$(nproc)" -R "$regex" ||
+    failed+=(TSan)
+  stamp "TSan pass" "$t0" "$t1"
+else
+  echo "test: TSan pass left out (COUPLET_TSAN=0)"
 fi
-t0=$SECONDS
-TSAN_DIR=${COUPLET_TSAN_DIR:-build-tsan}
-tsan_suites=(firmware_net)
-while IFS= read -r label; do
-  dir=${label#tests/}
-  dir=${dir%/LABEL}
-  if [ "$(tr -d '[:space:]' <"$label")" = integration ]; then tsan_suites+=("${dir//\//_}"); fi
-done < <(find tests -name LABEL | sort)
-cmake -S . -B "$TSAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCOUPLET_SANITIZE_THREAD=ON \
-  -DCOUPLET_FUZZ=OFF >/dev/null
-targets=(couplet couplet-agent)
-for s in "${tsan_suites[@]}"; do targets+=("test_$s"); done
-cmake --build "$TSAN_DIR" --parallel "$(nproc)" --target "${targets[@]}"
-t1=$SECONDS
-regex="^($(IFS='|'; echo "${tsan_suites[*]}"))\$"
-TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/tsan.supp" \
-  ctest --test-dir "$TSAN_DIR" --output-on-failure --parallel "$(nproc)" -R "$regex"
-stamp "TSan pass" "$t0" "$t1"
 echo "test: all passes took $((SECONDS - started)) s"
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "test: FAILED in the ${failed[*]} pass(es)"
+  exit 1
+fi

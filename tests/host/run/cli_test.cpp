@@ -44,7 +44,11 @@ TEST_CASE("couplet run on the depot delivers, verifies and repeats itself byte f
   std::size_t collectors = 0;
   for (const auto& agent : summary["agents"]) {
     CHECK(agent["exit"] == "ok");
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    CHECK(agent["allocations_after_boot"].is_null());  // the sanitizer's allocator: no count
+#else
     CHECK(agent["allocations_after_boot"] == 0);
+#endif
     if (agent["group"] == "collectors") {
       ++collectors;
       CHECK(agent["deliveries"].get<int>() >= 3);

@@ -140,7 +140,7 @@ TEST_CASE("memory budget: no agent allocates on the heap after boot in a whole l
       run::run_deployment(dep.scenario, dep.models, dep.binaries, lockstep(dir + "/run", 120));
   print_errors(r);
   REQUIRE(r.ok);
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
   MESSAGE("sanitizer build: the agents keep the sanitizer's allocator and count nothing");
   return;
 #endif
