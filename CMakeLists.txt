@@ -13,6 +13,7 @@ endif()
 option(COUPLET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COUPLET_SANITIZE_THREAD "Build with ThreadSanitizer (not with COUPLET_SANITIZE)" OFF)
 option(COUPLET_WERROR "Treat warnings as errors" OFF)
+option(COUPLET_PYTHON "Build the Python module when python3-dev and pybind11-dev are present" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(COUPLET_WERROR)

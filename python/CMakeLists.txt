@@ -3,6 +3,10 @@
 # does) and reads traces through host/trace. Built into build/python/couplet/ when Python's
 # development headers (python3-dev) and pybind11 (pybind11-dev) are present;
 # PYTHONPATH=build/python.
+if(NOT COUPLET_PYTHON)
+  message(STATUS "couplet: no Python module (COUPLET_PYTHON is off)")
+  return()
+endif()
 find_package(Python3 COMPONENTS Interpreter Development)
 if(Python3_Development_FOUND)
   find_package(pybind11 CONFIG QUIET)

@@ -49,7 +49,7 @@ stamp "release pass" "$t0" "$t1"
 t0=$SECONDS
 ASAN_DIR=${COUPLET_ASAN_DIR:-build-asan}
 cmake -S . -B "$ASAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCOUPLET_SANITIZE=ON \
-  -DCOUPLET_FUZZ=OFF >/dev/null
+  -DCOUPLET_FUZZ=OFF -DCOUPLET_PYTHON=OFF >/dev/null
 cmake --build "$ASAN_DIR" --parallel "$(nproc)"
 t1=$SECONDS
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
@@ -71,7 +71,7 @@ if [ "${COUPLET_TSAN:-1}" != 0 ]; then
     if [ "$(tr -d '[:space:]' <"$label")" = integration ]; then tsan_suites+=("${dir//\//_}"); fi
   done < <(find tests -name LABEL | sort)
   cmake -S . -B "$TSAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCOUPLET_SANITIZE_THREAD=ON \
-    -DCOUPLET_FUZZ=OFF >/dev/null
+    -DCOUPLET_FUZZ=OFF -DCOUPLET_PYTHON=OFF >/dev/null
   targets=(couplet couplet-agent)
   for s in "${tsan_suites[@]}"; do targets+=("test_$s"); done
   cmake --build "$TSAN_DIR" --parallel "$(nproc)" --target "${targets[@]}"
