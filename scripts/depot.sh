@@ -6,6 +6,7 @@
 # the HTML report (its path is the last line).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
+# Only what the run needs; scripts/test.sh builds the rest.
+scripts/setup.sh --target couplet --target couplet-agent
 BUILD_DIR=${COUPLET_BUILD_DIR:-build}
 "$BUILD_DIR/bin/couplet" run configs/warehouse.json -o runs/depot --ticks 2400 "$@"

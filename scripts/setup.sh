@@ -1,11 +1,18 @@
 #!/usr/bin/env bash
-# Installs the Debian packages couplet needs (only those missing) and builds it into build/.
-# Usage: scripts/setup.sh [extra cmake args]
+# Installs the Debian packages couplet needs (only those missing) and builds it into build/:
+# everything (the test suite too), or with --target only the targets named (and what they need).
+# Usage: scripts/setup.sh [--target NAME]... [extra cmake args]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+targets=()
+while [ $# -ge 2 ] && [ "$1" = --target ]; do
+  targets+=("$2")
+  shift 2
+done
+
 packages=(build-essential cmake ninja-build pkg-config libboost-dev libboost-program-options-dev
-          libeigen3-dev nlohmann-json3-dev doctest-dev libsodium-dev)
+          libeigen3-dev nlohmann-json3-dev doctest-dev libsodium-dev help2man)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -20,4 +27,6 @@ fi
 
 BUILD_DIR=${COUPLET_BUILD_DIR:-build}
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-cmake --build "$BUILD_DIR" --parallel "$(nproc)"
+# Ninja prints [done/total] per step.
+echo "setup: building ${targets[*]:-everything} in $BUILD_DIR"
+cmake --build "$BUILD_DIR" --parallel "$(nproc)" ${targets[@]+--target "${targets[@]}"}

@@ -54,11 +54,15 @@ int run_bench_plan(const Args& args) {
     std::cout << "note: " << e.what() << "; timing the host planner only\n";
     images = false;
   }
-  for (int k = 0; k < 5; ++k) {
-    models = build::build_models(s, images);
-    for (std::size_t g = 0; g < s.groups.size(); ++g)
-      build_ms[g].push_back(
-          (models.groups[g].translate_seconds + models.groups[g].product_seconds) * 1e3);
+  {
+    Progress progress("product builds", 5);
+    for (int k = 0; k < 5; ++k) {
+      models = build::build_models(s, images);
+      for (std::size_t g = 0; g < s.groups.size(); ++g)
+        build_ms[g].push_back(
+            (models.groups[g].translate_seconds + models.groups[g].product_seconds) * 1e3);
+      progress.step();
+    }
   }
   std::cout << "scenario " << s.name << ": " << s.workspace.regions.size() << " regions, "
             << s.agent_count() << " agents\n\n";

@@ -173,7 +173,13 @@ int run_bench_translate(const Args& args) {
     }
   }
   // The families beyond the pattern table are sized with one translation each.
-  for (std::size_t i = 0; i < entries.size(); ++i) measure(entries[i], i < timed ? budget : 0);
+  {
+    Progress progress("translating", entries.size());
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      measure(entries[i], i < timed ? budget : 0);
+      progress.step();
+    }
+  }
 
   if (vm->count("verbose")) {
     for (const Entry& e : entries)

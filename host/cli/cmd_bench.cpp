@@ -1,7 +1,9 @@
 // `couplet bench WHAT`: benchmarks that print medians. Each benchmark registers itself in
 // bench.h's registry from its own file (bench_*.cpp), like the commands do.
+#include <unistd.h>
 #include <iostream>
 #include <string>
+#include <utility>
 
 #include "host/cli/bench.h"
 #include "host/cli/command.h"
@@ -34,6 +36,20 @@ int run_bench(const Args& args) {
 const bool registered =
     register_command({"bench", "run a benchmark and print medians", &run_bench});
 }  // namespace
+
+Progress::Progress(std::string label, std::size_t total)
+    : label_(std::move(label)), total_(total), shown_(::isatty(STDERR_FILENO) == 1) {
+  if (shown_) std::cerr << "\r" << label_ << ": 0/" << total_ << std::flush;
+}
+
+Progress::~Progress() {
+  if (shown_) std::cerr << "\r\033[K" << std::flush;
+}
+
+void Progress::step() {
+  ++done_;
+  if (shown_) std::cerr << "\r" << label_ << ": " << done_ << "/" << total_ << std::flush;
+}
 
 bool register_benchmark(const Benchmark& b) {
   bench_registry().push_back(b);
