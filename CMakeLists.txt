@@ -55,11 +55,16 @@ function(couplet_firmware_rules target)
   target_compile_options(${target} PRIVATE -fno-exceptions -fno-rtti)
 endfunction()
 
+include(GNUInstallDirs)
 add_subdirectory(shared)
 add_subdirectory(host)
 add_subdirectory(firmware)
 couplet_firmware_rules(couplet_firmware)
 couplet_firmware_rules(couplet-agent)
+
+# What `cmake --install` puts where (cmake/install.cmake) and the Debian package (cmake/package.cmake).
+include(cmake/install.cmake)
+include(cmake/package.cmake)
 
 enable_testing()
 add_subdirectory(tests)

@@ -27,7 +27,11 @@ function(couplet_shared_module name)
     add_library(${target} INTERFACE)
     set(scope INTERFACE)
   endif()
-  target_include_directories(${target} ${scope} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+  # Built against the tree; installed, the headers keep their paths under include/couplet/.
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                             $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/couplet>)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME shared_${name})
   foreach(dep ${arg_DEPS})
     target_link_libraries(${target} ${scope} couplet_shared_${dep})
   endforeach()
@@ -63,3 +67,9 @@ add_dependencies(couplet_shared_core couplet_shared_includes)
 # All of shared/, for the host and the firmware.
 add_library(couplet_shared INTERFACE)
 target_link_libraries(couplet_shared INTERFACE ${COUPLET_SHARED_MODULES})
+# Code that links the firmware and the host in one program must name Asio's services alike
+# (the top CMakeLists.txt says why, and defines it for the tree); consumers of the installed
+# libraries get the same, and C++20.
+target_compile_definitions(couplet_shared INTERFACE $<INSTALL_INTERFACE:BOOST_ASIO_NO_TYPEID>)
+target_compile_features(couplet_shared INTERFACE cxx_std_20)
+set_target_properties(couplet_shared PROPERTIES EXPORT_NAME shared)

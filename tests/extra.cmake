@@ -48,3 +48,4 @@ foreach(check core failures)
   set_tests_properties(spec_protocol_${check} PROPERTIES LABELS spec TIMEOUT 300
                        SKIP_RETURN_CODE 77)
 endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/package/package.cmake)
