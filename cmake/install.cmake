@@ -44,9 +44,12 @@ install(FILES ${CMAKE_BINARY_DIR}/cmake/coupletConfig.cmake
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs DESTINATION ${COUPLET_INSTALL_DATADIR})
 
 # Man pages from --help (help2man): couplet(1), couplet-agent(1) and couplet-COMMAND(1) for
-# every command in host/cli/cmd_*.cpp. Built with the default target, not with `couplet` alone.
+# every command in host/cli/cmd_*.cpp. Built with the default target, not with `couplet` alone;
+# not in sanitized builds, whose programs are for the tests.
 find_program(COUPLET_HELP2MAN help2man)
-if(COUPLET_HELP2MAN)
+if(COUPLET_SANITIZE OR COUPLET_SANITIZE_THREAD)
+  message(STATUS "Sanitized build: no man pages")
+elseif(COUPLET_HELP2MAN)
   set(man_dir ${CMAKE_BINARY_DIR}/man)
   set(man_pages "")
   # couplet_man_page(<page> <program> <one-line description> [<command>])

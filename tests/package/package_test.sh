@@ -28,7 +28,7 @@ names=" $(sed 's/ *([^)]*)//g; s/,/ /g' <<<"$depends") "
 for lib in libc6 libstdc++6 libsodium23 libboost-program-options1.74.0; do
   [[ "$names" == *" $lib "* ]] || fail "Depends lacks $lib: $depends"
 done
-echo "package test: $(basename "$deb"), Depends: $depends"
+echo "package test: $(basename "$deb") in ${SECONDS} s, Depends: $depends"
 
 root="$work/root"
 dpkg-deb -x "$deb" "$root"
@@ -93,4 +93,5 @@ formula='G F a && G F b && G (a -> F c)'
 got=$("$work/consumer/build/consumer" "$formula")
 want=$(unpacked couplet translate --stats "$formula" | sed 's/^\(states=[0-9]* edges=[0-9]*\).*/\1/')
 [ "$got" = "$want" ] || fail "the consumer printed '$got', couplet translate --stats '$want'"
-echo "package test: check, run and find_package(couplet) from the unpacked package passed"
+echo "package test: check, run and find_package(couplet) from the unpacked package passed" \
+  "(${SECONDS} s in all)"
