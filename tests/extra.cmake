@@ -70,3 +70,5 @@ endforeach()
 if(TEST host_automata_spin)
   set_tests_properties(host_automata_spin PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+include(${CMAKE_CURRENT_LIST_DIR}/package/package.cmake)
