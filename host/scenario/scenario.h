@@ -63,15 +63,15 @@ struct Agent {
 
 struct Group {
   std::string name;
-  std::vector<RegionId> regions;  // partial workspace, sorted ascending, no duplicates
-  std::string task;               // LTL, as written; empty when the task is task_hoa
-  std::string task_hoa;           // the HOA file as resolved at load time, or empty
-  std::optional<automata::HoaAutomaton> automaton;  // read from task_hoa
-  double speed = 1.0;                               // m/s
+  std::vector<RegionId> regions;      // partial workspace, sorted ascending, no duplicates
+  std::string task;                   // LTL, as written; empty when the task is task_hoa
+  double speed = 1.0;                 // m/s
   int importance = 0;                 // the paper's virtual order O: larger = more important
   std::vector<std::string> inherits;  // names of groups whose tasks its agents may take over
   std::vector<Agent> agents;
-  std::string color;  // optional display colour (#rrggbb), empty = automatic
+  std::string color;     // optional display colour (#rrggbb), empty = automatic
+  std::string task_hoa;  // the HOA file as resolved at load time, or empty
+  std::optional<automata::HoaAutomaton> automaton;  // read from task_hoa
 };
 
 struct RunParams {
