@@ -31,7 +31,7 @@ int() { awk -v v="$1" 'BEGIN { if (v == "") exit; printf "%d", v }'; }
 check ELECTION_TIMEOUT_TICKS "$(int "$(code_value firmware/core/elections.h kTimeoutTicks)")" \
   "firmware/core/elections.h ElectionTable::kTimeoutTicks"
 check FAILOVER_TIMEOUT_TICKS "$(int "$(code_value firmware/core/failover.h kTimeoutTicks)")" \
-  "firmware/core/failover.h kTimeoutTicks"
+  "firmware/core/failover.h FailoverTable::kTimeoutTicks"
 hb="$(code_value firmware/core/team.h kHeartbeatSeconds)"
 check HEARTBEAT_MS "${hb:+$(ms "$hb")}" "firmware/core/team.h kHeartbeatSeconds"
 check HEARTBEAT_MISSES "$(code_value firmware/core/team.h kHeartbeatMisses)" \
@@ -47,4 +47,27 @@ tick="$(code_value host/scenario/scenario.h tick)"
 check TICK_MS "${tick:+$(ms "$tick")}" "host/scenario/scenario.h run.tick default"
 tu="$(code_value host/scenario/scenario.h ultimate_time)"
 check ULTIMATE_MS "${tu:+$(ms "$tu")}" "host/scenario/scenario.h run.ultimate_time default (T_u)"
+# The inheritance relation and the virtual order O of the depot: the model's group 0 is the
+# collectors (the requesters), groups 1 and 2 the belts (the switches).
+depot="$root/configs/warehouse.json"
+group_facts() {  # prints INHERITS_h and IMPORTANCE_h for the model's groups, from the depot
+  python3 - "$depot" <<'PY'
+import json, sys
+groups = json.load(open(sys.argv[1]))["groups"]
+order = ["collectors", "belt_t", "belt_m"]
+by_name = {g["name"]: g for g in groups}
+for h, name in enumerate(order):
+    g = by_name.get(name)
+    if g is None:
+        continue
+    mask = sum(1 << order.index(n) for n in g.get("inherits", []) if n in order)
+    print(f"INHERITS_{h} {mask}")
+    print(f"IMPORTANCE_{h} {g.get('importance', 0)}")
+PY
+}
+facts="$(group_facts 2>/dev/null || true)"
+for name in INHERITS_0 INHERITS_1 INHERITS_2 IMPORTANCE_0 IMPORTANCE_1 IMPORTANCE_2; do
+  check "$name" "$(sed -n "s/^$name \([0-9]*\)$/\1/p" <<<"$facts")" \
+    "configs/warehouse.json groups (collectors, belt_t, belt_m)"
+done
 exit "$fail"

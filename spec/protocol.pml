@@ -6,13 +6,18 @@
  * or the lockstep inbox sorted by sender); a message stays on its link for any time and the
  * links are read in any order, so messages of different links overtake each other.
  *
+ * A failed requester's task is inherited (failover.cpp, Sec. VI): the helpers' groups may take
+ * over the requesters' group (as belt_t and belt_m take over the collectors' task in the depot),
+ * so every agent keeps the inheritance election, the winner walks over a bridge into the failed
+ * requester's product and crosses the door on its behalf, asking the other helpers for p and q.
+ *
  * What each part mirrors is named at the part. docs/protocol-model.md lists the abstractions.
  * spec/check_constants.sh checks the constants below against the firmware headers.
  */
 
 /* ---- constants of the code (checked by spec/check_constants.sh) ------------------------- */
 #define ELECTION_TIMEOUT_TICKS 4   /* kTimeoutTicks, elections.h */
-#define FAILOVER_TIMEOUT_TICKS 4   /* kFailoverTimeoutTicks, failover.cpp */
+#define FAILOVER_TIMEOUT_TICKS 4   /* FailoverTable::kTimeoutTicks, failover.h */
 #define HEARTBEAT_MS 1000          /* kHeartbeatSeconds, team.h */
 #define HEARTBEAT_MISSES 3         /* kHeartbeatMisses, team.h */
 #define MAX_SERVED 32              /* kMaxServed, team.h */
@@ -22,6 +27,15 @@
 #define ULTIMATE_MS 60000
 /* In lockstep a message sent in tick t is handled in tick t + 1. */
 #define DELAY_TICKS 1
+/* The inheritance relation of the depot (configs/warehouse.json): group 0 is the collectors
+ * (the requesters), groups 1 and 2 the belts (the switches). Bit g of INHERITS_h: group h may
+ * take over group g's task; IMPORTANCE_h: the group's rank in the virtual order O. */
+#define INHERITS_0 0
+#define INHERITS_1 1
+#define INHERITS_2 1
+#define IMPORTANCE_0 3
+#define IMPORTANCE_1 1
+#define IMPORTANCE_2 1
 
 /* The timing facts the untimed model relies on (see docs/protocol-model.md, "Time"): a live
  * candidate's Bid arrives (request + bid: 2 delays) before the election timeout; a live
@@ -32,11 +46,20 @@
   (2 * DELAY_TICKS < ELECTION_TIMEOUT_TICKS && \
    DELAY_TICKS + HB_PERIOD_TICKS <= HEARTBEAT_MISSES * HB_PERIOD_TICKS && \
    ULTIMATE_MS / TICK_MS > ELECTION_TIMEOUT_TICKS + 2 * DELAY_TICKS && \
-   ULTIMATE_MS / TICK_MS > HEARTBEAT_MISSES * HB_PERIOD_TICKS + DELAY_TICKS)
+   ULTIMATE_MS / TICK_MS > HEARTBEAT_MISSES * HB_PERIOD_TICKS + DELAY_TICKS && \
+   DELAY_TICKS < FAILOVER_TIMEOUT_TICKS)
+/* The model's inheritance takes these: only the requesters' task is inherited, by the helpers'
+ * groups, both of the lowest importance (so all four helpers are candidates). */
+#define INHERITANCE_AS_MODELLED \
+  (INHERITS_0 == 0 && INHERITS_1 == 1 && INHERITS_2 == 1 && IMPORTANCE_1 == IMPORTANCE_2 && \
+   IMPORTANCE_1 < IMPORTANCE_0)
 
 /* ---- the team ------------------------------------------------------------------------ */
 #define N 6        /* agents */
 #define NR 2       /* requesters: 0, 1 */
+#define NS 3       /* request slots: R0's, R1's and the inheritor's (one failure: one inheritor) */
+#define HEIR 2     /* the inheritor's slot */
+#define NOBODY 6   /* kNoAgent */
 #define CHI 3      /* the door's requirement: bit 0 = p, bit 1 = q */
 #define LINK_CAP 4 /* messages one link holds (an overflow is an assertion failure) */
 #ifndef MAX_FAILURES
@@ -49,16 +72,20 @@
 #define group(a) ((a) / 2)
 #define prop_of(h) (group(h) - 1)                   /* the proposition helper h provides */
 #define provides(a, p) ((a) >= 2 && prop_of(a) == (p))
-#define E(h, r) ((h) * NR + (r))                    /* election / service slot of h for r */
+#define E(h, s) ((h) * NS + (s))                    /* election / service of h for slot s */
+/* Without conditional expressions: Spin's inline arguments cannot hold them. */
+#define slot_of(a) (((a) < NR) * (a) + ((a) >= NR) * HEIR) /* the slot of a request from a */
+#define agent_of(s) (((s) < NR) * (s) + ((s) >= NR) * heir) /* the agent asking in slot s */
+#define MS slot_of(me)
 #define K(x, a) ((x) * N + (a))                     /* what x knows of a */
 
-#define serving_any(h) (served[E(h, 0)] || served[E(h, 1)])
+#define serving_any(h) (served[E(h, 0)] || served[E(h, 1)] || served[E(h, 2)])
 
-mtype = { REQ, BID, REPLY, CONFIRM, WARN };
+mtype = { REQ, BID, REPLY, CONFIRM, WARN, INH };
 mtype = { M_BREAK, M_CRASH };
 
-/* Fields: REQ(chi, resend_count), BID(requester, cost), REPLY(requester, prop),
- * CONFIRM(requester), WARN(failed, kind). The sender is the link's source. Every requester
+/* Fields: REQ(chi, resend_count), BID(slot, cost), REPLY(slot, prop), CONFIRM(slot),
+ * WARN(failed, kind), INH(cost, 0) (the Inherit bid; one failure, so one failure id). The sender is the link's source. Every requester
  * makes one request in the model, so request ids are left out. */
 chan link[N * N] = [LINK_CAP] of { mtype, byte, byte };
 
@@ -72,14 +99,14 @@ chan link[N * N] = [LINK_CAP] of { mtype, byte, byte };
 #define WAIT 1 /* at the predecessor (waits there for the replies) */
 #define DOOR 2 /* in the coupled region pi_c */
 #define PAST 3 /* left pi_c by the couple-edge */
-byte rloc[NR];
-bool ractive[NR];   /* outstanding_.active */
-byte rreplied[NR];  /* outstanding_.replied */
-byte rhelper[NR * 2]; /* outstanding_.helper[p] */
-bool rinside[NR];   /* outstanding_.inside */
-byte rextra[NR];    /* outstanding_.extra (bit per agent) */
-byte rresends[NR];  /* outstanding_.resends (only zero or not matters on the wire) */
-bool rdone[NR];
+byte rloc[NS];
+bool ractive[NS];   /* outstanding_.active */
+byte rreplied[NS];  /* outstanding_.replied */
+byte rhelper[NS * 2]; /* outstanding_.helper[p] */
+bool rinside[NS];   /* outstanding_.inside */
+byte rextra[NS];    /* outstanding_.extra (bit per agent) */
+byte rresends[NS];  /* outstanding_.resends (only zero or not matters on the wire) */
+bool rdone[NS];
 
 /* ---- helpers: the detour R+ and the service (Served) --------------------------------- */
 #define HOME 0 /* on its own plan */
@@ -89,22 +116,22 @@ bool rdone[NR];
 byte hloc[N];
 bool fresh[N];       /* now - serving_since_ < T_u: may bid "already serving" */
 bool atprov[N];      /* at_provider_ */
-bool served[N * NR]; /* served_ holds r's request */
-bool hreplied[N * NR];
+bool served[N * NS]; /* served_ holds slot s's request */
+bool hreplied[N * NS];
 
-/* Elections (AgentCore::Election) of helper h for requester r's request. */
-bool ex[N * NR];     /* the entry exists */
-bool hreq[N * NR];   /* have_request */
-bool dec[N * NR];    /* decided */
-bool hw[N * NR];     /* have_winner */
-byte winner[N * NR];
-byte cand[N * NR];   /* candidates (bit per agent) */
-byte bfrom[N * NR];  /* bids_from */
-byte bcost[N * NR];  /* best_cost */
-byte bbid[N * NR];   /* best_bidder */
-bool anyb[N * NR];   /* any_bid */
-bool bsent[N * NR];  /* bid_sent */
-bool mserv[N * NR];  /* my_serving */
+/* Elections (AgentCore::Election) of helper h for slot s's request. */
+bool ex[N * NS];     /* the entry exists */
+bool hreq[N * NS];   /* have_request */
+bool dec[N * NS];    /* decided */
+bool hw[N * NS];     /* have_winner */
+byte winner[N * NS];
+byte cand[N * NS];   /* candidates (bit per agent) */
+byte bfrom[N * NS];  /* bids_from */
+byte bcost[N * NS];  /* best_cost */
+byte bbid[N * NS];   /* best_bidder */
+bool anyb[N * NS];   /* any_bid */
+bool bsent[N * NS];  /* bid_sent */
+bool mserv[N * NS];  /* my_serving */
 
 /* ---- failures: PeerInfo and the ground truth ----------------------------------------- */
 bool kf[N * N];  /* peers_[a].failed as x knows it */
@@ -113,11 +140,30 @@ bool broken[N];
 bool crashed[N];
 byte nfail;
 /* Ghosts for the properties. */
-bool failed_ever[N]; /* crashed or broke at some time */
+bool failed_ever[N + 1]; /* crashed or broke at some time (N: nobody, never) */
 bool warned[N];      /* a Warning about it was sent */
-bool requested[NR];  /* its first Request was sent */
-bool answered[NR];   /* it held a Reply for every proposition at some time */
+bool requested[NS];  /* its first Request was sent */
+bool answered[NS];   /* it held a Reply for every proposition at some time */
 byte inq[N];         /* messages on the links into each agent */
+
+/* ---- inheritance: FailoverElection, PeerInfo::task, Pending and Bridge ---------------- */
+/* One failure, so at most one inheritance election per agent (re-opened after T_u when nobody
+ * could take the task). */
+bool fo[N];    /* the election exists and is not closed */
+bool fd[N];    /* decided */
+byte fc[N];    /* candidates (bit per agent) */
+byte ff[N];    /* bids_from (before the election opens: the bids kept for it) */
+byte fcost[N * N]; /* costs[b] as x has it, at K(x, b) */
+byte fk[N];    /* best_cost */
+byte fb[N];    /* best */
+bool fa[N];    /* any_bid */
+byte ftask;    /* the orphaned task (its owner: a requester), NOBODY before a failure */
+byte kh[N];    /* whom x's book says runs the orphaned task (peers_[*].task), NOBODY: nobody */
+bool pinh[N];  /* pending_.inherit: won, starts once free and standing */
+byte ist[N];   /* 0: own task; 1: walking to the bridge (Transfer::kInherit); 2: in the task */
+byte heir = NOBODY; /* the agent that asks in slot HEIR (the sender of its Requests) */
+byte nheirs;   /* ghost: agents that won and have not given the task back */
+byte hwin = NOBODY; /* ghost: the winner the first book named */
 
 /* ---- sending: AgentCore::send (nothing goes to an agent known to have crashed) -------- */
 inline send(to, k, x, y) {
@@ -131,6 +177,114 @@ inline send(to, k, x, y) {
   fi
 }
 
+/* ---- inheritance: open_failover / failover_bid / bid_failover / on_inherit ------------ */
+/* AgentCore::failover_bid: a decline unless free_for_failover (not broken, serving nobody, on
+ * its own plan and not on or joining a detour, no inheritance pending); else the union plan's
+ * cost (1, or 1 and 2 with TWO_COSTS: the model does not build the union model). */
+inline failover_bid() {
+  if
+  :: me < NR || broken[me] || serving_any(me) || hloc[me] != HOME || pinh[me] || ist[me] != 0 ->
+     cost = DECLINE
+  :: else ->
+#ifdef TWO_COSTS
+     if :: cost = 1 :: cost = 2 fi
+#else
+     cost = 1
+#endif
+  fi
+}
+
+/* AgentCore::on_inherit and FailoverElection::record (once per candidate). A bid that comes
+ * before the Warning (its link was faster) is kept until the election opens (keep_early). */
+inline on_inherit(bidder, c) {
+  if
+  :: (!fo[me] || (!fd[me] && ((fc[me] >> bidder) & 1))) && !((ff[me] >> bidder) & 1) ->
+     ff[me] = ff[me] | (1 << bidder);
+     fcost[K(me, bidder)] = c
+  :: else -> skip
+  fi
+}
+
+/* FailoverElection::pick: the minimum among the candidates that bid, ties to the lower id. */
+inline pick() {
+  fa[me] = false;
+  i = NR;
+  do
+  :: i < N ->
+     if
+     :: ((fc[me] & ff[me]) >> i) & 1 && (!fa[me] || fcost[K(me, i)] < fk[me]) ->
+        fa[me] = true; fk[me] = fcost[K(me, i)]; fb[me] = i
+     :: else -> skip
+     fi;
+     i++
+  :: else -> break
+  od
+}
+
+/* AgentCore::bid_failover: the Inherit bid to everybody (broadcast), and to itself. */
+inline bid_failover() {
+  failover_bid();
+  i = 0;
+  do
+  :: i < N -> if :: i != me -> send(i, INH, cost, 0) :: else -> skip fi; i++
+  :: else -> break
+  od;
+  on_inherit(me, cost)
+}
+
+/* AgentCore::open_failover for the failed requester a's task: the candidates are the live
+ * agents on their own task (live_own, by this agent's book) of the groups that may inherit
+ * group 0, of the lowest importance: helpers 2..5. None: decided without a winner (elected
+ * again after T_u). */
+inline open_failover(a) {
+  assert(INHERITANCE_AS_MODELLED);
+  fo[me] = true; fd[me] = false; fk[me] = 0; fb[me] = 0; fa[me] = false;
+  fc[me] = 0;
+  i = NR;
+  do
+  :: i < N ->
+     if :: i != a && !kf[K(me, i)] && kh[me] != i -> fc[me] = fc[me] | (1 << i)
+     :: else -> skip fi;
+     i++
+  :: else -> break
+  od;
+  ff[me] = ff[me] & fc[me]; /* the bids kept from before: the candidates' only */
+  if
+  :: fc[me] == 0 -> fd[me] = true
+  :: (fc[me] >> me) & 1 -> bid_failover()
+  :: else -> skip
+  fi
+}
+
+/* AgentCore::decide_failovers: complete, or past FailoverTable::kTimeoutTicks, which comes after
+ * every candidate's Inherit bid has arrived (TIMING_ASSUMPTIONS_HOLD): taken once no missing
+ * candidate's bid is on its way here and no Warning is on its way to that candidate. The winner
+ * runs the task from now on in this agent's book (liveness_.peer(best).task). */
+#define warn_into(c) \
+  (link[0 * N + (c)]??[WARN, _, _] || link[1 * N + (c)]??[WARN, _, _] || \
+   link[2 * N + (c)]??[WARN, _, _] || link[3 * N + (c)]??[WARN, _, _] || \
+   link[4 * N + (c)]??[WARN, _, _] || link[5 * N + (c)]??[WARN, _, _])
+#define fsilent(me, c) \
+  ((((fc[me] & ~ff[me]) >> (c)) & 1) == 0 || (!link[(c) * N + (me)]??[INH, _, _] && !warn_into(c)))
+#define may_decide_failover(me) \
+  (fo[me] && !fd[me] && \
+   ((ff[me] & fc[me]) == fc[me] || (fsilent(me, 2) && fsilent(me, 3) && fsilent(me, 4) && fsilent(me, 5))))
+
+inline decide_failover() {
+  pick();
+  printf("@ %d decides the inheritance: winner %d cost %d\n", me, fb[me], fk[me]);
+  fd[me] = true;
+  if
+  :: fa[me] && fk[me] != DECLINE ->
+     /* Every agent's book names the same winner. */
+     assert(hwin == NOBODY || hwin == fb[me]);
+     hwin = fb[me];
+     kh[me] = fb[me];
+     if :: fb[me] == me -> pinh[me] = true; nheirs++ :: else -> skip fi
+  :: else -> skip
+  fi
+}
+
 /* ---- AgentCore::warn and AgentCore::on_warning ---------------------------------------- */
 inline on_warning(a, kind) {
   if
@@ -140,7 +294,8 @@ inline on_warning(a, kind) {
      kc[K(me, a)] = (kind == M_CRASH);
      if
      :: me < NR && ractive[me] && !rinside[me] ->
-        /* The own request: a proposition the failed agent held is asked for again. */
+        /* forget_failed, the own request: a proposition the failed agent held is asked for
+         * again. (The inheritor asks after the one failure of the run, so only R0 and R1.) */
         j = 0;
         do
         :: j < 2 ->
@@ -157,13 +312,13 @@ inline on_warning(a, kind) {
         :: else -> skip
         fi
      :: me >= NR ->
-        /* A helper serving the failed requester unlocks. */
+        /* forget_failed: a helper serving the failed requester unlocks. */
         if
         :: a < NR && served[E(me, a)] ->
            served[E(me, a)] = false;
            hreplied[E(me, a)] = false;
            if
-           :: !served[E(me, 0)] && !served[E(me, 1)] -> atprov[me] = false
+           :: !serving_any(me) -> atprov[me] = false
            :: else -> skip
            fi
         :: else -> skip
@@ -172,7 +327,7 @@ inline on_warning(a, kind) {
          * a failed winner's election is open again for the re-send. */
         j = 0;
         do
-        :: j < NR ->
+        :: j < NS ->
            if
            :: j == a -> clear_election(j)
            :: else ->
@@ -196,7 +351,9 @@ inline on_warning(a, kind) {
         :: else -> break
         od
      :: else -> skip
-     fi
+     fi;
+     /* open_failover: a requester's task goes to an inheritance election. */
+     if :: a < NR -> ftask = a; open_failover(a) :: else -> skip fi
   fi
 }
 
@@ -211,19 +368,21 @@ inline warn(a, kind) {
 }
 
 /* ---- requester side: look_ahead / send_request / on_reply / arrive -------------------- */
-/* AgentCore::send_request: to every agent it believes live that provides a proposition of
- * chi (all of it the first time, the missing ones on a re-send). */
+/* AgentCore::send_request: to every other agent it believes live on its own task (is_candidate)
+ * that provides a proposition of chi (all of it the first time, the missing ones on a
+ * re-send). */
 inline send_request(resend) {
-  chi = (resend -> (CHI & ~rreplied[me]) : CHI);
+  chi = (resend -> (CHI & ~rreplied[MS]) : CHI);
   if
-  :: resend -> rresends[me] = 1
-  :: else -> requested[me] = true
+  :: resend -> rresends[MS] = 1
+  :: else -> requested[MS] = true
   fi;
   i = NR;
   do
   :: i < N ->
      if
-     :: ((chi >> prop_of(i)) & 1) && !kf[K(me, i)] -> send(i, REQ, chi, rresends[me])
+     :: ((chi >> prop_of(i)) & 1) && !kf[K(me, i)] && i != me && kh[me] != i ->
+        send(i, REQ, chi, rresends[MS])
      :: else -> skip
      fi;
      i++
@@ -237,20 +396,20 @@ inline on_reply(h, p) {
   :: kf[K(me, h)] -> skip
   :: else ->
      if
-     :: !ractive[me] || ((rreplied[me] >> p) & 1 && rhelper[me * 2 + p] != h) ->
+     :: !ractive[MS] || ((rreplied[MS] >> p) & 1 && rhelper[MS * 2 + p] != h) ->
         /* A helper that arrived for a request already served by another one (or finished):
          * release it now, or with the crossing when one is under way. */
         if
-        :: ractive[me] && rinside[me] -> rextra[me] = rextra[me] | (1 << h)
-        :: else -> send(h, CONFIRM, me, 0)
+        :: ractive[MS] && rinside[MS] -> rextra[MS] = rextra[MS] | (1 << h)
+        :: else -> send(h, CONFIRM, MS, 0)
         fi
      :: else ->
         if
-        :: (rreplied[me] >> p) & 1 -> skip /* the same helper again */
+        :: (rreplied[MS] >> p) & 1 -> skip /* the same helper again */
         :: else ->
-           rreplied[me] = rreplied[me] | (1 << p);
-           rhelper[me * 2 + p] = h;
-           if :: rreplied[me] == CHI -> answered[me] = true :: else -> skip fi
+           rreplied[MS] = rreplied[MS] | (1 << p);
+           rhelper[MS * 2 + p] = h;
+           if :: rreplied[MS] == CHI -> answered[MS] = true :: else -> skip fi
         fi
      fi
   fi
@@ -263,14 +422,14 @@ inline confirm_crossing() {
   do
   :: i < N ->
      if
-     :: rhelper[me * 2 + prop_of(i)] == i || (rextra[me] >> i) & 1 -> send(i, CONFIRM, me, 0)
+     :: rhelper[MS * 2 + prop_of(i)] == i || (rextra[MS] >> i) & 1 -> send(i, CONFIRM, MS, 0)
      :: else -> skip
      fi;
      i++
   :: else -> break
   od;
-  ractive[me] = false;
-  rdone[me] = true
+  ractive[MS] = false;
+  rdone[MS] = true
 }
 
 /* ---- helper side: on_request / send_bid / my_bid / on_bid / decide_elections / win ----- */
@@ -302,10 +461,10 @@ inline on_bid(r, bidder, cost) {
  * decline, or "already serving" (Sec. V-B, with the turns after T_u). */
 inline my_bid(r) {
   if
-  :: broken[me] -> cost = DECLINE
+  :: broken[me] || pinh[me] || ist[me] != 0 -> cost = DECLINE
   :: else ->
      if
-     :: served[E(me, 0)] || served[E(me, 1)] ->
+     :: serving_any(me) ->
         cost = ((fresh[me] || served[E(me, r)]) -> SERVING : DECLINE)
      :: else ->
         if
@@ -339,7 +498,7 @@ inline send_bid(r) {
 /* AgentCore::on_request */
 inline on_request(r, rchi, rc) {
   if
-  :: broken[me] || ((rchi >> prop_of(me)) & 1) == 0 -> skip
+  :: broken[me] || ist[me] != 0 || ((rchi >> prop_of(me)) & 1) == 0 -> skip
   :: else ->
      if
      :: ex[E(me, r)] && dec[E(me, r)] && !(hw[E(me, r)] && rc == 0) ->
@@ -355,7 +514,8 @@ inline on_request(r, rchi, rc) {
         i = NR;
         do
         :: i < N ->
-           if :: provides(i, prop_of(me)) && !kf[K(me, i)] -> cand[E(me, r)] = cand[E(me, r)] | (1 << i)
+           if :: provides(i, prop_of(me)) && !kf[K(me, i)] && kh[me] != i && i != agent_of(r) ->
+                 cand[E(me, r)] = cand[E(me, r)] | (1 << i)
            :: else -> skip fi;
            i++
         :: else -> break
@@ -370,10 +530,10 @@ inline arrive_at_provider() {
   atprov[me] = true;
   i = 0;
   do
-  :: i < NR ->
+  :: i < NS ->
      if
      :: served[E(me, i)] && !hreplied[E(me, i)] ->
-        send(i, REPLY, i, prop_of(me)); hreplied[E(me, i)] = true
+        send(agent_of(i), REPLY, i, prop_of(me)); hreplied[E(me, i)] = true
      :: else -> skip
      fi;
      i++
@@ -384,7 +544,7 @@ inline arrive_at_provider() {
 /* AgentCore::win */
 inline win(r) {
   if
-  :: broken[me] -> skip
+  :: broken[me] || pinh[me] || ist[me] != 0 -> skip
   :: else ->
      if
      :: !serving_any(me) && hloc[me] == PROV ->
@@ -393,11 +553,11 @@ inline win(r) {
         arrive_at_provider()
      :: served[E(me, r)] ->
         /* Re-elected for a request it serves (a re-send): say so again if it is there. */
-        if :: atprov[me] -> send(r, REPLY, r, prop_of(me)) :: else -> skip fi
+        if :: atprov[me] -> send(agent_of(r), REPLY, r, prop_of(me)) :: else -> skip fi
      :: !served[E(me, r)] && serving_any(me) ->
         served[E(me, r)] = true;
         if
-        :: atprov[me] -> send(r, REPLY, r, prop_of(me)); hreplied[E(me, r)] = true
+        :: atprov[me] -> send(agent_of(r), REPLY, r, prop_of(me)); hreplied[E(me, r)] = true
         :: else -> skip
         fi
      :: !serving_any(me) && hloc[me] != PROV ->
@@ -420,7 +580,7 @@ inline win(r) {
 #define complete(me, r) ((bfrom[E(me, r)] & cand[E(me, r)]) == cand[E(me, r)])
 #define silent_ok(me, r, c) \
   ((((cand[E(me, r)] & ~bfrom[E(me, r)]) >> (c)) & 1) == 0 || \
-   (!link[(c) * N + (me)]??[BID, eval(r), _] && !link[(r) * N + (c)]??[REQ, _, _]))
+   (!link[(c) * N + (me)]??[BID, eval(r), _] && !link[agent_of(r) * N + (c)]??[REQ, _, _]))
 #define may_decide(me, r) \
   (ex[E(me, r)] && !dec[E(me, r)] && hreq[E(me, r)] && \
    (complete(me, r) || (silent_ok(me, r, 2) && silent_ok(me, r, 3) && \
@@ -440,7 +600,7 @@ inline on_confirm(r) {
   :: served[E(me, r)] ->
      served[E(me, r)] = false;
      hreplied[E(me, r)] = false;
-     if :: !served[E(me, 0)] && !served[E(me, 1)] -> atprov[me] = false :: else -> skip fi
+     if :: !serving_any(me) -> atprov[me] = false :: else -> skip fi
   :: else -> skip
   fi
 }
@@ -449,7 +609,8 @@ inline on_confirm(r) {
 inline handle(src) {
   if
   :: k == WARN -> on_warning(x, y)
-  :: k == REQ -> on_request(src, x, y)
+  :: k == REQ -> on_request(slot_of(src), x, y)
+  :: k == INH -> on_inherit(src, x)
   :: k == BID -> on_bid(x, src, y)
   :: k == REPLY -> on_reply(src, y)
   :: k == CONFIRM -> on_confirm(x)
@@ -465,7 +626,8 @@ inline fail_here() {
   :: broken[me] = true; printf("@ %d breaks\n", me);
      if
      :: me < NR -> ractive[me] = false
-     :: else -> served[E(me, 0)] = false; served[E(me, 1)] = false; atprov[me] = false
+     :: else -> served[E(me, 0)] = false; served[E(me, 1)] = false; served[E(me, 2)] = false;
+                atprov[me] = false
      fi;
      warn(me, M_BREAK)
   :: crashed[me] = true; printf("@ %d crashes\n", me)
@@ -496,7 +658,16 @@ inline fail_here() {
 /* The scratch variables are cleared after every step, so equal agent states are equal. */
 #define CLR k = 0; x = 0; y = 0; i = 0; j = 0; chi = 0; cost = 0
 
-/* One agent: AgentCore::step's parts as separate atomic steps, in any order. */
+#define acting(me) ((me) < REQUESTERS || ist[me] == 2) /* runs a task with the door */
+#define no_serving_bid(me, s) (!(ex[E(me, s)] && !dec[E(me, s)] && bsent[E(me, s)] && mserv[E(me, s)]))
+/* Every agent still running has decided the inheritance (in lockstep all do so in one tick,
+ * before the winner can take a step towards the bridge). */
+#define decided_all \
+  ((crashed[0] || fd[0]) && (crashed[1] || fd[1]) && (crashed[2] || fd[2]) && \
+   (crashed[3] || fd[3]) && (crashed[4] || fd[4]) && (crashed[5] || fd[5]))
+
+/* One agent: AgentCore::step's parts as separate atomic steps, in any order. Its walk (move and
+ * arrive) is the process Walker(me), so that weak fairness gives every walk its steps. */
 proctype Agent(byte me) {
   mtype k;
   byte x, y, i, j, chi, cost, src;
@@ -509,65 +680,116 @@ end:
   /* A failure of this agent (at most MAX_FAILURES in a run). */
   :: atomic { nfail < MAX_FAILURES && !failed_ever[me] -> fail_here();
               if :: crashed[me] -> goto dead :: else -> skip fi; CLR }
-  /* Requester. look_ahead: the door comes into the horizon; a re-send after T_u. */
-  :: atomic { me < REQUESTERS && !broken[me] && !requested[me] -> ractive[me] = true;
-              rloc[me] = WAIT; printf("@ %d at WAIT\n", me); send_request(false); CLR }
-  :: atomic { me < NR && !broken[me] && ractive[me] && rreplied[me] != CHI && idle_links &&
-              no_open(me) -> send_request(true); CLR }
+  /* Requester (R0, R1, or the inheritor in the inherited task). look_ahead: the door comes
+   * into the horizon; a re-send after T_u. */
+  :: atomic { acting(me) && !broken[me] && !requested[MS] -> ractive[MS] = true;
+              rloc[MS] = WAIT; printf("@ %d at WAIT\n", me); send_request(false); CLR }
+  :: atomic { acting(me) && !broken[me] && ractive[MS] && rreplied[MS] != CHI && idle_links &&
+              no_open(MS) -> send_request(true); CLR }
   /* move / may_depart / arrive (it asks once it reaches the door's predecessor): into the
    * door once every proposition is replied; out of it by the couple-edge, then Confirm. */
-  :: atomic { me < NR && !broken[me] && ractive[me] && rloc[me] == WAIT && rreplied[me] == CHI ->
-              rloc[me] = DOOR; printf("@ %d at DOOR\n", me); rinside[me] = true; CLR }
-  :: atomic { me < NR && !broken[me] && ractive[me] && rloc[me] == DOOR && rreplied[me] == CHI ->
-              rloc[me] = PAST; printf("@ %d at PAST\n", me); confirm_crossing(); CLR }
+  :: atomic { acting(me) && !broken[me] && ractive[MS] && rloc[MS] == WAIT && rreplied[MS] == CHI ->
+              rloc[MS] = DOOR; printf("@ %d at DOOR\n", me); rinside[MS] = true; CLR }
+  :: atomic { acting(me) && !broken[me] && ractive[MS] && rloc[MS] == DOOR && rreplied[MS] == CHI ->
+              rloc[MS] = PAST; printf("@ %d at PAST\n", me); confirm_crossing(); CLR }
   /* Helper. decide_elections. */
   :: atomic { me >= NR && may_decide(me, 0) -> decide(0); CLR }
   :: atomic { me >= NR && may_decide(me, 1) -> decide(1); CLR }
-  /* move / arrive on the detour: at the providing state (arrive_at_provider); away once it
-   * serves nobody and no "already serving" bid of its is open; back on its plan. */
-  :: atomic { me >= NR && !broken[me] && hloc[me] == GO -> hloc[me] = PROV; printf("@ %d at PROV\n", me);
-              if :: serving_any(me) && !atprov[me] -> arrive_at_provider() :: else -> skip fi; CLR }
-  :: atomic { me >= NR && !broken[me] && hloc[me] == PROV && !serving_any(me) &&
-              !(ex[E(me, 0)] && !dec[E(me, 0)] && bsent[E(me, 0)] && mserv[E(me, 0)]) &&
-              !(ex[E(me, 1)] && !dec[E(me, 1)] && bsent[E(me, 1)] && mserv[E(me, 1)]) ->
-              hloc[me] = BACK; printf("@ %d at BACK\n", me); CLR }
-  :: atomic { me >= NR && !broken[me] && hloc[me] == BACK -> hloc[me] = HOME; printf("@ %d at HOME\n", me); CLR }
-  /* Helpers take turns: T_u of continuous service has passed. */
-  :: atomic { me >= NR && fresh[me] && hloc[me] != HOME -> fresh[me] = false; printf("@ %d turn over\n", me); CLR }
+  :: atomic { me >= NR && may_decide(me, HEIR) -> decide(HEIR); CLR }
+  /* decide_failovers (every agent keeps the book, a broken one too). */
+  :: atomic { may_decide_failover(me) -> decide_failover(); CLR }
+  /* start_pending / start_inheritance: won, and free (serving nobody, on its own plan, not on
+   * a detour, no "already serving" bid open): it runs the failed requester's task from now on
+   * and walks to the bridge. */
+  :: atomic { pinh[me] && !broken[me] && !serving_any(me) && hloc[me] == HOME &&
+              no_serving_bid(me, 0) && no_serving_bid(me, 1) && no_serving_bid(me, HEIR) ->
+              pinh[me] = false; ist[me] = 1; heir = me; printf("@ %d inherits %d\n", me, ftask); CLR }
   od;
 dead: skip
 }
 
+/* An agent's walk (AgentCore::move / depart / arrive). Helper: on the detour, at the providing
+ * state (arrive_at_provider); away once it serves nobody and no "already serving" bid of its is
+ * open; back on its plan. The inheritor: over the bridge into the inherited product
+ * (cross_bridge_arrived). A crashed agent's walk stops; a broken one stands. */
+proctype Walker(byte me) {
+  byte i;
+end:
+  do
+  :: atomic { !broken[me] && !crashed[me] && hloc[me] == GO -> hloc[me] = PROV;
+              printf("@ %d at PROV\n", me);
+              if :: serving_any(me) && !atprov[me] -> arrive_at_provider() :: else -> skip fi; i = 0 }
+  :: atomic { !broken[me] && !crashed[me] && hloc[me] == PROV && !serving_any(me) &&
+              no_serving_bid(me, 0) && no_serving_bid(me, 1) && no_serving_bid(me, HEIR) ->
+              hloc[me] = BACK; printf("@ %d at BACK\n", me) }
+  :: atomic { !broken[me] && !crashed[me] && hloc[me] == BACK -> hloc[me] = HOME; printf("@ %d at HOME\n", me) }
+  /* Helpers take turns: T_u of continuous service has passed. */
+  :: atomic { !crashed[me] && fresh[me] && hloc[me] != HOME -> fresh[me] = false; printf("@ %d turn over\n", me) }
+  :: atomic { !broken[me] && !crashed[me] && ist[me] == 1 && decided_all -> ist[me] = 2;
+              rloc[HEIR] = FAR; printf("@ %d crossed the bridge\n", me) }
+  od
+}
+
 /* The safety property: a requester (that has not failed) in the coupled region holds, for
  * each proposition, a Reply from a helper that stands at the providing state serving it, or
- * that helper failed during the stay (the verifier attributes that to the failure). */
+ * that helper failed during the stay (the verifier attributes that to the failure). The
+ * inheritor, crossing the door for the failed requester, is held to the same. */
 #define held(r, p) \
   (failed_ever[rhelper[(r) * 2 + (p)]] || \
    (hloc[rhelper[(r) * 2 + (p)]] == PROV && served[E(rhelper[(r) * 2 + (p)], r)] && \
     hreplied[E(rhelper[(r) * 2 + (p)], r)]))
-#define safe(r) (rloc[r] != DOOR || failed_ever[r] || (held(r, 0) && held(r, 1)))
+#define safe(r) (rloc[r] != DOOR || failed_ever[agent_of(r)] || (held(r, 0) && held(r, 1)))
+/* No helper stays locked for a requester whose failure it knows (forget_failed unlocks it at
+ * the Warning, which every agent receives within the detection bound). */
+#define unlocked(h) \
+  (failed_ever[h] || !((served[E(h, 0)] && kf[K(h, 0)]) || (served[E(h, 1)] && kf[K(h, 1)])))
+/* At most one agent runs (or is about to run) the orphaned task. */
+#define one_heir (nheirs <= 1)
 
-/* A final state is one where every requester crossed (or failed) and every live helper is
- * back on its own plan, serving nobody. */
+/* A final state is one where every requester crossed (or failed, and its task was inherited
+ * and the inheritor crossed) and every live helper is back on its own plan, serving nobody. */
 #define home(h) (failed_ever[h] || (hloc[h] == HOME && !serving_any(h)))
 #define finished ((rdone[0] || failed_ever[0]) && (rdone[1] || failed_ever[1] || REQUESTERS < 2) && \
+                  (ftask == NOBODY || rdone[HEIR]) && \
                   home(2) && home(3) && home(4) && home(5))
+/* decide_failovers, an election without a winner: every agent elects again after T_u, in the
+ * same tick (so the model does it for all of them in one step, once every message is in). */
+#define reelect \
+  (ftask != NOBODY && idle_links && \
+   (crashed[0] || (fd[0] && kh[0] == NOBODY)) && (crashed[1] || (fd[1] && kh[1] == NOBODY)) && \
+   (crashed[2] || (fd[2] && kh[2] == NOBODY)) && (crashed[3] || (fd[3] && kh[3] == NOBODY)) && \
+   (crashed[4] || (fd[4] && kh[4] == NOBODY)) && (crashed[5] || (fd[5] && kh[5] == NOBODY)))
 
 active proctype Monitor() {
+  byte me, i, cost;
   do
-  :: atomic { !(safe(0) && safe(1)) -> assert(false) }
+  :: atomic { !(safe(0) && safe(1) && safe(HEIR)) -> assert(false) }
+  :: atomic { !(unlocked(2) && unlocked(3) && unlocked(4) && unlocked(5)) -> assert(false) }
+  :: atomic { !one_heir -> assert(false) }
+  :: atomic { reelect -> printf("@ inheritance elected again\n");
+              me = 0;
+              do
+              :: me < N -> if :: !crashed[me] -> ff[me] = 0; open_failover(ftask) :: else -> skip fi; me++
+              :: else -> break
+              od;
+              me = 0; i = 0; cost = 0 }
   :: atomic { timeout -> assert(finished); break }
   od
 }
 
 init {
   atomic {
-    run Agent(0); run Agent(1); run Agent(2); run Agent(3); run Agent(4); run Agent(5)
+    byte a = 0;
+    ftask = NOBODY;
+    do :: a < N -> kh[a] = NOBODY; a++ :: else -> break od;
+    run Agent(0); run Agent(1); run Agent(2); run Agent(3); run Agent(4); run Agent(5);
+    run Walker(2); run Walker(3); run Walker(4); run Walker(5)
   }
 }
 
 /* Liveness: every request is answered, or its requester's failure is known. */
 ltl answered_or_warned {
   [] (requested[0] -> <> (answered[0] || warned[0])) &&
-  [] (requested[1] -> <> (answered[1] || warned[1]))
+  [] (requested[1] -> <> (answered[1] || warned[1])) &&
+  [] (requested[HEIR] -> <> answered[HEIR])
 }

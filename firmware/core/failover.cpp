@@ -65,6 +65,26 @@ void FailoverTable::sort() {
       std::swap(elections_[j], elections_[j - 1]);
 }
 
+bool FailoverTable::known(std::uint32_t failure_id) const {
+  for (const FailoverElection& f : elections_)
+    if (f.failure_id == failure_id) return true;
+  return false;
+}
+
+Status FailoverTable::keep_early(const wire::Inherit& b) {
+  return early_.push_back(b);
+}
+
+void FailoverTable::take_early(FailoverElection& f) {
+  for (std::size_t i = 0; i < early_.size();)
+    if (early_[i].failure_id == f.failure_id) {
+      f.record(early_[i]);
+      early_.swap_remove(i);
+    } else {
+      ++i;
+    }
+}
+
 FailoverElection* FailoverTable::find_open(std::uint32_t failure_id) {
   for (FailoverElection& f : elections_)
     if (f.failure_id == failure_id && !f.decided && !f.closed) return &f;
@@ -339,6 +359,7 @@ void AgentCore::open_failover(std::uint32_t failure_id, std::uint16_t failed, st
     return;
   }
   FailoverElection& mine = failovers_.back();
+  failovers_.take_early(mine);
   if (mine.candidates.test(team_.self)) bid_failover(mine);
 }
 
@@ -380,7 +401,11 @@ void AgentCore::bid_failover(FailoverElection& f) {
 void AgentCore::on_inherit(const wire::Inherit& b) {
   FailoverElection* f = failovers_.find_open(b.failure_id);
   if (f == nullptr) {
-    ++fx_.stats().ignored;
+    // A bid that overtook the Warning of its failure (links of different senders are not
+    // ordered in realtime) is kept for the election the Warning opens: dropping it would let
+    // this agent elect another winner than the others.
+    if (failovers_.known(b.failure_id) || failovers_.keep_early(b) != Status::kOk)
+      ++fx_.stats().ignored;
     return;
   }
   f->record(b);

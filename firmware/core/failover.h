@@ -68,7 +68,6 @@ class FailoverTable {
   // Without every bid, an inheritance election goes ahead this many ticks after the Warning.
   static constexpr double kTimeoutTicks = 4.0;
 
-  void clear() { elections_.clear(); }
   [[nodiscard]] FailoverElection* begin() { return elections_.begin(); }
   [[nodiscard]] FailoverElection* end() { return elections_.end(); }
   [[nodiscard]] const FailoverElection* begin() const { return elections_.begin(); }
@@ -96,9 +95,21 @@ class FailoverTable {
     return elections_.push_back(f);
   }
   [[nodiscard]] FailoverElection& back() { return elections_.back(); }
+  // Whether an election for `failure_id` is in the table (open, decided or closed).
+  [[nodiscard]] bool known(std::uint32_t failure_id) const;
+  // An Inherit bid for a failure whose Warning has not come yet (its link was faster): kept for
+  // the election the Warning opens. kCapacityExceeded when kMaxAgents bids wait already.
+  [[nodiscard]] Status keep_early(const wire::Inherit& b);
+  // Records into `f` the bids kept for its failure, and forgets them.
+  void take_early(FailoverElection& f);
+  void clear() {
+    elections_.clear();
+    early_.clear();
+  }
 
  private:
   FixedVector<FailoverElection, kMaxFailovers> elections_;
+  FixedVector<wire::Inherit, kMaxAgents> early_;
 };
 
 enum class Transfer : std::uint8_t { kNone, kInherit, kReturn };

@@ -65,3 +65,37 @@ TEST_CASE("the table sorts by failure and makes room by forgetting closed electi
   t.back().closed = true;
   CHECK(t.find_open(501) == nullptr);
 }
+
+TEST_CASE("an Inherit bid that comes before its Warning counts in the election the Warning opens") {
+  FailoverTable t;
+  const auto never = [](auto) { return false; };
+  CHECK_FALSE(t.known(7));
+  REQUIRE(t.keep_early({7, 3, 100}) == Status::kOk);  // the cheapest bid, ahead of the Warning
+  REQUIRE(t.keep_early({8, 2, 50}) == Status::kOk);   // another failure's
+  REQUIRE(t.add(election(7, {2, 3}), never, never) == Status::kOk);
+  CHECK(t.known(7));
+  FailoverElection& f = t.back();
+  t.take_early(f);
+  f.record({7, 2, 300});
+  CHECK(f.bids_from.test(3));
+  REQUIRE(f.pick(4, [](std::uint16_t) { return true; }));
+  CHECK(f.best == 3);
+  CHECK(f.best_cost == 100);
+  // The other failure's bid waits for its own election; this one's is gone.
+  t.take_early(f);
+  CHECK(f.costs[3] == 100);
+  REQUIRE(t.add(election(8, {2, 3}), never, never) == Status::kOk);
+  FailoverElection& g = t.back();
+  t.take_early(g);
+  CHECK(g.bids_from.test(2));
+  CHECK_FALSE(g.bids_from.test(3));
+}
+
+TEST_CASE("early bids wait in fixed storage: one more than kMaxAgents is refused") {
+  FailoverTable t;
+  for (std::uint16_t i = 0; i < kMaxAgents; ++i)
+    REQUIRE(t.keep_early({1, static_cast<std::uint16_t>(i), 0}) == Status::kOk);
+  CHECK(t.keep_early({1, 0, 0}) == Status::kCapacityExceeded);
+  t.clear();
+  CHECK(t.keep_early({1, 0, 0}) == Status::kOk);
+}
