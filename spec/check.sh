@@ -45,7 +45,7 @@ for m in "${modes[@]}"; do
   case "$m" in
     core) run core "-DMAX_FAILURES=0" "-DSAFETY -DNOCLAIM" "" ;;
     failures) run failures "-DMAX_FAILURES=1" "-DSAFETY -DNOCLAIM" "" ;;
-    liveness) run liveness "-DMAX_FAILURES=1" "-DNFAIR=3" "-a -f -N answered_or_warned" ;;
+    liveness) run liveness "-DMAX_FAILURES=1" "-DNFAIR=4" "-a -f -N answered_or_warned" ;;
     *) echo "check: unknown check '$m' (core, failures, liveness)" >&2; exit 2 ;;
   esac
 done
