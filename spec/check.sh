@@ -3,7 +3,8 @@
 # Monitor's assertions: no requester in the coupled region without both switches held by live
 # helpers that replied to it) and the absence of invalid end states, without failures ("core")
 # and with one crash or break of any agent ("failures"); "liveness" checks the LTL property
-# answered_or_warned under weak fairness. Searches are bitstate (-DBITSTATE, -k3) with partial-
+# answered_or_warned under weak fairness; "return" checks safety when R0 (alone at the door) fails
+# and comes back after its task was inherited, once broken and repaired, once crashed and restarted. Searches are bitstate (-DBITSTATE, -k3) with partial-
 # order reduction; the bit array size bounds the time. Usage: spec/check.sh [core|failures|liveness]...
 # Exit 0 when every check passes, 1 on a counterexample (its trail is printed), 77 without spin.
 set -euo pipefail
@@ -29,7 +30,7 @@ run() {  # NAME SPIN_DEFINES CC_DEFINES PAN_ARGS
   mem="$(sed -n 's/^ *\([0-9.]*\).total actual memory usage.*/\1/p' <<<"$out")"
   depth="$(sed -n 's/.*depth reached \([0-9]*\),.*/\1/p' <<<"$out")"
   errors="$(sed -n 's/.*errors: \([0-9]*\).*/\1/p' <<<"$out")"
-  printf '%-9s states %s  depth %s  memory %s MB  time %.1f s  errors %s\n' "$name" \
+  printf '%-10s states %s  depth %s  memory %s MB  time %.1f s  errors %s\n' "$name" \
     "${states:-?}" "${depth:-?}" "${mem:-?}" "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" \
     "${errors:-?}"
   if [ "${errors:-1}" != "0" ]; then
@@ -40,13 +41,16 @@ run() {  # NAME SPIN_DEFINES CC_DEFINES PAN_ARGS
   rm -f protocol.pml.trail
 }
 modes=("$@")
-[ ${#modes[@]} -gt 0 ] || modes=(core failures)
+[ ${#modes[@]} -gt 0 ] || modes=(core failures return)
 for m in "${modes[@]}"; do
   case "$m" in
     core) run core "-DMAX_FAILURES=0" "-DSAFETY -DNOCLAIM" "" ;;
     failures) run failures "-DMAX_FAILURES=1" "-DSAFETY -DNOCLAIM" "" ;;
     liveness) run liveness "-DMAX_FAILURES=1" "-DNFAIR=4" "-a -f -N answered_or_warned" ;;
-    *) echo "check: unknown check '$m' (core, failures, liveness)" >&2; exit 2 ;;
+    return)  # R0 alone at the door, broken and repaired, or crashed and restarted
+      run return-brk "-DMAX_FAILURES=1 -DREQUESTERS=1 -DONLY_FAILS=0 -DFAIL_KIND=M_BREAK" "-DSAFETY -DNOCLAIM" ""
+      run return-crs "-DMAX_FAILURES=1 -DREQUESTERS=1 -DONLY_FAILS=0 -DFAIL_KIND=M_CRASH" "-DSAFETY -DNOCLAIM" "" ;;
+    *) echo "check: unknown check '$m' (core, failures, liveness, return)" >&2; exit 2 ;;
   esac
 done
 exit "$status"

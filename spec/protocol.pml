@@ -10,6 +10,8 @@
  * over the requesters' group (as belt_t and belt_m take over the collectors' task in the depot),
  * so every agent keeps the inheritance election, the winner walks over a bridge into the failed
  * requester's product and crosses the door on its behalf, asking the other helpers for p and q.
+ * The failed requester may come back (a break repaired, a crash restarted) and announce Return;
+ * the inheritor then gives the task back once its request is finished (on_return, start_return).
  *
  * What each part mirrors is named at the part. docs/protocol-model.md lists the abstractions.
  * spec/check_constants.sh checks the constants below against the firmware headers.
@@ -65,6 +67,14 @@
 #ifndef MAX_FAILURES
 #define MAX_FAILURES 1 /* crashes and breaks in one run */
 #endif
+#ifdef ONLY_FAILS
+#define may_fail(a) ((a) == ONLY_FAILS) /* only this agent crashes or breaks */
+#else
+#define may_fail(a) true
+#endif
+#ifndef FAIL_KIND
+#define FAIL_KIND 0 /* M_BREAK or M_CRASH: failures of that kind only; 0: either */
+#endif
 #ifndef REQUESTERS
 #define REQUESTERS 2 /* how many of R0, R1 ask (1: R1 stays away from the door) */
 #endif
@@ -81,12 +91,15 @@
 
 #define serving_any(h) (served[E(h, 0)] || served[E(h, 1)] || served[E(h, 2)])
 
-mtype = { REQ, BID, REPLY, CONFIRM, WARN, INH };
+mtype = { REQ, BID, REPLY, CONFIRM, WARN, INH, RET };
 mtype = { M_BREAK, M_CRASH };
 
 /* Fields: REQ(chi, resend_count), BID(slot, cost), REPLY(slot, prop), CONFIRM(slot),
- * WARN(failed, kind), INH(cost, 0) (the Inherit bid; one failure, so one failure id). The sender is the link's source. Every requester
- * makes one request in the model, so request ids are left out. */
+ * WARN(failed, kind), INH(cost, 0) (the Inherit bid; one failure, so one failure id), RET(agent, 0)
+ * (Return: the repaired or restarted requester is back). The sender is the link's source.
+ * Request ids are left out: every requester makes one request, and a repaired one asks again
+ * only once everything of its first request has settled (may_repair), so no message of the old
+ * id is left to be told apart from the new one. */
 chan link[N * N] = [LINK_CAP] of { mtype, byte, byte };
 
 /* Costs (Eq. 1 in fixed point): 0 is "already serving" (kBidAlreadyServing beats every
@@ -163,6 +176,9 @@ bool pinh[N];  /* pending_.inherit: won, starts once free and standing */
 byte ist[N];   /* 0: own task; 1: walking to the bridge (Transfer::kInherit); 2: in the task */
 byte heir = NOBODY; /* the agent that asks in slot HEIR (the sender of its Requests) */
 byte nheirs;   /* ghost: agents that won and have not given the task back */
+bool gb[N];    /* pending_.give_back: the owner is back; return once the request is finished */
+bool rep[NR];  /* ghost: the requester was repaired (or restarted) and announced Return */
+bool gave[N];  /* ghost: this agent ran the orphaned task and gave it back */
 byte hwin = NOBODY; /* ghost: the winner the first book named */
 
 /* ---- sending: AgentCore::send (nothing goes to an agent known to have crashed) -------- */
@@ -195,10 +211,12 @@ inline failover_bid() {
 }
 
 /* AgentCore::on_inherit and FailoverElection::record (once per candidate). A bid that comes
- * before the Warning (its link was faster) is kept until the election opens (keep_early). */
+ * before the Warning (its link was faster) is kept until the election opens (keep_early); one
+ * for an election closed by the Return is ignored (known). */
 inline on_inherit(bidder, c) {
   if
-  :: (!fo[me] || (!fd[me] && ((fc[me] >> bidder) & 1))) && !((ff[me] >> bidder) & 1) ->
+  :: ((!fo[me] && !fd[me]) || (fo[me] && !fd[me] && ((fc[me] >> bidder) & 1))) &&
+     !((ff[me] >> bidder) & 1) ->
      ff[me] = ff[me] | (1 << bidder);
      fcost[K(me, bidder)] = c
   :: else -> skip
@@ -605,6 +623,51 @@ inline on_confirm(r) {
   fi
 }
 
+/* AgentCore::on_return: a is back, its failure forgotten in this agent's book; its elections
+ * are over (elections_.drop_requester); whoever ran its task runs its own again in every book.
+ * The inheritor itself turns around if it is still walking to the bridge with no request
+ * outstanding (resume_when_standing), else gives the task back once it is free
+ * (pending_.give_back, start_pending); a won inheritance not yet started is dropped; the
+ * inheritance election is closed. */
+inline on_return(a) {
+  kf[K(me, a)] = false;
+  kc[K(me, a)] = false;
+  if :: me >= NR -> clear_election(a) :: else -> skip fi;
+  if
+  :: kh[me] != NOBODY && ftask == a ->
+     if
+     :: kh[me] == me && ist[me] == 1 && !ractive[HEIR] ->
+        ist[me] = 0; nheirs--; gave[me] = true; printf("@ %d turns around\n", me)
+     :: kh[me] == me && ist[me] != 0 && !(ist[me] == 1 && !ractive[HEIR]) -> gb[me] = true
+     :: else -> skip
+     fi;
+     kh[me] = NOBODY
+  :: else -> skip
+  fi;
+  if :: pinh[me] && ftask == a -> pinh[me] = false; nheirs-- :: else -> skip fi;
+  if :: ftask == a -> fo[me] = false; fd[me] = true :: else -> skip fi
+}
+
+/* AgentCore::repair_here (a break) and AgentCore::restart (a crash, `--restart`): Return to
+ * everybody (broadcast), on_return for itself, and the own task resumed (resume_own_task): a
+ * requester that has not crossed asks again for the door (requester_.reset, then look_ahead). */
+inline return_here() {
+  rep[me] = true;
+  printf("@ %d is back\n", me);
+  i = 0;
+  do
+  :: i < N -> if :: i != me -> send(i, RET, me, 0) :: else -> skip fi; i++
+  :: else -> break
+  od;
+  on_return(me);
+  if
+  :: !rdone[me] ->
+     ractive[me] = false; requested[me] = false; rreplied[me] = 0; rinside[me] = false;
+     rextra[me] = 0; rresends[me] = 0; rloc[me] = FAR
+  :: else -> skip
+  fi
+}
+
 /* AgentCore::handle: one message from link src -> me. */
 inline handle(src) {
   if
@@ -614,6 +677,7 @@ inline handle(src) {
   :: k == BID -> on_bid(x, src, y)
   :: k == REPLY -> on_reply(src, y)
   :: k == CONFIRM -> on_confirm(x)
+  :: k == RET -> on_return(x)
   fi
 }
 
@@ -623,14 +687,14 @@ inline fail_here() {
   nfail++;
   failed_ever[me] = true;
   if
-  :: broken[me] = true; printf("@ %d breaks\n", me);
+  :: FAIL_KIND != M_CRASH -> broken[me] = true; printf("@ %d breaks\n", me);
      if
      :: me < NR -> ractive[me] = false
      :: else -> served[E(me, 0)] = false; served[E(me, 1)] = false; served[E(me, 2)] = false;
                 atprov[me] = false
      fi;
      warn(me, M_BREAK)
-  :: crashed[me] = true; printf("@ %d crashes\n", me)
+  :: FAIL_KIND != M_BREAK -> crashed[me] = true; printf("@ %d crashes\n", me)
   fi
 }
 
@@ -659,6 +723,26 @@ inline fail_here() {
 #define CLR k = 0; x = 0; y = 0; i = 0; j = 0; chi = 0; cost = 0
 
 #define acting(me) ((me) < REQUESTERS || ist[me] == 2) /* runs a task with the door */
+/* A failed requester may be repaired (a break) or restarted (a crash) once its task has an
+ * inheritor in some book, outside the door (a restart there is a start violation, and a repair
+ * there is not covered), and once everything of its first request has settled: no message of it
+ * or about it on a link, no election of it open, every live agent knows the failure. A repair
+ * comes T_u or more after the failure in the model's scenarios (TIMING_ASSUMPTIONS_HOLD: then
+ * every such message has arrived and every such election ended). */
+#define out_empty(a) \
+  (len(link[(a) * N + 0]) + len(link[(a) * N + 1]) + len(link[(a) * N + 2]) + \
+   len(link[(a) * N + 3]) + len(link[(a) * N + 4]) + len(link[(a) * N + 5]) == 0)
+#define nobid(f, t, a) (!link[(f) * N + (t)]??[BID, eval(a), _])
+#define no_bids_for(a) \
+  (nobid(2, 3, a) && nobid(2, 4, a) && nobid(2, 5, a) && nobid(3, 2, a) && nobid(3, 4, a) && \
+   nobid(3, 5, a) && nobid(4, 2, a) && nobid(4, 3, a) && nobid(4, 5, a) && nobid(5, 2, a) && \
+   nobid(5, 3, a) && nobid(5, 4, a))
+#define knows(x, a) (crashed[x] || kf[K(x, a)])
+#define known_by_all(a) \
+  (knows(0, a) && knows(1, a) && knows(2, a) && knows(3, a) && knows(4, a) && knows(5, a))
+#define may_repair(me) \
+  ((me) < NR && hwin != NOBODY && !rep[me] && rloc[me] != DOOR && out_empty(me) && \
+   (crashed[me] || inq[me] == 0) && no_bids_for(me) && no_open(me) && known_by_all(me))
 #define no_serving_bid(me, s) (!(ex[E(me, s)] && !dec[E(me, s)] && bsent[E(me, s)] && mserv[E(me, s)]))
 /* Every agent still running has decided the inheritance (in lockstep all do so in one tick,
  * before the winner can take a step towards the bridge). */
@@ -678,11 +762,18 @@ end:
   /* check_liveness: the other member of the group has crashed; this one reports it. */
   :: atomic { lost_member(me) -> warn(other(me), M_CRASH); CLR }
   /* A failure of this agent (at most MAX_FAILURES in a run). */
-  :: atomic { nfail < MAX_FAILURES && !failed_ever[me] -> fail_here();
-              if :: crashed[me] -> goto dead :: else -> skip fi; CLR }
+  :: atomic { nfail < MAX_FAILURES && !failed_ever[me] && may_fail(me) -> fail_here();
+              if :: crashed[me] -> goto end_dead :: else -> skip fi; CLR }
   /* Requester (R0, R1, or the inheritor in the inherited task). look_ahead: the door comes
-   * into the horizon; a re-send after T_u. */
-  :: atomic { acting(me) && !broken[me] && !requested[MS] -> ractive[MS] = true;
+   * into the horizon; a re-send after T_u. look_ahead does not look at pending_.give_back: an
+   * inheritor that learns of the Return on an edge (start_pending waits until it stands) may
+   * still open a request for the task given back, and finishes it before it returns. With
+   * NO_REQUEST_AFTER_RETURN the model asserts that this does not happen (it does). */
+  :: atomic { acting(me) && !broken[me] && !requested[MS] ->
+#ifdef NO_REQUEST_AFTER_RETURN
+              assert(!gb[me]);
+#endif
+              ractive[MS] = true;
               rloc[MS] = WAIT; printf("@ %d at WAIT\n", me); send_request(false); CLR }
   :: atomic { acting(me) && !broken[me] && ractive[MS] && rreplied[MS] != CHI && idle_links &&
               no_open(MS) -> send_request(true); CLR }
@@ -704,8 +795,28 @@ end:
   :: atomic { pinh[me] && !broken[me] && !serving_any(me) && hloc[me] == HOME &&
               no_serving_bid(me, 0) && no_serving_bid(me, 1) && no_serving_bid(me, HEIR) ->
               pinh[me] = false; ist[me] = 1; heir = me; printf("@ %d inherits %d\n", me, ftask); CLR }
+  /* start_pending, pending_.give_back: the request for the task is finished and it serves
+   * nobody: start_return, back to its own task (resume_own_task). */
+  :: atomic { gb[me] && !broken[me] && !ractive[HEIR] && !serving_any(me) ->
+              gb[me] = false; ist[me] = 0; nheirs--; gave[me] = true;
+              printf("@ %d gives the task back\n", me); CLR }
+  /* Repair after a break (AgentCore::repair_here). */
+  :: atomic { broken[me] && may_repair(me) -> broken[me] = false; return_here(); CLR }
   od;
-dead: skip
+  /* Restart after a crash (AgentCore::restart): a new process, whose links start empty (the old
+   * connections went with the old one) and whose book of inheritance elections is empty. */
+end_dead:
+  atomic { may_repair(me) ->
+           crashed[me] = false;
+           i = 0;
+           do
+           :: i < N -> do :: nempty(link[i * N + me]) -> link[i * N + me]?k, x, y; inq[me]--
+                        :: empty(link[i * N + me]) -> break od; i++
+           :: else -> break
+           od;
+           fo[me] = false; fd[me] = false; ff[me] = 0; kh[me] = NOBODY;
+           return_here(); CLR };
+  goto end
 }
 
 /* An agent's walk (AgentCore::move / depart / arrive). Helper: on the detour, at the providing
@@ -738,24 +849,42 @@ end:
   (failed_ever[rhelper[(r) * 2 + (p)]] || \
    (hloc[rhelper[(r) * 2 + (p)]] == PROV && served[E(rhelper[(r) * 2 + (p)], r)] && \
     hreplied[E(rhelper[(r) * 2 + (p)], r)]))
-#define safe(r) (rloc[r] != DOOR || failed_ever[agent_of(r)] || (held(r, 0) && held(r, 1)))
+#define down(a) (failed_ever[a] && !((a) < NR && rep[(a) % NR]))  /* failed and not back */
+#define safe(r) (rloc[r] != DOOR || down(agent_of(r)) || (held(r, 0) && held(r, 1)))
 /* No helper stays locked for a requester whose failure it knows (forget_failed unlocks it at
  * the Warning, which every agent receives within the detection bound). */
 #define unlocked(h) \
   (failed_ever[h] || !((served[E(h, 0)] && kf[K(h, 0)]) || (served[E(h, 1)] && kf[K(h, 1)])))
 /* At most one agent runs (or is about to run) the orphaned task. */
 #define one_heir (nheirs <= 1)
+/* Owner and inheritor: once the owner is back (it runs its task again from the Return on), an
+ * inheritor (won, or walking to the bridge, or in the task) runs the task only while the Return
+ * is on its way to it; after that only with the give-back pending, finishing the request it had
+ * outstanding (no new one: look_ahead) and serving nobody. */
+#define ret_to(x) (link[ftask * N + (x)]??[RET, _, _])
+#define runs(x) (pinh[x] || (ist[x] != 0 && !gb[x]))
+#define overlap_ok(x) (!runs(x) || ret_to(x))
+#define one_runner \
+  (ftask == NOBODY || !rep[ftask % NR] || \
+   (overlap_ok(2) && overlap_ok(3) && overlap_ok(4) && overlap_ok(5)))
+/* A helper locked for the inheritor's request after the task went back is on its way to the
+ * providing state (it will Reply, and be released by a Confirm), or its Reply to the inheritor
+ * or the inheritor's Confirm to it is on its way. */
+#define released(h) \
+  (heir == NOBODY || !gave[heir] || !served[E(h, HEIR)] || \
+   (hloc[h] == GO && !hreplied[E(h, HEIR)]) || link[(h) * N + heir]??[REPLY, HEIR, _] || \
+   link[heir * N + (h)]??[CONFIRM, HEIR, _])
 
 /* A final state is one where every requester crossed (or failed, and its task was inherited
  * and the inheritor crossed) and every live helper is back on its own plan, serving nobody. */
 #define home(h) (failed_ever[h] || (hloc[h] == HOME && !serving_any(h)))
-#define finished ((rdone[0] || failed_ever[0]) && (rdone[1] || failed_ever[1] || REQUESTERS < 2) && \
-                  (ftask == NOBODY || rdone[HEIR]) && \
+#define finished ((rdone[0] || down(0)) && (rdone[1] || down(1) || REQUESTERS < 2) && \
+                  (ftask == NOBODY || rdone[HEIR] || (rep[ftask % NR] && nheirs == 0)) && \
                   home(2) && home(3) && home(4) && home(5))
 /* decide_failovers, an election without a winner: every agent elects again after T_u, in the
  * same tick (so the model does it for all of them in one step, once every message is in). */
 #define reelect \
-  (ftask != NOBODY && idle_links && \
+  (ftask != NOBODY && idle_links && known_by_all(ftask) && \
    (crashed[0] || (fd[0] && kh[0] == NOBODY)) && (crashed[1] || (fd[1] && kh[1] == NOBODY)) && \
    (crashed[2] || (fd[2] && kh[2] == NOBODY)) && (crashed[3] || (fd[3] && kh[3] == NOBODY)) && \
    (crashed[4] || (fd[4] && kh[4] == NOBODY)) && (crashed[5] || (fd[5] && kh[5] == NOBODY)))
@@ -766,6 +895,8 @@ active proctype Monitor() {
   :: atomic { !(safe(0) && safe(1) && safe(HEIR)) -> assert(false) }
   :: atomic { !(unlocked(2) && unlocked(3) && unlocked(4) && unlocked(5)) -> assert(false) }
   :: atomic { !one_heir -> assert(false) }
+  :: atomic { !one_runner -> assert(false) }
+  :: atomic { !(released(2) && released(3) && released(4) && released(5)) -> assert(false) }
   :: atomic { reelect -> printf("@ inheritance elected again\n");
               me = 0;
               do

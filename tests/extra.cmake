@@ -36,7 +36,8 @@ set_tests_properties(configs_generated PROPERTIES LABELS scripts TIMEOUT 300
 # The collaboration protocol model-checked (spec/, label `spec`; docs/protocol-model.md): the
 # model's constants are the code's, and Spin finds no counterexample to safety or an invalid end
 # state, without failures and with one crash or break (and the inheritance of a failed
-# requester's task), nor to liveness under weak fairness. Skipped (77) without spin.
+# requester's task, and its Return), nor to liveness under weak fairness. Skipped (77)
+# without spin.
 add_test(NAME spec_constants COMMAND ${PROJECT_SOURCE_DIR}/spec/check_constants.sh)
 set_tests_properties(spec_constants PROPERTIES LABELS spec TIMEOUT 60)
 add_test(NAME spec_constants_refuses
@@ -44,7 +45,7 @@ add_test(NAME spec_constants_refuses
                  sh ${CMAKE_CURRENT_BINARY_DIR}/spec_constants_refuses.pml
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(spec_constants_refuses PROPERTIES LABELS spec TIMEOUT 60)
-foreach(check core failures liveness)
+foreach(check core failures liveness return)
   add_test(NAME spec_protocol_${check} COMMAND ${PROJECT_SOURCE_DIR}/spec/check.sh ${check})
   set_tests_properties(spec_protocol_${check} PROPERTIES LABELS spec TIMEOUT 300
                        SKIP_RETURN_CODE 77)
