@@ -50,7 +50,10 @@ for m in "${modes[@]}"; do
     return)  # R0 alone at the door, broken and repaired, or crashed and restarted
       run return-brk "-DMAX_FAILURES=1 -DREQUESTERS=1 -DONLY_FAILS=0 -DFAIL_KIND=M_BREAK" "-DSAFETY -DNOCLAIM" ""
       run return-crs "-DMAX_FAILURES=1 -DREQUESTERS=1 -DONLY_FAILS=0 -DFAIL_KIND=M_CRASH" "-DSAFETY -DNOCLAIM" "" ;;
-    *) echo "check: unknown check '$m' (core, failures, liveness, return)" >&2; exit 2 ;;
+    old-look-ahead)  # the return check on the code before look_ahead waited for a give-back:
+      # Spin must find the new request for a task given back (the check fails, exit 1)
+      run old-look-ahead "-DMAX_FAILURES=1 -DREQUESTERS=1 -DONLY_FAILS=0 -DFAIL_KIND=M_BREAK -DOLD_LOOK_AHEAD" "-DSAFETY -DNOCLAIM" "" ;;
+    *) echo "check: unknown check '$m' (core, failures, liveness, return, old-look-ahead)" >&2; exit 2 ;;
   esac
 done
 exit "$status"

@@ -765,14 +765,16 @@ end:
   :: atomic { nfail < MAX_FAILURES && !failed_ever[me] && may_fail(me) -> fail_here();
               if :: crashed[me] -> goto end_dead :: else -> skip fi; CLR }
   /* Requester (R0, R1, or the inheritor in the inherited task). look_ahead: the door comes
-   * into the horizon; a re-send after T_u. look_ahead does not look at pending_.give_back: an
-   * inheritor that learns of the Return on an edge (start_pending waits until it stands) may
-   * still open a request for the task given back, and finishes it before it returns. With
-   * NO_REQUEST_AFTER_RETURN the model asserts that this does not happen (it does). */
+   * into the horizon; a re-send after T_u. look_ahead opens no new request while
+   * pending_.give_back: an inheritor that learns of the Return on an edge (start_pending waits
+   * until it stands) only finishes a request it had open. With OLD_LOOK_AHEAD the guard is left
+   * out, as the code had it, and Spin finds the assertion below violated. */
+#ifdef OLD_LOOK_AHEAD
   :: atomic { acting(me) && !broken[me] && !requested[MS] ->
-#ifdef NO_REQUEST_AFTER_RETURN
-              assert(!gb[me]);
+#else
+  :: atomic { acting(me) && !broken[me] && !requested[MS] && !gb[me] ->
 #endif
+              assert(!gb[me]);
               ractive[MS] = true;
               rloc[MS] = WAIT; printf("@ %d at WAIT\n", me); send_request(false); CLR }
   :: atomic { acting(me) && !broken[me] && ractive[MS] && rreplied[MS] != CHI && idle_links &&

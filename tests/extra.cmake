@@ -66,6 +66,13 @@ foreach(check core failures liveness return)
   set_tests_properties(spec_protocol_${check} PROPERTIES LABELS spec TIMEOUT 300
                        SKIP_RETURN_CODE 77)
 endforeach()
+# The model with look_ahead as it was before it waited for a give-back: Spin must find the new
+# request for a task given back (the counterexample the fix in firmware/core/agent.cpp answers).
+add_test(NAME spec_protocol_old_look_ahead
+         COMMAND ${PROJECT_SOURCE_DIR}/spec/check.sh old-look-ahead)
+set_tests_properties(spec_protocol_old_look_ahead PROPERTIES LABELS spec TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "assertion violated  !\\(gb\\[me\\]\\)"
+                     SKIP_RETURN_CODE 77)
 
 # `couplet translate --spin` checked by Spin (tests/host/automata/spin, label `spec`): skipped (77)
 # without spin.

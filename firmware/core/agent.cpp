@@ -327,6 +327,9 @@ void AgentCore::look_ahead() {
     if (requester_.resend_due(now_, team_.ultimate_time)) send_request(true);
     return;
   }
+  // The held task's owner is back: the task goes back once this agent stands, and no new
+  // request is made for it meanwhile (the owner may be asking for the same door).
+  if (pending_.give_back) return;
   // Algorithm 2: the first state with req ≠ ∅ within T_H.
   auto h = planner::plan_horizon(motion_.plan(), {motion_.index(), speed_, team_.horizon});
   if (!h.ok() || !h->request) return;

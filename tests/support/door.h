@@ -61,9 +61,11 @@ inline scenario::Scenario door_scenario() {
        3,
        {},
        {{"c1", 0}},
-       ""},
-      {"belt_t", {3, 5}, "true", 1.0, 1, {}, {{"b1", 5}}, ""},
-      {"belt_m", {4, 6}, "true", 1.0, 1, {}, {{"m1", 6}}, ""},
+       "",
+       "",
+       std::nullopt},
+      {"belt_t", {3, 5}, "true", 1.0, 1, {}, {{"b1", 5}}, "", "", std::nullopt},
+      {"belt_m", {4, 6}, "true", 1.0, 1, {}, {{"m1", 6}}, "", "", std::nullopt},
   };
   s.run.tick = 0.5;
   s.run.horizon = 30.0;
