@@ -84,14 +84,14 @@ build() {
     return 1
   fi
   local pkg cflags="" libs=""
-  for pkg in libsodium eigen3; do
+  for pkg in libsodium eigen3 yaml-cpp libpng; do
     if ! pkg-config --exists "$pkg"; then
       echo "fuzz: $pkg not found by pkg-config" >&2
       exit 2
     fi
     cflags+=" $(pkg-config --cflags "$pkg")"
   done
-  libs=$(pkg-config --libs libsodium)
+  libs=$(pkg-config --libs libsodium yaml-cpp libpng)
   # The harnesses are compiled straight from the sources they need (a generated Ninja file),
   # not through CMake, so they get clang's instrumentation whatever compiler the main build uses.
   local nj="$OUT/build.ninja" n s o objs
