@@ -27,9 +27,10 @@ scenario::Scenario door_scenario() {
   s.workspace.regions[4].labels = {"o2"};
   s.workspace.edges = {
       {0, 1, 1.0, false}, {1, 2, 1.0, false}, {3, 5, 1.0, false}, {4, 6, 1.0, false}};
-  scenario::Group c{"collectors", {0, 1, 2}, "[](!d U (o && o2))", 1.0, 3, {}, {{"c1", 0}}, ""};
-  scenario::Group h1{"belt_t", {3, 5}, "[]<> o", 1.0, 1, {}, {{"b1", 5}}, ""};
-  scenario::Group h2{"belt_m", {4, 6}, "[]<> o2", 1.0, 1, {}, {{"m1", 6}}, ""};
+  scenario::Group c{"collectors", {0, 1, 2}, "[](!d U (o && o2))", 1.0, 3, {}, {{"c1", 0}},
+                    "",           "",        std::nullopt};
+  scenario::Group h1{"belt_t", {3, 5}, "[]<> o", 1.0, 1, {}, {{"b1", 5}}, "", "", std::nullopt};
+  scenario::Group h2{"belt_m", {4, 6}, "[]<> o2", 1.0, 1, {}, {{"m1", 6}}, "", "", std::nullopt};
   s.groups = {c, h1, h2};
   return s;
 }
