@@ -37,8 +37,11 @@ endif()
 # at -O0 the instrumented agents and runs are several times slower (the process suites could not
 # run in the test command's time), and -O1 -g1 also compiles faster than -O0 -g. Reports still
 # name file and line; -fno-omit-frame-pointer keeps their stacks whole.
+# At -O1 with the sanitizers' instrumentation GCC 12 reports two kinds of false positive from
+# code it inlines: maybe-uninitialized inside <regex>'s std::function, and mismatched-new-delete
+# for the tests' counting operator new (malloc-backed, freed with free on purpose).
 if(COUPLET_SANITIZE OR COUPLET_SANITIZE_THREAD)
-  add_compile_options(-O1 -g1)
+  add_compile_options(-O1 -g1 -Wno-maybe-uninitialized -Wno-mismatched-new-delete)
 endif()
 
 # Debian's interpreter when there is one: a pyenv or venv `python3` earlier on PATH has neither
