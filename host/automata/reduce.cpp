@@ -346,6 +346,32 @@ std::vector<std::uint32_t> mutual_classes(const std::vector<std::vector<bool>>& 
   return cls;
 }
 
+// The quotient of `a` by the classes `cls` (rep[c]: a member of class c): a class's edges are its
+// members' edges to the classes of their targets, one per (target class, marks), guards joined.
+Tgba quotient(const Tgba& a, const std::vector<std::uint32_t>& cls,
+              const std::vector<std::uint32_t>& rep) {
+  const std::size_t m = rep.size();
+  Tgba q;
+  q.bdd = a.bdd;
+  q.num_sets = a.num_sets;
+  q.state_based = a.state_based;
+  q.initial = cls[a.initial];
+  q.out.resize(m);
+  if (a.state_based) {
+    q.accepting.resize(m);
+    for (std::size_t c = 0; c < m; ++c) q.accepting[c] = a.accepting[rep[c]];
+  }
+  std::vector<std::map<std::pair<std::uint32_t, Marks>, Bdd>> merged(m);
+  for (std::uint32_t s = 0; s < a.state_count(); ++s)
+    for (const TEdge& e : a.out[s]) {
+      auto [it, fresh] = merged[cls[s]].emplace(std::make_pair(cls[e.dst], e.marks), kBddFalse);
+      it->second = a.bdd->bdd_or(it->second, e.guard);
+    }
+  for (std::size_t c = 0; c < m; ++c)
+    for (const auto& [key, g] : merged[c]) q.out[c].push_back({key.first, g, key.second});
+  return q;
+}
+
 }  // namespace
 
 Tgba simulation_reduce(const Tgba& a, PropSet monotone, std::size_t max_states) {
@@ -360,27 +386,9 @@ Tgba simulation_reduce(const Tgba& a, PropSet monotone, std::size_t max_states) 
   const std::size_t m = rep.size();
   auto le = [&](std::uint32_t c, std::uint32_t d) { return sim[rep[c]][rep[d]]; };
 
-  Tgba q;
-  q.bdd = a.bdd;
-  q.num_sets = a.num_sets;
-  q.state_based = a.state_based;
-  q.initial = cls[a.initial];
-  q.out.resize(m);
-  if (a.state_based) {
-    q.accepting.resize(m);
-    for (std::size_t c = 0; c < m; ++c) q.accepting[c] = a.accepting[rep[c]];
-  }
+  Tgba q = quotient(a, cls, rep);
   for (std::uint32_t c = 0; c < m; ++c) {
-    std::map<std::pair<std::uint32_t, Marks>, Bdd> merged;
-    for (std::uint32_t s = 0; s < n; ++s) {
-      if (cls[s] != c) continue;
-      for (const TEdge& e : a.out[s]) {
-        auto [it, fresh] = merged.emplace(std::make_pair(cls[e.dst], e.marks), kBddFalse);
-        it->second = bdd.bdd_or(it->second, e.guard);
-      }
-    }
-    std::vector<TEdge> edges;
-    for (const auto& [key, g] : merged) edges.push_back({key.first, g, key.second});
+    const std::vector<TEdge> edges = std::move(q.out[c]);
     // Little brothers: on the letters where an edge to a simulating target with at least the
     // same marks exists, the edge to the simulated one is not needed.
     std::vector<TEdge> pruned;
@@ -422,29 +430,10 @@ Tgba simulation_reduce(const Tgba& a, PropSet monotone, std::size_t max_states) 
 Tgba backward_simulation_reduce(const Tgba& a, std::size_t max_states) {
   const std::size_t n = a.state_count();
   if (n <= 1 || n > max_states) return a;
-  logic::BddManager& bdd = *a.bdd;
   std::vector<std::uint32_t> rep;
   const std::vector<std::uint32_t> cls = mutual_classes(backward_simulation(a), rep);
   if (rep.size() == n) return a;
-  Tgba q;
-  q.bdd = a.bdd;
-  q.num_sets = a.num_sets;
-  q.state_based = a.state_based;
-  q.initial = cls[a.initial];
-  q.out.resize(rep.size());
-  if (a.state_based) {
-    q.accepting.resize(rep.size());
-    for (std::size_t c = 0; c < rep.size(); ++c) q.accepting[c] = a.accepting[rep[c]];
-  }
-  std::vector<std::map<std::pair<std::uint32_t, Marks>, Bdd>> merged(rep.size());
-  for (std::uint32_t s = 0; s < n; ++s)
-    for (const TEdge& e : a.out[s]) {
-      auto [it, fresh] = merged[cls[s]].emplace(std::make_pair(cls[e.dst], e.marks), kBddFalse);
-      it->second = bdd.bdd_or(it->second, e.guard);
-    }
-  for (std::size_t c = 0; c < rep.size(); ++c)
-    for (const auto& [key, g] : merged[c]) q.out[c].push_back({key.first, g, key.second});
-  return q;
+  return quotient(a, cls, rep);
 }
 
 Tgba reduce_tgba(const Tgba& a, PropSet monotone) {
