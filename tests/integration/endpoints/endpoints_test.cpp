@@ -338,7 +338,14 @@ TEST_CASE("couplet run killed during boot: every agent exits within the boot bou
     INFO("orphan " << pid);
     CHECK((code == firmware::net::kExitBootTimeout || code == firmware::net::kExitHostLost));
   }
-  CHECK(took <= bound + 1.0);
+  // An instrumented agent's exit (leak check, shadow memory teardown) takes seconds on a loaded
+  // machine; the bound is the agents' own timer, the slack is only for the process to end.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  constexpr double kExitSlack = 5.0;
+#else
+  constexpr double kExitSlack = 1.0;
+#endif
+  CHECK(took <= bound + kExitSlack);
   for (const int pid : agents) {
     INFO("agent pid " << pid);
     CHECK(process_gone(pid));

@@ -21,9 +21,6 @@ using couplet::testing::g_allocations;
 using couplet::testing::g_counting;
 
 namespace {
-void note() {
-  couplet::testing::note_allocation();
-}
 // Counting starts inside a Window only.
 const bool g_counting_off = (g_counting = false, true);
 }  // namespace
@@ -31,6 +28,12 @@ const bool g_counting_off = (g_counting = false, true);
 // C allocations too (libsodium is C), through glibc's own entry points. AddressSanitizer
 // intercepts malloc itself, so there only operator new is counted.
 #if !defined(__SANITIZE_ADDRESS__)
+namespace {
+void note() {
+  couplet::testing::note_allocation();
+}
+}  // namespace
+
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
