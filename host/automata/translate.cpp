@@ -11,6 +11,7 @@
 #include "host/ltl/evaluate.h"
 #include "host/ltl/nnf.h"
 #include "host/ltl/simplify.h"
+#include "host/util/deep_stack.h"
 #include "host/util/error.h"
 
 namespace couplet::automata {
@@ -244,9 +245,9 @@ Formula drop_trivial_operands(Formula g, const std::vector<std::string>& props,
   return ltl::simplify(g.is(Op::kAnd) ? arena.make_and(kids) : arena.make_or(kids));
 }
 
-}  // namespace
-
-Buchi translate(Formula f, const std::vector<std::string>& props, const TranslateOptions& options) {
+// The recursions below (simplification, implication, the tableau) go as deep as the formula.
+Buchi translate_here(Formula f, const std::vector<std::string>& props,
+                     const TranslateOptions& options) {
   if (props.size() > static_cast<std::size_t>(kMaxPropositions))
     throw UserError("too many atomic propositions: at most " + std::to_string(kMaxPropositions) +
                     " are supported, the formula has " + std::to_string(props.size()));
@@ -260,6 +261,12 @@ Buchi translate(Formula f, const std::vector<std::string>& props, const Translat
   Tgba best = build_sba(g, props, bdd, monotone, options);
   if (options.reduce) best = try_wdba(g, props, bdd, monotone, options, std::move(best));
   return to_buchi(best, props);
+}
+
+}  // namespace
+
+Buchi translate(Formula f, const std::vector<std::string>& props, const TranslateOptions& options) {
+  return on_deep_stack([&] { return translate_here(f, props, options); });
 }
 
 Buchi translate(const ltl::ParseResult& parsed, const TranslateOptions& options) {

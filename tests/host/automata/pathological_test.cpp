@@ -1,8 +1,12 @@
 // Inputs meant to break things: deep nesting, many propositions, a megabyte of formula. Each
 // translates or fails with a clear UserError; nothing crashes or runs away.
 #include <doctest/doctest.h>
+#include <pthread.h>
+
+#include <stdexcept>
 
 #include "host/automata/translate.h"
+#include "host/util/deep_stack.h"
 #include "host/util/error.h"
 #include "tests/support/random_ltl.h"
 
@@ -51,6 +55,59 @@ TEST_CASE("a formula built too deep in code is refused, not recursed into") {
   for (int i = 0; i < 20000; ++i) f = a.finally(a.next(f));
   const std::vector<std::string> props{"a"};
   CHECK_THROWS_AS((void)automata::translate(f, props), UserError);
+}
+
+TEST_CASE(
+    "the translator brings its own stack: a formula at the nesting bound translates on a "
+    "thread with a 128 KiB stack") {
+  std::string f;
+  for (std::uint32_t i = 0; i + 2 < ltl::kMaxDepth; ++i) f += i % 2 ? "X " : "F ";
+  f += "(a & X b)";
+  struct Job {
+    const std::string* formula;
+    std::size_t states = 0;
+    std::string error;
+  } job{&f};
+  pthread_attr_t attr;
+  REQUIRE(pthread_attr_init(&attr) == 0);
+  REQUIRE(pthread_attr_setstacksize(&attr, std::size_t{128} << 10) == 0);
+  pthread_t thread;
+  REQUIRE(pthread_create(
+              &thread, &attr,
+              [](void* p) -> void* {
+                Job& j = *static_cast<Job*>(p);
+                try {
+                  j.states = automata::translate(*j.formula).state_count();
+                } catch (const std::exception& e) {
+                  j.error = e.what();
+                }
+                return nullptr;
+              },
+              &job) == 0);
+  pthread_attr_destroy(&attr);
+  REQUIRE(pthread_join(thread, nullptr) == 0);
+  INFO(job.error);
+  CHECK(job.error.empty());
+  CHECK(job.states >= 3);
+}
+
+TEST_CASE(
+    "on_deep_stack returns the work's value, rethrows its exception, and gives it the stack") {
+  CHECK(on_deep_stack([] { return std::string("done"); }) == "done");
+  CHECK_THROWS_WITH_AS(on_deep_stack([]() -> int { throw UserError("bad input"); }), "bad input",
+                       UserError);
+  // 32 MiB of frames: four times the main thread's usual stack.
+  struct Deep {
+    static std::size_t down(std::size_t n) {
+      volatile char frame[4096];
+      frame[0] = static_cast<char>(n);
+      return n == 0 ? 0 : 1 + down(n - 1) + static_cast<std::size_t>(frame[0] & 0);
+    }
+  };
+  CHECK(on_deep_stack([] { return Deep::down(8192); }) == 8192);
+  int ran = 0;
+  on_deep_stack([&] { ++ran; });
+  CHECK(ran == 1);
 }
 
 TEST_CASE("60 distinct propositions") {
