@@ -34,6 +34,17 @@ if(COUPLET_SANITIZE_THREAD)
   add_link_options(-fsanitize=thread)
 endif()
 
+# A sanitized build is optimised a little and keeps line tables only, whatever the build type:
+# at -O0 the instrumented agents and runs are several times slower (the process suites would not
+# fit the test command's time), and -O1 -g1 also compiles faster than -O0 -g. Reports still name
+# file and line; -fno-omit-frame-pointer keeps their stacks whole.
+# At -O1 with the sanitizers' instrumentation GCC 12 reports two kinds of false positive from
+# code it inlines: maybe-uninitialized inside <regex>'s std::function, and mismatched-new-delete
+# for the tests' counting operator new (malloc-backed, freed with free on purpose).
+if(COUPLET_SANITIZE OR COUPLET_SANITIZE_THREAD)
+  add_compile_options(-O1 -g1 -Wno-maybe-uninitialized -Wno-mismatched-new-delete)
+endif()
+
 # Debian's interpreter when there is one: a pyenv or venv `python3` earlier on PATH has neither
 # python3-dev nor the Debian packages the Python module and its tests use.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

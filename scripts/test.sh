@@ -2,9 +2,8 @@
 # Sets up, builds and runs the whole test suite through CTest, in passes, each timed:
 #   1. the Release build: unit, integration, script, spec and fuzz tests (every decoder's
 #      libFuzzer harness for a bounded time, tests/fuzz/);
-#   2. every test suite but the host_run ones again under AddressSanitizer and
-#      UndefinedBehaviorSanitizer (the integration suites start its sanitized `couplet` and
-#      `couplet-agent`);
+#   2. every test suite again under AddressSanitizer and UndefinedBehaviorSanitizer (a build at
+#      -O1 -g1; the process suites start its sanitized `couplet` and `couplet-agent`);
 #   3. with COUPLET_TSAN=1, the suites that start processes or threads under ThreadSanitizer (a
 #      third build of just those suites and the two binaries they start).
 # Every pass runs even when an earlier one has failing tests; the script then fails at the end.
@@ -45,10 +44,9 @@ stamp "release pass" "$t0" "$t1"
 # Every suite under ASan+UBSan but the fuzz runs (their harnesses are sanitized already), the
 # Spin model check (no C++ of ours), the browser check (it drives Chromium), the Python module's
 # tests (an ASan-built extension cannot load into Debian's uninstrumented python3) and the .deb
-# check (it packages the build's binaries: a sanitized package is not the one shipped), and the
-# host_run suites: under the sanitizers the agents report an allocation count the whole-run
-# cases do not expect, and the soak and failover bench are long there (the sanitized builds
-# would run the soak for 720 simulated seconds, tests/extra.cmake).
+# check (it packages the build's binaries: a sanitized package is not the one shipped). The
+# sanitized builds shorten the chaos soak to 720 simulated seconds (tests/extra.cmake); every
+# other case runs as in Release.
 t0=$SECONDS
 ASAN_DIR=${COUPLET_ASAN_DIR:-build-asan}
 cmake -S . -B "$ASAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCOUPLET_SANITIZE=ON \
@@ -57,8 +55,7 @@ cmake --build "$ASAN_DIR" --parallel "$(nproc)"
 t1=$SECONDS
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$ASAN_DIR" --output-on-failure --parallel "$(nproc)" \
-  --label-exclude '^(fuzz|spec|browser|python|package)$' --exclude-regex '^host_run(_soak|_bench)?$' ||
-  failed+=(ASan+UBSan)
+  --label-exclude '^(fuzz|spec|browser|python|package)$' || failed+=(ASan+UBSan)
 stamp "ASan+UBSan pass" "$t0" "$t1"
 
 # The suites that start processes or threads under TSan: every suite labelled `integration`
