@@ -4,7 +4,8 @@ format, checked by an independent validator, so the schema cannot drift from the
 What a schema cannot say (references, uniqueness, the task's propositions) only `couplet check`
 knows; run that for a full check.
 
-Usage: scenario_lint.py SCENARIO.json... [--quiet]
+Usage: scenario_lint.py SCENARIO.json... [--quiet] [--schema SCHEMA.json]
+(--schema checks files of another format, e.g. fleet inventories against configs/fleets/schema.json)
 Exit 0 when every file is valid, 2 when one is not, 77 when python3-jsonschema is missing.
 """
 
@@ -37,7 +38,16 @@ def errors_of(validator, path):
 
 
 def main(argv):
-    files = [a for a in argv[1:] if a != "--quiet"]
+    args = argv[1:]
+    schema_path = SCHEMA
+    if "--schema" in args:  # another of the tree's formats, e.g. configs/fleets/schema.json
+        at = args.index("--schema")
+        if at + 1 >= len(args):
+            print("scenario_lint: --schema needs a file", file=sys.stderr)
+            return 2
+        schema_path = args[at + 1]
+        del args[at:at + 2]
+    files = [a for a in args if a != "--quiet"]
     if not files:
         print(__doc__.strip(), file=sys.stderr)
         return 2
@@ -47,7 +57,7 @@ def main(argv):
         print("scenario_lint: needs python3-jsonschema (apt-get install python3-jsonschema)",
               file=sys.stderr)
         return EXIT_MISSING
-    with open(SCHEMA, encoding="utf-8") as f:
+    with open(schema_path, encoding="utf-8") as f:
         schema = json.load(f)
     cls = jsonschema.validators.validator_for(schema)
     cls.check_schema(schema)

@@ -4,6 +4,7 @@
 #include "host/build/pipeline.h"
 #include "host/cli/command.h"
 #include "host/deploy/deploy.h"
+#include "host/deploy/inventory.h"
 #include "host/scenario/loader.h"
 #include "host/util/error.h"
 
@@ -26,13 +27,16 @@ int run_deploy(const Args& args) {
                                         "agent i listens on BASE+i")(
       "control", po::value<std::string>()->default_value("127.0.0.1:47099"),
       "host:port of the observing host (clock and traces)")(
+      "inventory", po::value<std::string>(),
+      "FLEET.json: every agent's HOST:PORT and the control endpoint (docs/inventory.md); "
+      "replaces --host, --base-port and --control")(
       "revoke", po::value<std::vector<std::string>>()->composing(),
       "leave agent ID out (repeatable): no binary, and no other agent accepts its key");
   po::positional_options_description positional;
   positional.add("scenario", 1);
   const auto vm = parse_args(
       "couplet deploy SCENARIO -o DIR [--host ADDR] [--base-port N] [--control HOST:PORT] "
-      "[--revoke ID]...",
+      "[--inventory FLEET.json] [--revoke ID]...",
       "Builds the models and writes DIR/<agent-id> (mode 0700) for every agent: a copy of "
       "couplet-agent with its group's model image, the images of the tasks it may inherit, its "
       "identity and its own fresh secret key, the peer table with every agent's public key and "
@@ -42,29 +46,36 @@ int run_deploy(const Args& args) {
   if (!vm) return kExitOk;
   const auto s = scenario::load_scenario((*vm)["scenario"].as<std::string>());
   for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
-  const auto models = build::build_models(s);
   deploy::DeployOptions o;
-  o.host = (*vm)["host"].as<std::string>();
-  o.base_port = port_arg((*vm)["base-port"].as<int>(), "--base-port");
-  const std::string control = (*vm)["control"].as<std::string>();
-  const auto colon = control.rfind(':');
-  if (colon == std::string::npos || colon == 0)
-    throw UserError("--control must be HOST:PORT, not '" + control + "'");
-  o.control_host = control.substr(0, colon);
-  int cport = 0;
-  try {
-    cport = std::stoi(control.substr(colon + 1));
-  } catch (const std::exception&) {
-    throw UserError("--control must be HOST:PORT, not '" + control + "'");
+  if (vm->count("inventory")) {
+    for (const char* flag : {"host", "base-port", "control"})
+      if (!(*vm)[flag].defaulted())
+        throw UserError(std::string("--") + flag +
+                        " cannot be combined with --inventory (the inventory gives every "
+                        "endpoint)");
+    const auto inv = deploy::load_inventory((*vm)["inventory"].as<std::string>(), s);
+    for (const auto& e : inv.agents) {
+      o.hosts.push_back(e.host);
+      o.ports.push_back(e.port);
+    }
+    o.control_host = inv.control.host;
+    o.control_port = inv.control.port;
+  } else {
+    o.host = (*vm)["host"].as<std::string>();
+    o.base_port = port_arg((*vm)["base-port"].as<int>(), "--base-port");
+    const auto control = deploy::parse_endpoint((*vm)["control"].as<std::string>(), "--control");
+    o.control_host = control.host;
+    o.control_port = control.port;
   }
-  o.control_port = port_arg(cport, "--control port");
   if (vm->count("revoke")) o.revoke = (*vm)["revoke"].as<std::vector<std::string>>();
+  const auto models = build::build_models(s);  // after every option is checked
   const auto d = deploy::deploy_scenario(s, models, (*vm)["output"].as<std::string>(), o);
   for (std::size_t i = 0; i < d.agents.size(); ++i) {
     const auto& r = d.records[i];
     wire::PublicKey pk;
     pk.bytes = r.peers[r.agent_index].public_key;
-    std::cout << d.agents[i].path << "  (" << o.host << ":" << d.ports[i] << ", key "
+    std::cout << d.agents[i].path << "  ("
+              << deploy::format_endpoint(r.peers[r.agent_index].host, d.ports[i]) << ", key "
               << wire::fingerprint(pk).data() << ")\n";
   }
   for (const auto& id : d.revoked) std::cout << id << "  revoked (no binary, key refused)\n";

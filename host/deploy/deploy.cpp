@@ -42,6 +42,9 @@ std::vector<RecordInput> make_records(const scenario::Scenario& s, const build::
   if (!o.ports.empty() && o.ports.size() != n)
     throw UserError("deploy: " + std::to_string(o.ports.size()) + " ports given for " +
                     std::to_string(n) + " agents");
+  if (!o.hosts.empty() && o.hosts.size() != n)
+    throw UserError("deploy: " + std::to_string(o.hosts.size()) + " hosts given for " +
+                    std::to_string(n) + " agents");
   if (o.ports.empty() && o.base_port + n > 65535)
     throw UserError("deploy: base port " + std::to_string(o.base_port) + " leaves no room for " +
                     std::to_string(n) + " agents");
@@ -63,7 +66,7 @@ std::vector<RecordInput> make_records(const scenario::Scenario& s, const build::
       const std::uint32_t i = build::agent_index(s, g, a);
       PeerInput& p = base.peers.at(i);
       p.id = s.groups[g].agents[a].id;
-      p.host = o.host;
+      p.host = o.hosts.empty() ? o.host : o.hosts[i];
       p.port = static_cast<std::uint16_t>(o.ports.empty() ? o.base_port + i : o.ports[i]);
       p.group = static_cast<std::uint8_t>(g);
       p.revoked = revoked.count(p.id) != 0;

@@ -20,6 +20,7 @@ namespace couplet::deploy {
 struct DeployOptions {
   std::string agent_binary;          // empty: find_agent_binary()
   std::string host = "127.0.0.1";    // every agent's address (one host: loopback)
+  std::vector<std::string> hosts;    // per agent (scenario order); empty: `host` for all
   std::vector<std::uint16_t> ports;  // per agent (scenario order); empty: base_port + index
   std::uint16_t base_port = 47100;
   std::string control_host = "127.0.0.1";
