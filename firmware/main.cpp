@@ -18,6 +18,7 @@
 #include "firmware/boot/embedded.h"
 #include "firmware/info/allocations.h"
 #include "firmware/info/footprint.h"
+#include "firmware/net/endpoint.h"
 #include "firmware/net/node.h"
 #include "firmware/net/runtime.h"
 #include "shared/core/capacity.h"
@@ -94,6 +95,14 @@ void print_keys(const deploy::DeploymentView& d) {
               revoked == 1 ? "" : "s");
 }
 
+// A record endpoint as "host:port", an IPv6 address in brackets.
+void record_endpoint(const char* host, std::uint16_t port, char* out, std::size_t out_bytes) {
+  const int len = static_cast<int>(strnlen(host, deploy::kHostBytes));
+  const bool v6 = std::memchr(host, ':', static_cast<std::size_t>(len)) != nullptr;
+  std::snprintf(out, out_bytes, v6 ? "[%.*s]:%u" : "%.*s:%u", len, host,
+                static_cast<unsigned>(port));
+}
+
 int print_info() {
   std::printf("couplet-agent %s\n", kVersion);
   if (wire::init() != Status::kOk) {
@@ -114,12 +123,28 @@ int print_info() {
     const auto id = deploy::name_view(me.id, deploy::kNameBytes);
     const auto group = deploy::name_view(d.group(me.group).name, deploy::kNameBytes);
     const auto& h = d.header();
-    std::printf("identity: %.*s (agent %u of %u), group %.*s, listens on %s:%u\n",
+    char own[deploy::kHostBytes + 16];
+    char control[deploy::kHostBytes + 16];
+    record_endpoint(me.host, me.port, own, sizeof own);
+    record_endpoint(h.control_host, h.control_port, control, sizeof control);
+    std::printf("identity: %.*s (agent %u of %u), group %.*s, listens on %s\n",
                 static_cast<int>(id.size()), id.data(), d.self(), d.agent_count(),
-                static_cast<int>(group.size()), group.data(), me.host,
-                static_cast<unsigned>(me.port));
-    std::printf("host: %s:%u, tick %.3g s, horizon %.3g s, ultimate time %.3g s\n", h.control_host,
-                static_cast<unsigned>(h.control_port), h.tick, h.horizon, h.ultimate_time);
+                static_cast<int>(group.size()), group.data(), own);
+    std::printf("host: %s, tick %.3g s, horizon %.3g s, ultimate time %.3g s\n",
+                h.control_port != 0 ? control : "none", h.tick, h.horizon, h.ultimate_time);
+    std::printf("peers: %u (names resolve at boot)\n", static_cast<unsigned>(d.agent_count()));
+    for (std::uint16_t a = 0; a < d.agent_count(); ++a) {
+      const auto& p = d.peer(a);
+      const auto pid = deploy::name_view(p.id, deploy::kNameBytes);
+      const auto pgroup = deploy::name_view(d.group(p.group).name, deploy::kNameBytes);
+      char at[deploy::kHostBytes + 16];
+      record_endpoint(p.host, p.port, at, sizeof at);
+      std::printf("  %-24.*s %-48s %.*s%s\n", static_cast<int>(pid.size()), pid.data(), at,
+                  static_cast<int>(pgroup.size()), pgroup.data(),
+                  a == d.self()  ? " (self)"
+                  : d.revoked(a) ? " (revoked)"
+                                 : "");
+    }
     print_keys(d);
     std::printf(
         "model: %u product states, %u product edges, %u regions, %u Buchi states, %u "
@@ -218,27 +243,27 @@ int run_agent(const Options& opt) {
     if (d.revoked(a)) config.absent.set(a);  // left out of the deployment: never comes
   }
   config.identity.public_key = config.peer_keys[d.self()];  // boot checked it is the secret's
+  // Names resolve here, once, before the runtime starts (heap use is still allowed at boot).
+  char why[100];
   for (std::uint16_t a = 0; a < d.agent_count(); ++a) {
     const auto& p = d.peer(a);
-    boost::system::error_code ec;
-    const auto address = boost::asio::ip::make_address(p.host, ec);
-    if (ec) {
-      std::snprintf(msg.text, sizeof msg.text,
-                    "peer table: host '%.40s' of agent %u is not a numeric address", p.host, a);
+    // A revoked agent's entry only needs to be well-formed: its handshakes are refused anyway.
+    if (net::resolve_endpoint(p.host, deploy::kHostBytes, p.port, config.peers[a], why,
+                              sizeof why) != Status::kOk &&
+        !d.revoked(a)) {
+      std::snprintf(msg.text, sizeof msg.text, "peer table: agent %u (%.24s): %s", a, p.id, why);
       return refuse(msg);
     }
-    config.peers[a] = net::Tcp::endpoint(address, p.port);
   }
   const auto& h = d.header();
   if (h.control_port != 0) {
-    boost::system::error_code ec;
-    const auto address = boost::asio::ip::make_address(h.control_host, ec);
-    if (ec) {
-      std::snprintf(msg.text, sizeof msg.text, "control host '%.40s' is not a numeric address",
-                    h.control_host);
+    net::Tcp::endpoint control;
+    if (net::resolve_endpoint(h.control_host, deploy::kHostBytes, h.control_port, control, why,
+                              sizeof why) != Status::kOk) {
+      std::snprintf(msg.text, sizeof msg.text, "control host: %s", why);
       return refuse(msg);
     }
-    config.host = net::Tcp::endpoint(address, h.control_port);
+    config.host = control;
   }
   const auto me = deploy::name_view(d.peer(d.self()).id, deploy::kNameBytes);
   std::fprintf(stderr,

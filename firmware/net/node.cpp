@@ -1,5 +1,7 @@
 #include "firmware/net/node.h"
 
+#include "firmware/net/endpoint.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <limits>
@@ -83,8 +85,11 @@ Status Node::start(asio::io_context& io, const NodeConfig& config, NodeEvents& e
       acceptor_->set_option(Tcp::acceptor::reuse_address(true), ec) ||
       acceptor_->bind(listen, ec) ||
       acceptor_->listen(asio::socket_base::max_listen_connections, ec)) {
-    std::snprintf(last_error_, sizeof last_error_, "cannot listen on port %u: %s (errno %d)",
-                  static_cast<unsigned>(listen.port()), ec.category().name(), ec.value());
+    char at[kAddressTextBytes];
+    format_address(listen.address(), at, sizeof at);
+    std::snprintf(last_error_, sizeof last_error_,
+                  "cannot listen on port %u at %.41s: %s (errno %d)",
+                  static_cast<unsigned>(listen.port()), at, ec.category().name(), ec.value());
     return Status::kUnavailable;
   }
   listen_port_ = acceptor_->local_endpoint(ec).port();

@@ -9,6 +9,7 @@
 #include <span>
 
 #include "firmware/info/allocations.h"
+#include "firmware/net/endpoint.h"
 #include "firmware/net/handler_memory.h"
 
 namespace couplet::firmware::net {
@@ -43,8 +44,10 @@ Status Runtime::start(asio::io_context& io, Node& node, const NodeConfig& config
   period_ms_ = tick_ms;
   started_ms_ = steady_ms();
   COUPLET_TRY(node.start(io, config, *this));
-  std::fprintf(stderr, "couplet-agent: listening on port %u (unix ms %lld)\n", node.listen_port(),
-               static_cast<long long>(unix_ms()));
+  char at[kAddressTextBytes];
+  format_address(config.peers[config.self].address(), at, sizeof at);
+  std::fprintf(stderr, "couplet-agent: listening on port %u at %s (unix ms %lld)\n",
+               node.listen_port(), at, static_cast<long long>(unix_ms()));
   if (boot_timeout_ms_ <= 0)
     boot_timeout_ms_ = kBootTimeoutMs + kBootTimeoutPerAgentMs * std::int64_t{agent_count_};
   node.wake_at(started_ms_ + boot_timeout_ms_);  // on_wakeup ends a boot that never completes
