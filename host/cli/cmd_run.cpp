@@ -10,6 +10,7 @@
 #include "host/build/pipeline.h"
 #include "host/cli/command.h"
 #include "host/deploy/deploy.h"
+#include "host/deploy/inventory.h"
 #include "host/report/report.h"
 #include "host/run/run.h"
 #include "host/run/rundir.h"
@@ -70,13 +71,17 @@ int run_run(const Args& args) {
       "N: how many failures --chaos injects (default one per started minute of the run)")(
       "trace-bound", po::value<long long>(),
       "N: trace events the host takes from one agent in one tick (default 1024); the rest are "
-      "lost, each tick's count in a `loss` line");
+      "lost, each tick's count in a `loss` line")(
+      "inventory", po::value<std::string>(),
+      "FLEET.json: the agents and the host listen on the inventory's endpoints instead of fresh "
+      "127.0.0.1 ports; all must be loopback addresses (127.0.0.0/8 or [::1]) "
+      "(docs/inventory.md)");
   po::positional_options_description positional;
   positional.add("scenario", 1);
   const auto vm = parse_args(
       "couplet run SCENARIO -o RUNDIR [--ticks N | --duration S] [--clock lockstep|realtime] "
       "[--seed N] [--scale X] [--no-report] [--fail ID@T[:break|crash]]... [--repair ID@T]... "
-      "[--chaos SEED [--chaos-events N]]",
+      "[--chaos SEED [--chaos-events N]] [--inventory FLEET.json]",
       "Deploys the scenario into RUNDIR/agents, starts every agent as its own process on "
       "loopback, keeps time (lockstep) or lets the agents run on their own clocks (realtime), "
       "records RUNDIR/trace.jsonl and RUNDIR/summary.json, stops the agents, and verifies the "
@@ -146,6 +151,18 @@ int run_run(const Args& args) {
 
   scenario::Scenario s = scenario::load_scenario(path);
   for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
+  deploy::DeployOptions deploy_options;
+  if (vm->count("inventory")) {
+    const auto inv = deploy::load_inventory((*vm)["inventory"].as<std::string>(), s);
+    deploy::require_loopback(inv);
+    for (const auto& e : inv.agents) {
+      deploy_options.hosts.push_back(e.host);
+      deploy_options.ports.push_back(e.port);
+    }
+    deploy_options.control_host = inv.control.host;
+    deploy_options.control_port = inv.control.port;
+    o.assign_ports = false;  // the inventory's endpoints, as deployed
+  }
   s.failures = run::merge_schedule(s, schedule, run::run_span(s, o));
   const auto models = build::build_models(s);
   std::error_code ec;
@@ -158,9 +175,9 @@ int run_run(const Args& args) {
   const std::string scenario_copy = (std::filesystem::path(rundir) / "scenario.json").string();
   write_scenario_copy(path, scenario_copy, s.failures);
   o.scenario_digest = run::file_digest(scenario_copy);
-  // Ports are patched in by the run itself (fresh loopback ports), so these are placeholders.
+  // Without an inventory the run patches in fresh loopback ports, so these are placeholders.
   const auto dep = deploy::deploy_scenario(
-      s, models, (std::filesystem::path(rundir) / "agents").string(), deploy::DeployOptions{});
+      s, models, (std::filesystem::path(rundir) / "agents").string(), deploy_options);
 
   std::vector<image::ModelData> data;
   std::vector<automata::Buchi> nbas;
