@@ -367,6 +367,13 @@ TEST_CASE("a short couplet run on an IPv6 loopback inventory boots, runs and ver
   CHECK(testing::read_file(dir + "/logs/c1.log")
             .find("listening on port " + std::to_string(ports[1]) + " at [::1] ") !=
         std::string::npos);
+  // Where the agents listen is no part of the trace: the same bytes as on fresh 127.0.0.1 ports.
+  const std::string plain = fresh_dir("run-plain");
+  const auto p = testing::couplet("run configs/depot-small.json -o " + plain +
+                                  " --ticks 40 --quiet --no-report");
+  REQUIRE(p.exit_code == 0);
+  CHECK(testing::read_file(plain + "/trace.jsonl") == trace);
+  std::filesystem::remove_all(plain);
   // The binaries of the run carry the inventory's endpoints, not patched loopback ports.
   const auto info = testing::run(dir + "/agents/k1 --info");
   CHECK(info.out.find("listens on [::1]:" + std::to_string(ports[2]) + "\n") != std::string::npos);
