@@ -23,8 +23,8 @@ int run_deploy(const Args& args) {
   options.add_options()("scenario", po::value<std::string>()->required(), "scenario JSON file")(
       "output,o", po::value<std::string>()->required(), "directory for the agent executables")(
       "host", po::value<std::string>()->default_value("127.0.0.1"),
-      "address every agent listens on")("base-port", po::value<int>()->default_value(47100),
-                                        "agent i listens on BASE+i")(
+      "address every agent listens on (IPv4, IPv6 or a host name)")(
+      "base-port", po::value<int>()->default_value(47100), "agent i listens on BASE+i")(
       "control", po::value<std::string>()->default_value("127.0.0.1:47099"),
       "host:port of the observing host (clock and traces)")(
       "inventory", po::value<std::string>(),
@@ -61,7 +61,11 @@ int run_deploy(const Args& args) {
     o.control_host = inv.control.host;
     o.control_port = inv.control.port;
   } else {
-    o.host = (*vm)["host"].as<std::string>();
+    // Checked as the inventory checks a host: IPv4, IPv6 (brackets optional here) or a name.
+    const std::string host = (*vm)["host"].as<std::string>();
+    if (host.empty()) throw UserError("--host must name an address or a host, not ''");
+    const bool bare_v6 = host.find(':') != std::string::npos && host[0] != '[';
+    o.host = deploy::parse_endpoint((bare_v6 ? "[" + host + "]" : host) + ":1", "--host").host;
     o.base_port = port_arg((*vm)["base-port"].as<int>(), "--base-port");
     const auto control = deploy::parse_endpoint((*vm)["control"].as<std::string>(), "--control");
     o.control_host = control.host;

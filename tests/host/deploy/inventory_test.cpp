@@ -217,6 +217,21 @@ TEST_CASE("Inventory errors from the CLI are exit 2 with one line naming the pat
                                      " --host 10.0.0.9 --inventory " + fleet);
   CHECK(both.exit_code == 2);
   CHECK(both.err.find("--host cannot be combined with --inventory") != std::string::npos);
+  // --host and --control are checked the same way.
+  const auto host =
+      testing::couplet("deploy configs/depot-small.json -o " + dir + " --host 'bad_host'");
+  CHECK(host.exit_code == 2);
+  CHECK(host.err.find("--host: 'bad_host' is not a host name") != std::string::npos);
+  const auto control =
+      testing::couplet("deploy configs/depot-small.json -o " + dir + " --control '[::1]:0'");
+  CHECK(control.exit_code == 2);
+  CHECK(control.err.find("--control: port 0 is not a TCP port") != std::string::npos);
+  const auto v6 = testing::couplet("deploy configs/depot-small.json -o " + dir +
+                                   " --host ::1 --base-port 47300 --control '[::1]:47299'");
+  REQUIRE_MESSAGE(v6.exit_code == 0, v6.err);
+  const auto info = testing::run(dir + "/k1 --info");
+  CHECK(info.out.find("listens on [::1]:47301\n") != std::string::npos);
+  CHECK(info.out.find("host: [::1]:47299,") != std::string::npos);
   std::filesystem::remove_all(dir);
   std::filesystem::remove(fleet);
 }
