@@ -4,6 +4,7 @@
 // view of who runs which task and against the trace.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <random>
@@ -117,6 +118,58 @@ std::size_t index_of(const testing::Sim& sim, const Json& id) {
   return sim.index(id.get<std::string>());
 }
 
+// What an heir does between learning that its owner is back and giving the task back, in a run
+// where collector c2 breaks at tick 400 and is repaired at `repair_tick`.
+struct GiveBack {
+  bool inherited = false;          // somebody ran c2's task when c2 came back
+  bool given_back = false;         // and gave it back
+  bool on_edge = false;            // it learnt of the Return on an edge, still holding the task
+  std::uint32_t window_ticks = 0;  // from the Return's arrival to the give-back
+  std::size_t new_requests = 0;    // Requests it opened meanwhile (re-sends not counted)
+  std::size_t confirms = 0;        // crossings it finished meanwhile (a request it had open)
+};
+
+GiveBack give_back_after_repair(const scenario::Scenario& s, const build::BuildResult& m,
+                                std::uint32_t repair_tick) {
+  using wire::TraceEvent;
+  constexpr auto kRepaired = static_cast<std::int32_t>(wire::ReturnRole::kRepaired);
+  constexpr auto kInheritor = static_cast<std::int32_t>(wire::ReturnRole::kInheritor);
+  testing::Sim sim(s, m);
+  const std::size_t c2 = sim.index("c2");
+  const auto owner = static_cast<std::uint16_t>(c2);
+  std::optional<std::size_t> heir;
+  std::optional<std::uint32_t> back;  // the tick c2 sent its Return (the heir has it a tick later)
+  GiveBack out;
+  sim.before_tick = [&](std::uint32_t t) {
+    if (t == 400) sim.break_agent(c2);
+    if (t == repair_tick) sim.repair_agent(c2);
+  };
+  sim.after_tick = [&](std::uint32_t t) {
+    for (std::size_t i = 0; i < sim.size() && !heir && !back; ++i)
+      for (const wire::Trace& tr : sim.agent(i).traces())
+        if (tr.event == TraceEvent::kInherit && tr.other == owner) heir = i;
+    if (!back)
+      for (const wire::Trace& tr : sim.agent(c2).traces())
+        if (tr.event == TraceEvent::kReturn && tr.value == kRepaired) back = t;
+    if (!heir || !back || t <= *back || out.given_back) return;
+    const firmware::AgentCore& h = sim.agent(*heir);
+    for (const wire::Trace& tr : h.traces()) {
+      if (tr.event == TraceEvent::kReturn && tr.value == kInheritor) {
+        out.given_back = true;
+        break;  // what follows in this step belongs to its own task
+      }
+      if (tr.event == TraceEvent::kRequestSent) ++out.new_requests;
+      if (tr.event == TraceEvent::kConfirmSent) ++out.confirms;
+    }
+    if (t == *back + 1) out.on_edge = !out.given_back && h.moving() && h.task() == owner;
+    if (!out.given_back) ++out.window_ticks;
+  };
+  while (!out.given_back && sim.tick() < repair_tick + 800) sim.run(1);
+  out.inherited = heir.has_value() && back.has_value();
+  no_errors(sim);
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("a collector breaks mid-route: a belt agent inherits, deliveries go on, it returns") {
@@ -178,6 +231,36 @@ TEST_CASE("a collector breaks mid-route: a belt agent inherits, deliveries go on
   // At the end every agent runs its own task, and everybody agrees.
   for (std::size_t i = 0; i < sim.size(); ++i) CHECK(sim.agent(i).task() == i);
   all_agree(sim, c2, static_cast<std::uint16_t>(c2));
+}
+
+TEST_CASE(
+    "an heir whose owner is back makes no new request for the held task while it walks to a "
+    "stand") {
+  // The owner may be asking for the same door at once: until the heir gives the task back (the
+  // moment it stands) it only finishes a request it had open. Two things keep it so: move()
+  // gives the task back at the first arrival, before the next departure, and look_ahead opens
+  // nothing while the give-back is pending (it alone holds when a step ends on kMaxStepsPerTick
+  // edges at an arrival). The sweep fails when both are gone, not when only one is.
+  const Depot& d = depot();
+  std::size_t runs = 0, on_edge = 0, finished = 0, longest = 0;
+  for (std::uint32_t repair = 440; repair < 1640; repair += 10) {
+    const GiveBack g = give_back_after_repair(d.s, d.m, repair);
+    if (!g.inherited) continue;
+    INFO("c2 repaired at tick " << repair);
+    ++runs;
+    CHECK(g.given_back);
+    CHECK(g.new_requests == 0);
+    if (g.on_edge) ++on_edge;
+    if (g.confirms > 0) ++finished;
+    longest = std::max<std::size_t>(longest, g.window_ticks);
+  }
+  MESSAGE(runs << " repair moments: the heir was on an edge at " << on_edge << ", finished an open "
+               << "request at " << finished << ", gave back after at most " << longest << " ticks");
+  // The window was met: the heir often learnt of the Return on an edge, and finished a request of
+  // the task it had open before giving the task back.
+  CHECK(runs >= 100);
+  CHECK(on_edge * 4 >= runs);
+  CHECK(finished * 4 >= runs);
 }
 
 TEST_CASE(
