@@ -3,51 +3,128 @@
 #include <chrono>
 
 #include "host/util/error.h"
+#include "shared/core/csr.h"
 #include "shared/planner/graph.h"
 #include "shared/planner/path.h"
 #include "shared/planner/storage.h"
 
 namespace couplet::build {
 
+namespace {
+
+// A plan over vectors: the base-from-member idiom of planner::PlanBuffer, sized at run time.
+struct PlanArrays {
+  explicit PlanArrays(std::size_t n) : states(n), req(n), weights(n) {}
+  std::vector<planner::StateId> states;
+  std::vector<std::uint8_t> req;
+  std::vector<float> weights;
+};
+
+class VectorPlan : private PlanArrays, public planner::Plan {
+ public:
+  explicit VectorPlan(std::size_t n)
+      : PlanArrays(n), planner::Plan(PlanArrays::states, PlanArrays::req, PlanArrays::weights) {}
+};
+
+// One search's arrays, as many states as the loaded product has.
+struct SearchArrays {
+  std::vector<double> dist;
+  std::vector<planner::StateId> prev;
+  std::vector<std::uint32_t> heap, position;
+  std::vector<std::uint8_t> flags;
+
+  void resize(std::size_t n) {
+    dist.resize(n);
+    prev.resize(n);
+    heap.resize(n);
+    position.resize(n);
+    flags.resize(n);
+  }
+  [[nodiscard]] planner::SearchSpace space() { return {dist, prev, heap, position, flags}; }
+};
+
+}  // namespace
+
 struct HostPlanner::Storage {
-  planner::StaticGraph<kStates, kEdges> graph;
-  planner::PlannerStorage<kStates> work;
-  planner::PlanBuffer<kPlanLength> plan;
-  std::vector<planner::EdgeInput> edges;
+  std::uint32_t state_count = 0;
+  std::vector<std::uint32_t> offsets{0};
+  std::vector<planner::StateId> targets;
+  std::vector<float> weights;
+  std::vector<std::uint8_t> requirement;
+  SearchArrays first, second;
+  std::vector<std::uint32_t> scratch;
+  std::unique_ptr<VectorPlan> plan;
   std::vector<planner::StateId> accepting;
+
+  [[nodiscard]] planner::GraphView view() const {
+    return {state_count, offsets, targets, weights, requirement};
+  }
+  [[nodiscard]] planner::PlannerWorkspace workspace() {
+    return {first.space(), second.space(), scratch};
+  }
 };
 
 HostPlanner::HostPlanner() : s_(std::make_unique<Storage>()) {}
 HostPlanner::~HostPlanner() = default;
 
 void HostPlanner::load(const Product& p) {
-  if (p.state_count() > kStates || p.edge_count() > kEdges)
+  // State ids, edge offsets and the heap's markers are 32-bit; a plan is at most a prefix and a
+  // cycle of distinct states.
+  if (p.state_count() > kMaxStates || p.edge_count() > kMaxEdges)
     throw UserError("product of " + std::to_string(p.state_count()) + " states and " +
                     std::to_string(p.edge_count()) + " edges exceeds the host planner's " +
-                    std::to_string(kStates) + " states / " + std::to_string(kEdges) + " edges");
-  s_->edges.clear();
-  for (const ProductEdge& e : p.edges)
-    s_->edges.push_back({e.from, e.to, static_cast<float>(e.weight), e.requirement});
-  if (s_->graph.build(static_cast<std::uint32_t>(p.state_count()), s_->edges) != Status::kOk)
-    throw UserError("product graph is malformed");
-  s_->accepting.clear();
-  for (std::uint32_t i = 0; i < p.state_count(); ++i)
-    if (p.accepting[i]) s_->accepting.push_back(i);
+                    std::to_string(kMaxStates) + " states / " + std::to_string(kMaxEdges) +
+                    " edges");
+  Storage& s = *s_;
+  const auto n = static_cast<std::uint32_t>(p.state_count());
+  const std::size_t m = p.edge_count();
+  s.state_count = 0;
+  s.offsets.assign(std::size_t{n} + 1, 0);
+  s.targets.resize(m);
+  s.weights.resize(m);
+  s.requirement.resize(m);
+  for (const ProductEdge& e : p.edges) {
+    const auto w = static_cast<float>(e.weight);
+    if (e.from >= n || e.to >= n || !(w >= 0.0f) || !(w < planner::kInfinity))
+      throw UserError("product graph is malformed");
+  }
+  scatter_csr(
+      n, s.offsets.data(),
+      [&](const auto& f) {
+        for (const ProductEdge& e : p.edges)
+          f(e.from, e.to, static_cast<float>(e.weight), e.requirement);
+      },
+      [&](std::uint32_t i, planner::StateId to, float w, std::uint8_t r) {
+        s.targets[i] = to;
+        s.weights[i] = w;
+        s.requirement[i] = r;
+      });
+  s.state_count = n;
+  s.first.resize(n);
+  s.second.resize(n);
+  s.scratch.resize(n);
+  s.plan = std::make_unique<VectorPlan>(2 * std::size_t{n} + 1);
+  s.accepting.clear();
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (p.accepting[i]) s.accepting.push_back(i);
 }
 
-AgentPlan HostPlanner::plan(std::uint32_t start, double alpha) {
+AgentPlan HostPlanner::plan(std::uint32_t start, double alpha, bool exhaustive) {
   AgentPlan out;
-  const auto g = s_->graph.view();
+  const auto g = s_->view();
   planner::LassoQuery q{start, s_->accepting, alpha};
   planner::LassoReport report;
   const auto t0 = std::chrono::steady_clock::now();
-  const Status st = planner::plan_lasso(g, q, s_->work.workspace(), s_->plan, report);
+  const Status st = exhaustive
+                        ? planner::plan_lasso_exhaustive(g, q, s_->workspace(), *s_->plan, report)
+                        : planner::plan_lasso(g, q, s_->workspace(), *s_->plan, report);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.verdict = report.verdict;
+  out.cycle_searches = report.cycle_searches;
   if (st == Status::kNotFound) return out;
   if (st != Status::kOk) throw UserError(std::string("planning failed: ") + to_string(st));
   out.found = true;
-  const auto& plan = s_->plan;
+  const auto& plan = *s_->plan;
   for (std::uint32_t i = 0; i < plan.size(); ++i) {
     out.states.push_back(plan.state(i));
     out.req.push_back(plan.requirement(i));

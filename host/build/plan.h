@@ -1,6 +1,7 @@
 // Initial plans on the host (paper Sec. IV-B, docs/design.md §3.7): the same shared planner the
-// agents run, on a product held in host-sized static storage, so `couplet plan` and an agent
-// booting from the same model agree state for state.
+// agents run, on a product and a workspace sized to the loaded model (not the firmware's
+// capacities), so `couplet plan` and an agent booting from the same model agree state for state,
+// and the host plans models no agent could hold.
 #pragma once
 
 #include <cstdint>
@@ -26,9 +27,10 @@ struct AgentPlan {
   double suffix_cost = 0.0;
   std::uint32_t couple_edges = 0;
   double seconds = 0.0;  // lasso search only
+  std::uint32_t cycle_searches = 0;
 };
 
-// Owns the planner's storage once (tens of MB, sized for products far beyond the firmware's).
+// Owns the planner's storage, resized by every load() to the product's states and edges.
 class HostPlanner {
  public:
   HostPlanner();
@@ -37,14 +39,14 @@ class HostPlanner {
   HostPlanner& operator=(const HostPlanner&) = delete;
 
   // Loads a group's product (its graph in image edge order). Throws UserError when it exceeds
-  // the host's capacity.
+  // what 32-bit state ids and edge offsets address.
   void load(const Product& product);
-  // Plans from product state `start` with suffix weight α.
-  [[nodiscard]] AgentPlan plan(std::uint32_t start, double alpha);
+  // Plans from product state `start` with suffix weight α; `exhaustive` without the cycle
+  // bounds (planner::plan_lasso_exhaustive: the same plan, for comparison).
+  [[nodiscard]] AgentPlan plan(std::uint32_t start, double alpha, bool exhaustive = false);
 
-  static constexpr std::size_t kStates = std::size_t{1} << 18;
-  static constexpr std::size_t kEdges = std::size_t{1} << 21;
-  static constexpr std::size_t kPlanLength = std::size_t{1} << 16;
+  static constexpr std::size_t kMaxStates = std::size_t{1} << 30;
+  static constexpr std::size_t kMaxEdges = std::size_t{1} << 31;
 
  private:
   struct Storage;

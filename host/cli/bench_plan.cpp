@@ -77,8 +77,10 @@ int run_bench_plan(const Args& args) {
 
   auto fw = std::make_unique<FirmwarePath>();
   build::HostPlanner host;
-  std::vector<double> all_agents;
-  std::cout << "\nagent          from image (firmware path)   host planner\n";
+  std::vector<double> all_agents, all_host, all_exhaustive;
+  bool any_image = false;
+  std::cout << "\nagent          from image (firmware path)   host planner      host, exhaustive "
+               "cycle searches\n";
   for (std::size_t g = 0; g < s.groups.size(); ++g) {
     const auto& gb = models.groups[g];
     bool have_image = !gb.image.empty();
@@ -95,7 +97,11 @@ int run_bench_plan(const Args& args) {
         const auto p = host.plan(start, s.run.suffix_weight);
         repeat = std::clamp(static_cast<int>(0.2 / std::max(p.seconds, 1e-7)), 20, 20000);
       }
-      std::vector<double> fw_us, host_us;
+      // The exhaustive search is the slow one: at most about 0.2 s of it per agent.
+      const auto slow = host.plan(start, s.run.suffix_weight, /*exhaustive=*/true);
+      const int slow_repeat =
+          std::clamp(static_cast<int>(0.2 / std::max(slow.seconds, 1e-7)), 5, repeat);
+      std::vector<double> fw_us, host_us, exhaustive_us;
       for (int k = 0; k < repeat; ++k) {
         if (have_image) {
           const auto v = fw->store.view();
@@ -108,19 +114,42 @@ int run_bench_plan(const Args& args) {
           fw_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
         }
         host_us.push_back(host.plan(start, s.run.suffix_weight).seconds * 1e6);
+        if (k < slow_repeat)
+          exhaustive_us.push_back(
+              host.plan(start, s.run.suffix_weight, /*exhaustive=*/true).seconds * 1e6);
       }
+      const auto fast = host.plan(start, s.run.suffix_weight);
+      if (fast.found != slow.found || fast.prefix_cost != slow.prefix_cost ||
+          fast.suffix_cost != slow.suffix_cost || fast.states != slow.states)
+        throw UserError("agent " + s.groups[g].agents[a].id +
+                        ": the bounded and the exhaustive lasso search disagree");
       std::string name = s.groups[g].agents[a].id;
       name.resize(std::max<std::size_t>(name.size(), 14), ' ');
-      const double m = have_image ? median(fw_us) : median(host_us);
-      all_agents.push_back(m);
+      any_image = any_image || have_image;
+      all_agents.push_back(have_image ? median(fw_us) : median(host_us));
+      all_host.push_back(median(host_us));
+      all_exhaustive.push_back(median(exhaustive_us));
       std::cout << name << " "
                 << (have_image ? format_number(median(fw_us), 2) + " µs"
                                : std::string("n/a (no image)"))
-                << "\t\t\t" << format_number(median(host_us), 2) << " µs  (" << repeat
-                << " runs)\n";
+                << "\t\t\t" << format_number(median(host_us), 2) << " µs\t  "
+                << format_number(median(exhaustive_us), 2) << " µs\t    " << fast.cycle_searches
+                << " / " << slow.cycle_searches << "  (" << repeat << " runs)\n";
     }
   }
-  std::cout << "\nmedian per agent: " << format_number(median(all_agents), 2) << " µs\n";
+  if (all_agents.empty()) {
+    std::cout << "\nno agents\n";
+    return kExitOk;
+  }
+  std::cout << "\nmedian per agent: " << format_number(median(all_agents), 2) << " µs"
+            << (any_image ? "" : " (host planner: no agent holds these models)") << "\n";
+  std::cout << "host planner, median per agent: " << format_number(median(all_host), 2)
+            << " µs (worst "
+            << format_number(*std::max_element(all_host.begin(), all_host.end()), 2)
+            << " µs); exhaustive cycle search: " << format_number(median(all_exhaustive), 2)
+            << " µs (worst "
+            << format_number(*std::max_element(all_exhaustive.begin(), all_exhaustive.end()), 2)
+            << " µs)\n";
   return kExitOk;
 }
 

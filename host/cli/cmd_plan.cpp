@@ -108,7 +108,8 @@ int run_plan(const Args& args) {
   if (!vm) return kExitOk;
   const auto s = scenario::load_scenario((*vm)["scenario"].as<std::string>());
   for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
-  const auto models = build::build_models(s);
+  // The host plans any model the loader accepts; only images are bound by the firmware.
+  const auto models = build::build_models(s, /*images=*/false);
   const auto plans = build::plan_agents(s, models, (*vm)["agent"].as<std::string>());
   const Names n{s, models};
   bool all = true;

@@ -131,6 +131,21 @@ Result<SearchOutcome> dijkstra(const GraphView& g, StateId source, const SearchS
   return dijkstra(g, SearchRequest{{&s, 1}, {}, StopWhen::kExhausted, kInfinity}, space);
 }
 
+Result<SearchOutcome> dijkstra_from_exits(const GraphView& g, std::span<const std::uint8_t> member,
+                                          std::uint8_t bit, const SearchSpace& space) {
+  if (member.size() < g.state_count) return Status::kCapacityExceeded;
+  Search search(g, space);
+  COUPLET_TRY(search.init());
+  for (StateId u = 0; u < g.state_count; ++u) {
+    if ((member[u] & bit) == 0) continue;
+    for (std::uint32_t i = g.begin(u); i < g.end(u); ++i) {
+      const StateId v = g.targets[i];
+      if ((member[v] & bit) == 0) search.seed(v, static_cast<double>(g.weights[i]));
+    }
+  }
+  return search.run(StopWhen::kExhausted, 0, kInfinity);
+}
+
 Result<SearchOutcome> dijkstra_to(const GraphView& reverse, StateId target,
                                   const SearchSpace& space) {
   return dijkstra(reverse, target, space);

@@ -50,6 +50,12 @@ struct SearchOutcome {
 // Single source to everything.
 [[nodiscard]] Result<SearchOutcome> dijkstra(const GraphView& g, StateId source,
                                              const SearchSpace& space);
+// Costs of coming back into a set after leaving it: every edge u → v from a member of the set
+// (member[u] & bit) to a non-member seeds v at that edge's weight, and the search runs from all
+// those seeds at once; afterwards dist[v] of a member v is the cheapest such return into v.
+[[nodiscard]] Result<SearchOutcome> dijkstra_from_exits(const GraphView& g,
+                                                        std::span<const std::uint8_t> member,
+                                                        std::uint8_t bit, const SearchSpace& space);
 // Costs *to* `target` from every state: a search from it on the reverse graph. Afterwards
 // prev[v] is v's successor on its cheapest path to target (read it with extract_path_forward).
 [[nodiscard]] Result<SearchOutcome> dijkstra_to(const GraphView& reverse, StateId target,

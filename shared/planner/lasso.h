@@ -47,6 +47,11 @@ struct LassoReport {
                                 const PlannerWorkspace& ws, Plan& out, LassoReport& report);
 [[nodiscard]] Status plan_lasso(const GraphView& g, const LassoQuery& query,
                                 const PlannerWorkspace& ws, Plan& out);
+// The same plan without the cycle bounds: one cycle search per candidate that the prefix alone
+// does not rule out (what plan_lasso did before the bounds; benchmarks compare the two).
+[[nodiscard]] Status plan_lasso_exhaustive(const GraphView& g, const LassoQuery& query,
+                                           const PlannerWorkspace& ws, Plan& out,
+                                           LassoReport& report);
 
 // What complete_lasso chose.
 struct LassoChoice {
@@ -64,7 +69,8 @@ struct LassoChoice {
 // then cleared). Uses ws.second and ws.scratch.
 [[nodiscard]] Status complete_lasso(const GraphView& g, const GraphView& cycles,
                                     std::span<const StateId> accepting, double alpha,
-                                    const PlannerWorkspace& ws, Plan& out, LassoChoice& choice);
+                                    const PlannerWorkspace& ws, Plan& out, LassoChoice& choice,
+                                    bool bound_cycles = true);
 
 // Why a lasso exists or not, without costs: strongly connected components of the part reachable
 // from the start (iterative Tarjan), O(V + E). An accepting state is on a cycle when its
