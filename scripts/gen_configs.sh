@@ -24,6 +24,8 @@ outputs=(
   "configs/warehouse-grid.json|scripts/gen_depot_grid.py config"
   "configs/maps/open-100.map|scripts/gen_open_map.py map"
   "configs/grid-10k.json|scripts/gen_open_map.py config"
+  "configs/maps/warehouse-large.map|scripts/gen_warehouse_large.py map"
+  "configs/warehouse-large.json|scripts/gen_warehouse_large.py config"
 )
 
 stale=0

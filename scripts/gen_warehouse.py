@@ -338,6 +338,11 @@ cells are free cells labelled `b` there, walls `@` and pallet racks `T` are bloc
 partial workspaces are rectangles in metres. `configs/grid-10k.json` (one group of two agents,
 `[]<> a && []<> b && [] !w`) on the 100 x 100 map `configs/maps/open-100.map`, written by
 `scripts/gen_open_map.py`, is the planner benchmark's product of about 10,000 regions.
+`configs/warehouse-large.json` puts the three groups, the door and the switches (14 agents) on
+the 161 x 63 MovingAI-style warehouse `configs/maps/warehouse-large.map` (shelf rows and aisles,
+about 6,300 free cells), written by `scripts/gen_warehouse_large.py`; its partial workspaces
+exceed the firmware's `kMaxRegions`, so `couplet plan` and `couplet bench plan` plan it on the
+host while `couplet build` refuses its images.
 
 Regenerate with `scripts/gen_configs.sh`; `scripts/gen_configs.sh --check` fails if a committed
 config differs from what its generator prints.
