@@ -30,10 +30,11 @@ template <class F>
 auto on_deep_stack(F&& f, std::size_t bytes = kDeepStackBytes) -> std::invoke_result_t<F&> {
   using R = std::invoke_result_t<F&>;
   struct Job {
-    F* f;
+    F* f = nullptr;
     std::conditional_t<std::is_void_v<R>, bool, std::optional<R>> result{};
-    std::exception_ptr error;
-  } job{&f};
+    std::exception_ptr error{};
+  } job;
+  job.f = &f;
   const auto body = [](void* p) -> void* {
     Job& j = *static_cast<Job*>(p);
     try {

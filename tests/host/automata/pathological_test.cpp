@@ -64,10 +64,11 @@ TEST_CASE(
   for (std::uint32_t i = 0; i + 2 < ltl::kMaxDepth; ++i) f += i % 2 ? "X " : "F ";
   f += "(a & X b)";
   struct Job {
-    const std::string* formula;
+    const std::string* formula = nullptr;
     std::size_t states = 0;
-    std::string error;
-  } job{&f};
+    std::string error{};
+  } job;
+  job.formula = &f;
   pthread_attr_t attr;
   REQUIRE(pthread_attr_init(&attr) == 0);
   REQUIRE(pthread_attr_setstacksize(&attr, std::size_t{128} << 10) == 0);
