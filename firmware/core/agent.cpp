@@ -321,12 +321,13 @@ void AgentCore::on_reply(const wire::Reply& r) {
 
 void AgentCore::look_ahead() {
   if (health_.broken || motion_.on_detour() || motion_.joining_detour() || !helping_.empty() ||
-      bridge_.crossing || pending_.replan)
+      bridge_.crossing)
     return;
   if (requester_.active()) {
     if (requester_.resend_due(now_, team_.ultimate_time)) send_request(true);
     return;
   }
+  if (pending_.replan) return;
   // The held task's owner is back: the task goes back once this agent stands, and no new
   // request is made for it meanwhile (the owner may be asking for the same door).
   if (pending_.give_back) return;
@@ -361,6 +362,33 @@ void AgentCore::send_request(bool resend) {
   set_mode(AgentMode::kRequesting);
 }
 
+// Repaired on an edge whose end carries req (it broke on its way into the coupled region, its
+// request reset and its helpers gone): a new request for that state, the agent waiting where it
+// stands on the edge (T_e = 0), short of the region.
+void AgentCore::ask_for_entry() {
+  if (!motion_.moving() || motion_.on_detour() || bridge_.crossing || requester_.active()) return;
+  const planner::Plan& p = motion_.plan();
+  const std::uint32_t n = p.next(motion_.index());
+  const std::uint8_t req = p.requirement(n);
+  if (req == planner::kNoRequirement) return;
+  requester_.open(n, model_.requirements[req], 0.0, false, now_);
+  pending_.entry = true;
+  send_request(false);
+}
+
+// True while a repaired agent must stay short of the coupled region its edge leads into.
+bool AgentCore::hold_entry() {
+  if (!pending_.entry) return false;
+  const std::optional<std::uint32_t> covered = requester_.covered_index();
+  if (!requester_.active() || (covered && *covered == requester_.outstanding().index)) {
+    pending_.entry = false;
+    if (motion_.end_wait()) fx_.trace_wait_end();
+    return false;
+  }
+  if (motion_.begin_wait()) fx_.trace_wait_begin(WaitReason::kReplies);
+  return true;
+}
+
 // Left the coupled region: Confirm to every helper (Algorithm 3, lines 15–16).
 void AgentCore::confirm_crossing() {
   Status st = Status::kOk;
@@ -386,6 +414,7 @@ bool AgentCore::may_depart() const {
 
 void AgentCore::move() {
   if (health_.broken) return;  // stands (or stays on its edge) until repaired
+  if (hold_entry()) return;
   double budget = team_.tick;
   for (int steps = 0; steps < kMaxStepsPerTick; ++steps) {
     if (!motion_.moving() && (pending_.inherit || pending_.give_back)) start_pending();
@@ -433,6 +462,8 @@ void AgentCore::arrive() {
   if (pending_.replan) {
     pending_.replan = false;
     fx_.fail(resume_own_task(pending_.leaving, pending_.leaving_failure), FaultSite::kResume);
+    // Entered covered after a repair on the edge: the stay is the new plan's first state.
+    if (requester_.active() && requester_.inside()) requester_.rebase(motion_.index());
   }
 }
 

@@ -125,6 +125,8 @@ class AgentCore {
   void look_ahead();
   void send_request(bool resend);
   void confirm_crossing();
+  void ask_for_entry();
+  [[nodiscard]] bool hold_entry();
   // The walk (agent.cpp).
   void move();
   [[nodiscard]] bool depart();

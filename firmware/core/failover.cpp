@@ -93,6 +93,8 @@ FailoverElection* FailoverTable::find_open(std::uint32_t failure_id) {
 
 AgentMode AgentCore::base_mode() const {
   if (health_.broken) return AgentMode::kBroken;
+  // Inside a coupled region (entered after a repair on the edge into it): until the Confirm.
+  if (requester_.active() && requester_.inside()) return AgentMode::kRequesting;
   if (task_ != team_.self || bridge_.transfer != Transfer::kNone || bridge_.crossing)
     return AgentMode::kInheriting;
   return AgentMode::kNormal;
@@ -219,7 +221,7 @@ void AgentCore::break_here() {
   // and act on their own.
   requester_.reset();
   helping_.clear();
-  pending_.inherit = pending_.give_back = false;
+  pending_.inherit = pending_.give_back = pending_.entry = false;
   const planner::StateId s = motion_.current_state();
   warn(team_.self, wire::FailureKind::kBreak, health_.failure_id, task_, s, region_global(s));
   set_mode(AgentMode::kBroken);
@@ -239,6 +241,9 @@ void AgentCore::repair_here() {
   task_ = team_.self;
   resume_when_standing(leaving, failure);
   set_mode(base_mode());
+  // The helpers of the request it had let go at the Warning: an edge into a coupled region is
+  // finished only once it is covered again.
+  if (pending_.replan) ask_for_entry();
 }
 
 void AgentCore::resume_when_standing(std::uint16_t leaving, std::uint32_t failure) {

@@ -143,6 +143,9 @@ struct Pending {
   bool replan = false;               // repaired mid-edge: replan on arrival
   std::uint16_t leaving = kNoAgent;  // resume_own_task's arguments for that replan
   std::uint32_t leaving_failure = 0;
+  // Repaired on an edge into a coupled region: it stops short of the region until its new
+  // request is covered (docs/failures.md, Repair and return).
+  bool entry = false;
 };
 
 }  // namespace couplet::firmware

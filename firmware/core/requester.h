@@ -71,6 +71,8 @@ class Requester {
   [[nodiscard]] wire::Confirm crossing_confirm(std::uint16_t self, std::uint16_t agent_count,
                                                Status& st) const;
   void finish() { out_.active = false; }
+  // The plan was made anew while inside the coupled region: the stay is at `index` now.
+  void rebase(std::uint32_t index) { out_.index = index; }
 
  private:
   Outstanding out_{};

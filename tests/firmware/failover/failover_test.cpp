@@ -563,3 +563,112 @@ TEST_CASE("soak: 60 random breaks, crashes and repairs; every task keeps progres
     CHECK(3000.0 - since < d.s.run.ultimate_time * 4);
   }
 }
+
+namespace {
+
+// What a requester does when it breaks on the edge into the door after its Replies (its request
+// covered) and is repaired `repair_delay` ticks later: the helpers unlocked at the Warning, so
+// its cover is gone. The requester is c2 on its own task, or (`heir`) the belt agent running
+// c2's task after c2 broke at tick 400 for good.
+struct EdgeBreak {
+  bool hit = false;            // it broke on an edge into the door, its request covered
+  std::string who;             // the requester that broke there
+  bool held = false;           // after the repair it waited for replies short of the door
+  bool entered_after = false;  // it reached the door after the repair
+  std::size_t uncovered = 0;   // ticks it stood (or moved on) in the door without both switches
+};
+
+EdgeBreak break_on_door_edge(const scenario::Scenario& s, const build::BuildResult& m, bool heir,
+                             std::uint32_t from_tick, std::uint32_t on_edge_ticks,
+                             std::uint32_t repair_delay) {
+  const Depot& d = depot();
+  testing::Sim sim(s, m);
+  const auto c2 = static_cast<std::uint16_t>(sim.index("c2"));
+  EdgeBreak out;
+  std::optional<std::size_t> victim;
+  if (!heir) victim = c2;
+  std::optional<std::uint32_t> break_at, repair_at;
+  std::uint32_t moving_for = 0;
+  sim.before_tick = [&](std::uint32_t t) {
+    if (heir && t == 400) sim.break_agent(c2);
+    if (break_at && t == *break_at) sim.break_agent(*victim);
+    if (repair_at && t == *repair_at) sim.repair_agent(*victim);
+  };
+  sim.after_tick = [&](std::uint32_t t) {
+    if (!victim)
+      for (std::size_t i = 0; i < sim.size(); ++i)
+        if (i != c2 && sim.agent(i).task() == c2) victim = i;
+    if (!victim) return;
+    const firmware::AgentCore& a = sim.agent(*victim);
+    const auto self = static_cast<std::uint16_t>(*victim);
+    if (!break_at && t >= from_tick && a.moving() && !a.on_detour() &&
+        a.mode() == firmware::AgentMode::kRequesting && region_of(d, a) != "d" &&
+        (!heir || a.task() == c2)) {
+      const planner::Plan& p = a.plan();
+      if (p.requirement(p.next(a.position_index())) != planner::kNoRequirement &&
+          moving_for++ == on_edge_ticks) {
+        // Broken from the next tick on, still on the edge.
+        out.hit = true;
+        out.who = sim.id(*victim);
+        break_at = t + 1;
+        repair_at = t + 1 + repair_delay;
+      }
+    }
+    if (repair_at && t >= *repair_at && !out.entered_after)
+      for (const wire::Trace& tr : a.traces())
+        if (tr.event == wire::TraceEvent::kWaitBegin && a.moving()) out.held = true;
+    if (a.broken() || region_of(d, a) != "d") return;
+    if (repair_at && t >= *repair_at) out.entered_after = true;
+    // In the door: each switch held by a live helper standing there that serves it.
+    bool o = false, o2 = false;
+    for (std::size_t h = 0; h < sim.size(); ++h) {
+      const firmware::AgentCore& x = sim.agent(h);
+      if (sim.dead(h) || x.broken() || x.moving() || !x.serves(self)) continue;
+      const std::string r = region_of(d, x);
+      o = o || r == "o";
+      o2 = o2 || r == "o2";
+    }
+    if (!(o && o2)) ++out.uncovered;
+  };
+  sim.run(from_tick + 400);
+  if (repair_at) sim.run(*repair_at + 400 - sim.tick());
+  no_errors(sim);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "a requester broken on the edge into the door after its Replies enters it after the repair "
+    "only when covered again") {
+  // The helpers unlock at the break's Warning (the robot may stay broken long); the repaired
+  // requester must not finish the edge into the door uncovered: it stops short of the door,
+  // asks again and enters once both switches are held for it. A small horizon makes the
+  // collectors ask late, so the switches are seldom held for somebody else by chance (the
+  // verifier, which checks the labels, would not see the fault then; the helper check here does).
+  const Depot& d = depot();
+  scenario::Scenario s = d.s;
+  s.run.horizon = 3.0;
+  std::size_t runs = 0, held = 0, entered = 0;
+  for (bool heir : {false, true})
+    for (std::uint32_t from : {200u, 520u, 900u})
+      for (std::uint32_t on_edge : {0u, 1u})
+        for (std::uint32_t delay : {1u, 2u, 4u, 8u, 16u, 40u, 100u, 176u}) {
+          INFO((heir ? "the heir" : "c2")
+               << " breaks on the door edge after tick " << from << " (" << on_edge
+               << " ticks on the edge), repaired " << delay << " ticks later");
+          const EdgeBreak e =
+              break_on_door_edge(s, d.m, heir, heir ? from + 400 : from, on_edge, delay);
+          if (!e.hit) continue;
+          INFO(e.who);
+          ++runs;
+          if (e.held) ++held;
+          if (e.entered_after) ++entered;
+          CHECK(e.uncovered == 0);
+        }
+  MESSAGE(runs << " breaks on the edge into the door, " << held << " held short of it after the "
+               << "repair, " << entered << " entered it after the repair");
+  CHECK(runs >= 64);
+  CHECK(held * 4 >= runs * 3);
+  CHECK(entered * 4 >= runs * 3);
+}
