@@ -545,24 +545,32 @@ void Runtime::halt(Status st) {
 }
 
 void Runtime::stop(int exit_code) {
+  // No count at all where no counter is installed (a sanitizer's allocator): the host then
+  // reports none rather than a zero nobody measured.
+  const std::optional<std::uint64_t> counted = allocations_so_far();
   const std::uint64_t allocations =
-      phase_ == Phase::kBooting ? 0 : allocations_so_far().value_or(0) - stats_.boot_allocations;
+      phase_ == Phase::kBooting || !counted ? 0 : *counted - stats_.boot_allocations;
   phase_ = Phase::kStopping;
   const std::uint32_t stamp =
       clock_ == wire::ClockMode::kLockstep ? last_tick_ : last_tick_ * tick_ms_;
   send_stats(stamp);
-  wire::Trace a = event_trace(wire::TraceEvent::kStats, stamp);
-  a.request_id = static_cast<std::uint32_t>(wire::StatsKind::kAllocations);
-  a.value = clamp32(allocations);
-  send_trace(stamp, a);
+  if (counted) {
+    wire::Trace a = event_trace(wire::TraceEvent::kStats, stamp);
+    a.request_id = static_cast<std::uint32_t>(wire::StatsKind::kAllocations);
+    a.value = clamp32(allocations);
+    send_trace(stamp, a);
+  }
+  char counted_text[24] = "not counted";
+  if (counted)
+    std::snprintf(counted_text, sizeof counted_text, "%llu",
+                  static_cast<unsigned long long>(allocations));
   std::fprintf(
       stderr,
-      "couplet-agent: stopped after tick %u: %u steps, %.1f us mean step, %llu "
+      "couplet-agent: stopped after tick %u: %u steps, %.1f us mean step, %s "
       "allocations after boot, %u handler memory fallbacks (largest op %u bytes)\n",
       last_tick_, stats_.steps,
       stats_.steps ? static_cast<double>(stats_.step_ns_total) / stats_.steps / 1000.0 : 0.0,
-      static_cast<unsigned long long>(allocations), handler_memory_stats().fallbacks,
-      handler_memory_stats().largest_request);
+      counted_text, handler_memory_stats().fallbacks, handler_memory_stats().largest_request);
   exit_code_ = exit_code;
   node_->shutdown();
 }

@@ -218,8 +218,13 @@ TEST_CASE(
   const long grown = rss_after - rss_before;
   MESSAGE("host RSS before the flood " << rss_before.load() << " KiB, after " << rss_after.load()
                                        << " KiB (" << grown << " KiB)");
-  // Strangers can hold at most kMaxControlPending receive buffers at once.
+  // Strangers can hold at most kMaxControlPending receive buffers at once. The bound is the
+  // system allocator's: AddressSanitizer's keeps freed blocks in quarantine and its own caches, so
+  // the resident size measures the sanitizer there (the buffers' release is still checked above,
+  // and leaks by its leak check).
+#if !defined(__SANITIZE_ADDRESS__)
   CHECK(grown < 16 * 1024);
+#endif
 
   const auto& m1 = r.agents[2];
   CHECK(m1.restarts == 1);
