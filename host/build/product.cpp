@@ -15,7 +15,7 @@ namespace {
 
 using automata::Buchi;
 
-constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kNoSlot = std::numeric_limits<std::uint32_t>::max();
 
 [[noreturn]] void refuse(const std::string& context, const std::string& what, std::size_t needed,
                          const char* unit, std::size_t limit, const char* name) {
@@ -45,11 +45,11 @@ Product build_product(const Fts& fts, const Buchi& nba) {
   if (nba.props != fts.props)
     throw std::invalid_argument("build_product: the FTS is labelled over other propositions");
   const std::size_t q_count = nba.state_count();
-  std::vector<std::uint32_t> id(fts.region_count() * q_count, kNone);
+  std::vector<std::uint32_t> id(fts.region_count() * q_count, kNoSlot);
   Product p;
   auto intern_state = [&](std::uint32_t region, std::uint32_t q) {
     std::uint32_t& slot = id[region * q_count + q];
-    if (slot == kNone) {
+    if (slot == kNoSlot) {
       slot = static_cast<std::uint32_t>(p.states.size());
       p.states.push_back({region, q});
       p.accepting.push_back(nba.accepting[q]);

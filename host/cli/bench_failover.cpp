@@ -257,7 +257,7 @@ int run_bench_failover(const Args& args) {
   return kExitOk;
 }
 
-const bool registered = register_benchmark(
+const bool bench_failover_registered = register_benchmark(
     {"failover", "crash → Warning → inheritance → inheritor in the task, as agent processes",
      &run_bench_failover});
 

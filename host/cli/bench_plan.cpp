@@ -124,7 +124,7 @@ int run_bench_plan(const Args& args) {
   return kExitOk;
 }
 
-const bool registered = register_benchmark(
+const bool bench_plan_registered = register_benchmark(
     {"plan", "initial plan synthesis per agent and product build per group", &run_bench_plan});
 
 }  // namespace

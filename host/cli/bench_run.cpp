@@ -169,7 +169,7 @@ int run_bench_run(const Args& args) {
   return kExitOk;
 }
 
-const bool registered = register_benchmark(
+const bool bench_run_registered = register_benchmark(
     {"run", "the mission as agent processes: tick wall time, messages, request latency",
      &run_bench_run});
 

@@ -222,7 +222,7 @@ int run_bench_translate(const Args& args) {
   return kExitOk;
 }
 
-const bool registered = register_benchmark(
+const bool bench_translate_registered = register_benchmark(
     {"translate", "LTL to Büchi: sizes vs ltl2ba/Spot, median times", &run_bench_translate});
 
 }  // namespace

@@ -161,7 +161,7 @@ int run_bench_union(const Args& args) {
   return any_failed ? kExitInfeasible : kExitOk;
 }
 
-const bool registered = register_benchmark(
+const bool bench_union_registered = register_benchmark(
     {"union", "union model size and inheritance planning time per candidate", &run_bench_union});
 
 }  // namespace

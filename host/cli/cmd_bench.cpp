@@ -33,7 +33,7 @@ int run_bench(const Args& args) {
   throw UserError("unknown benchmark '" + args[0] + "' (see couplet bench --help)");
 }
 
-const bool registered =
+const bool bench_registered =
     register_command({"bench", "run a benchmark and print medians", &run_bench});
 }  // namespace
 

@@ -88,7 +88,7 @@ int run_build(const Args& args) {
   return kExitOk;
 }
 
-const bool registered = register_command(
+const bool build_registered = register_command(
     {"build", "translate tasks, build product models and write model images", &run_build});
 
 }  // namespace

@@ -58,7 +58,7 @@ int run_centralized(const Args& args) {
     throw UserError(std::string("missing SCENARIO (usage: ") + kUsage + ")");
   build::CentralizedLimits limits;
   limits.max_states = parse_count((*vm)["max-states"].as<std::string>());
-  const bool json = vm->count("json") > 0;
+  const bool as_json = vm->count("json") > 0;
 
   const scenario::Scenario sc = scenario::load_scenario((*vm)["scenario"].as<std::string>());
   for (const std::string& w : sc.warnings) std::cerr << "warning: " << w << "\n";
@@ -76,7 +76,7 @@ int run_centralized(const Args& args) {
     (void)build::build_fts(sc, g, per_group[g].props);
 
   const build::BigCount count = build::joint_state_count(sc, per_group);
-  if (!json) {
+  if (!as_json) {
     std::cout << "joint states: " << count.decimal << " ("
               << (count.magnitude() >= 6 ? "≈ " + count.approx() + ", " : std::string())
               << "order of magnitude 10^" << count.magnitude() << ", " << sc.agent_count()
@@ -94,7 +94,7 @@ int run_centralized(const Args& args) {
     all_found = all_found && p.found;
     decentralized += p.prefix_cost + sc.run.suffix_weight * p.suffix_cost;
   }
-  if (json) {
+  if (as_json) {
     auto j = build::to_json(result);
     nlohmann::json d = nlohmann::json::array();
     for (const auto& p : plans)
@@ -118,7 +118,7 @@ int run_centralized(const Args& args) {
   return kExitOk;
 }
 
-const bool registered = register_command(
+const bool centralized_registered = register_command(
     {"centralized", "search the joint product of all agents (the centralized baseline)",
      &run_centralized});
 

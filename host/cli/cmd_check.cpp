@@ -337,7 +337,7 @@ int run_check(const Args& args) {
   return kExitOk;
 }
 
-const bool registered =
+const bool check_registered =
     register_command({"check", "load a scenario, check it and summarise it", &run_check});
 
 }  // namespace

@@ -74,7 +74,7 @@ int run_deploy(const Args& args) {
   return kExitOk;
 }
 
-const bool registered =
+const bool deploy_registered =
     register_command({"deploy", "write one self-contained executable per agent", &run_deploy});
 
 }  // namespace

@@ -147,7 +147,7 @@ int run_plan(const Args& args) {
   return kExitOk;
 }
 
-const bool registered =
+const bool plan_registered =
     register_command({"plan", "print every agent's initial lasso plan", &run_plan});
 
 }  // namespace

@@ -57,7 +57,7 @@ int run_report(const Args& args) {
   return kExitOk;
 }
 
-const bool registered = register_command(
+const bool report_registered = register_command(
     {"report", "write a run's HTML report (map, paths, replay, Gantt chart, summary)",
      &run_report});
 

@@ -219,7 +219,7 @@ int run_run(const Args& args) {
   return r.ok && report.ok ? kExitOk : kExitInfeasible;
 }
 
-const bool registered = register_command(
+const bool run_registered = register_command(
     {"run", "deploy, run every agent as a process, record and verify the trace", &run_run});
 
 }  // namespace

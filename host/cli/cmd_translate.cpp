@@ -145,7 +145,7 @@ int run_translate(const Args& args) {
   return failures > 0 ? kExitUsage : kExitOk;
 }
 
-const bool registered = register_command(
+const bool translate_registered = register_command(
     {"translate", "translate LTL formulas to Büchi automata (HOA, Spin never claim, DOT, JSON)",
      &run_translate});
 

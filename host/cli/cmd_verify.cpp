@@ -116,7 +116,7 @@ int run_verify(const Args& args) {
   return exit_code(report);
 }
 
-const bool registered = register_command(
+const bool verify_registered = register_command(
     {"verify", "check a recorded run against every agent's true product", &run_verify});
 
 }  // namespace

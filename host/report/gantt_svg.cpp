@@ -12,7 +12,6 @@
 namespace couplet::report {
 namespace {
 
-constexpr const char* kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
 constexpr double kLeft = 118.0;     // px: agent names
 constexpr double kTop = 30.0;       // px: time axis
 constexpr double kRow = 24.0;       // px per agent row

@@ -22,7 +22,6 @@ constexpr const char* kFloorLine = "#dcd6c8";
 constexpr const char* kDoor = "#c8864a";
 constexpr const char* kBelt = "#2f6db5";
 constexpr const char* kBeltRoller = "#8db8ec";
-constexpr const char* kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
 constexpr double kTargetPixels = 1100.0;  // longer side of a standalone map
 constexpr double kUnitSize = 40.0;        // drawing units per cell
 

@@ -19,6 +19,8 @@ inline constexpr const char* kInheritingColor = "#9b4dca";
 inline constexpr const char* kCrashedColor = "#7a7a7a";
 inline constexpr const char* kRepairColor = "#2ca02c";
 inline constexpr const char* kLinkColor = "#e0201b";  // request–reply links (Fig. 1b's red lines)
+// The font family of every SVG text.
+inline constexpr const char* kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
 
 // The display colour of group g: its own `color` when set, otherwise from a fixed palette that
 // avoids the state colours.

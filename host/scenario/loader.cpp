@@ -98,16 +98,6 @@ std::string quote(const std::string& s) {
   return "'" + printable(s, 60) + "'";
 }
 
-bool is_region_id(const std::string& s) {
-  if (s.empty()) return false;
-  for (char c : s) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '_' || c == '.' || c == '-';
-    if (!ok) return false;
-  }
-  return true;
-}
-
 bool is_group_name(const std::string& s) {
   if (s.empty()) return false;
   for (char c : s) {
@@ -966,6 +956,16 @@ class Loader {
 };
 
 }  // namespace
+
+bool is_region_id(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '.' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
 
 Scenario load_scenario_from_string(const std::string& text, const std::string& path_for_messages,
                                    const std::string& base_dir) {

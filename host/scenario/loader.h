@@ -23,6 +23,9 @@ inline constexpr int kMaxImportance = 1'000'000;
 inline constexpr std::size_t kMaxLabelsPerRegion = 64;
 inline constexpr std::size_t kMaxTagsPerRegion = 64;
 
+// Whether `s` may name a region or an agent: one or more of A-Z a-z 0-9 _ . -
+[[nodiscard]] bool is_region_id(const std::string& s);
+
 // Reads and checks `path`; a grid map is resolved relative to the file's directory.
 [[nodiscard]] Scenario load_scenario(const std::string& path);
 

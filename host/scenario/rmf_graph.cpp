@@ -14,14 +14,6 @@ namespace couplet::scenario {
 
 namespace {
 
-bool is_region_id(const std::string& s) {
-  if (s.empty()) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-           c == '.' || c == '-';
-  });
-}
-
 // Vertex properties naming a thing with a kind: each gives the labels `kind` and `kind_<name>`.
 struct NamedKind {
   const char* property;

@@ -10,40 +10,40 @@ using namespace couplet::firmware;
 
 namespace {
 constexpr double kUltimate = 4.0;  // T_u
-constexpr std::uint8_t kProp = 1;
+constexpr std::uint8_t kHelpProp = 1;
 }  // namespace
 
 TEST_CASE("a helper's turn ends after T_u") {
   Helping h;
-  REQUIRE(h.add(5, 1, kProp) == Status::kOk);
-  h.begin_run(kProp, 10.0);
+  REQUIRE(h.add(5, 1, kHelpProp) == Status::kOk);
+  h.begin_run(kHelpProp, 10.0);
   // Another requester of the same proposition, within the turn: served from here.
-  CHECK(h.offer(6, 3, kProp, 13.9, kUltimate, false) == Offer::kServing);
+  CHECK(h.offer(6, 3, kHelpProp, 13.9, kUltimate, false) == Offer::kServing);
   // At T_u the turn is over: another candidate takes the next request.
-  CHECK(h.offer(6, 3, kProp, 14.0, kUltimate, false) == Offer::kRefuse);
+  CHECK(h.offer(6, 3, kHelpProp, 14.0, kUltimate, false) == Offer::kRefuse);
   // The requests it serves stay its own, however long.
-  CHECK(h.offer(5, 1, kProp, 30.0, kUltimate, false) == Offer::kServing);
+  CHECK(h.offer(5, 1, kHelpProp, 30.0, kUltimate, false) == Offer::kServing);
   // Another proposition is never served from here.
-  CHECK(h.offer(6, 3, kProp + 1, 11.0, kUltimate, false) == Offer::kRefuse);
+  CHECK(h.offer(6, 3, kHelpProp + 1, 11.0, kUltimate, false) == Offer::kRefuse);
 }
 
 TEST_CASE("a helper just unlocked where it provided serves again only within its turn") {
   Helping h;
-  REQUIRE(h.add(5, 1, kProp) == Status::kOk);
-  h.begin_run(kProp, 10.0);
+  REQUIRE(h.add(5, 1, kHelpProp) == Status::kOk);
+  h.begin_run(kHelpProp, 10.0);
   CHECK(h.confirm(5, 1));
   CHECK(h.empty());
-  CHECK(h.offer(6, 3, kProp, 12.0, kUltimate, true) == Offer::kServing);
-  CHECK(h.offer(6, 3, kProp, 12.0, kUltimate, false) == Offer::kPrice);  // walked on
-  CHECK(h.offer(6, 3, kProp, 14.0, kUltimate, true) == Offer::kPrice);   // turn over
-  CHECK(h.offer(6, 3, kProp + 1, 12.0, kUltimate, true) == Offer::kPrice);
+  CHECK(h.offer(6, 3, kHelpProp, 12.0, kUltimate, true) == Offer::kServing);
+  CHECK(h.offer(6, 3, kHelpProp, 12.0, kUltimate, false) == Offer::kPrice);  // walked on
+  CHECK(h.offer(6, 3, kHelpProp, 14.0, kUltimate, true) == Offer::kPrice);   // turn over
+  CHECK(h.offer(6, 3, kHelpProp + 1, 12.0, kUltimate, true) == Offer::kPrice);
 }
 
 TEST_CASE("a confirm releases only its own request; a failed requester releases all of its") {
   Helping h;
-  REQUIRE(h.add(5, 1, kProp) == Status::kOk);
-  REQUIRE(h.add(6, 2, kProp) == Status::kOk);
-  REQUIRE(h.add(5, 4, kProp) == Status::kOk);
+  REQUIRE(h.add(5, 1, kHelpProp) == Status::kOk);
+  REQUIRE(h.add(6, 2, kHelpProp) == Status::kOk);
+  REQUIRE(h.add(5, 4, kHelpProp) == Status::kOk);
   CHECK_FALSE(h.confirm(6, 9));
   CHECK(h.confirm(6, 2));
   CHECK(h.size() == 2);
@@ -55,8 +55,8 @@ TEST_CASE("a confirm releases only its own request; a failed requester releases 
 
 TEST_CASE("replies go once to every served request") {
   Helping h;
-  REQUIRE(h.add(5, 1, kProp) == Status::kOk);
-  REQUIRE(h.add(6, 2, kProp) == Status::kOk);
+  REQUIRE(h.add(5, 1, kHelpProp) == Status::kOk);
+  REQUIRE(h.add(6, 2, kHelpProp) == Status::kOk);
   int replies = 0;
   h.reply_all([&](const Served&) { ++replies; });
   h.reply_all([&](const Served&) { ++replies; });
@@ -65,7 +65,7 @@ TEST_CASE("replies go once to every served request") {
 
 TEST_CASE("a helper serves at most kMaxServed requests") {
   Helping h;
-  for (std::uint32_t i = 0; i < kMaxServed; ++i) REQUIRE(h.add(1, i, kProp) == Status::kOk);
+  for (std::uint32_t i = 0; i < kMaxServed; ++i) REQUIRE(h.add(1, i, kHelpProp) == Status::kOk);
   CHECK(h.full());
-  CHECK(h.add(2, 0, kProp) == Status::kCapacityExceeded);
+  CHECK(h.add(2, 0, kHelpProp) == Status::kCapacityExceeded);
 }

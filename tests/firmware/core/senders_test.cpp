@@ -17,7 +17,7 @@ namespace {
 
 // Six agents: 0, 4, 5 collectors (group 0), 1 and 3 belt_t (group 1, provide o), 2 belt_m
 // (group 2, provides o2).
-constexpr std::uint16_t kCollector = 0, kHelper = 1, kOtherBelt = 2, kRival = 3, kPeer = 4;
+constexpr std::uint16_t kCollector = 0, kSendHelper = 1, kOtherBelt = 2, kSendRival = 3, kPeer = 4;
 constexpr std::uint16_t kTeam = 6;
 using testing::kBelt;
 using testing::kCollectors;
@@ -81,88 +81,97 @@ constexpr std::int32_t kMin = std::numeric_limits<std::int32_t>::min();
 
 TEST_CASE("the helper refuses every peer message whose agent fields or claims its sender breaks") {
   using R = ForgedReason;
-  wire::Bid serving_bid{1, kCollector, kSwitch, 5, kRival, wire::kBidAlreadyServing};
+  wire::Bid serving_bid{1, kCollector, kSwitch, 5, kSendRival, wire::kBidAlreadyServing};
   wire::Warning break_of_other = crash_of(kPeer, kCollector);
   break_of_other.kind = wire::FailureKind::kBreak;
   wire::Heartbeat foreign_task;
   foreign_task.task = kCollector;  // belt_t may inherit nothing in this team
-  wire::Confirm to_rival = confirm_of(kCollector, kRival);
+  wire::Confirm to_rival = confirm_of(kCollector, kSendRival);
   const std::vector<ForgedRow> rows = {
       {"a Request naming another requester",
        {kCollector, 0, testing::switch_request(kPeer, 1)},
        R::kSender,
        kPeer},
       {"a Bid naming another bidder",
-       {kCollector, 0, wire::Bid{1, kPeer, kSwitch, 10, kRival, 0}},
+       {kCollector, 0, wire::Bid{1, kPeer, kSwitch, 10, kSendRival, 0}},
        R::kSender,
-       kRival},
+       kSendRival},
       {"a Bid of cost INT32_MIN",
-       {kRival, 0, wire::Bid{1, kCollector, kSwitch, kMin, kRival, 0}},
+       {kSendRival, 0, wire::Bid{1, kCollector, kSwitch, kMin, kSendRival, 0}},
        R::kCost,
-       kRival},
-      {"an 'already serving' Bid that costs something", {kRival, 0, serving_bid}, R::kCost, kRival},
+       kSendRival},
+      {"an 'already serving' Bid that costs something",
+       {kSendRival, 0, serving_bid},
+       R::kCost,
+       kSendRival},
       {"a Bid from a group that does not provide the proposition",
        {kPeer, 0, wire::Bid{1, kCollector, kSwitch, 10, kPeer, 0}},
        R::kRole,
        kPeer},
       {"a Bid for its own request",
-       {kRival, 0, wire::Bid{1, kRival, kSwitch, 10, kRival, 0}},
+       {kSendRival, 0, wire::Bid{1, kSendRival, kSwitch, 10, kSendRival, 0}},
        R::kRole,
-       kRival},
+       kSendRival},
       {"a Reply naming another helper",
-       {kRival, 0, wire::Reply{kOtherBelt, kHelper, 1, kSwitch2}},
+       {kSendRival, 0, wire::Reply{kOtherBelt, kSendHelper, 1, kSwitch2}},
        R::kSender,
        kOtherBelt},
       {"a Confirm naming another requester",
-       {kCollector, 0, confirm_of(kPeer, kHelper)},
+       {kCollector, 0, confirm_of(kPeer, kSendHelper)},
        R::kSender,
        kPeer},
-      {"a Confirm for other helpers", {kCollector, 0, to_rival}, R::kRequest, kHelper},
+      {"a Confirm for other helpers", {kCollector, 0, to_rival}, R::kRequest, kSendHelper},
       {"a Heartbeat from another group", {kCollector, 0, wire::Heartbeat{}}, R::kRole, kCollector},
       {"a Heartbeat for a task its group may not run",
-       {kRival, 0, foreign_task},
+       {kSendRival, 0, foreign_task},
        R::kRole,
        kCollector},
       {"a Warning naming another reporter",
-       {kPeer, 0, crash_of(kCollector, kRival)},
+       {kPeer, 0, crash_of(kCollector, kSendRival)},
        R::kSender,
-       kRival},
+       kSendRival},
       {"a crash Warning from outside the failed agent's group",
-       {kRival, 0, crash_of(kPeer, kRival)},
+       {kSendRival, 0, crash_of(kPeer, kSendRival)},
        R::kReporter,
        kPeer},
       {"a break Warning about another agent", {kCollector, 0, break_of_other}, R::kReporter, kPeer},
       {"an Inherit naming another inheritor",
-       {kRival, 0, wire::Inherit{7, kPeer, 100}},
+       {kSendRival, 0, wire::Inherit{7, kPeer, 100}},
        R::kSender,
        kPeer},
       {"an Inherit of cost INT32_MIN",
-       {kRival, 0, wire::Inherit{7, kRival, kMin}},
+       {kSendRival, 0, wire::Inherit{7, kSendRival, kMin}},
        R::kCost,
-       kRival},
-      {"a Return naming another agent", {kRival, 0, wire::Return{7, kPeer, 0}}, R::kSender, kPeer},
-      {"a message from itself", {kHelper, 0, wire::Return{0, kHelper, 0}}, R::kSender, kHelper},
+       kSendRival},
+      {"a Return naming another agent",
+       {kSendRival, 0, wire::Return{7, kPeer, 0}},
+       R::kSender,
+       kPeer},
+      {"a message from itself",
+       {kSendHelper, 0, wire::Return{0, kSendHelper, 0}},
+       R::kSender,
+       kSendHelper},
       {"a message from outside the deployment",
        {kTeam, 0, wire::Return{0, kTeam, 0}},
        R::kSender,
        kTeam},
   };
   for (const ForgedRow& row : rows) {
-    Agent helper(kHelper);
+    Agent helper(kSendHelper);
     check_refused(helper, row);
   }
 }
 
 TEST_CASE("the honest messages of the same shapes are not refused") {
-  Agent helper(kHelper);
+  Agent helper(kSendHelper);
   wire::Heartbeat own;
-  own.task = kRival;
+  own.task = kSendRival;
   helper.step(1, {{kCollector, 0, testing::switch_request(kCollector, 1)},
-                  {kRival, 0, wire::Bid{1, kCollector, kSwitch, 0, kRival, 0}},
-                  {kRival, 0, own},
+                  {kSendRival, 0, wire::Bid{1, kCollector, kSwitch, 0, kSendRival, 0}},
+                  {kSendRival, 0, own},
                   {kCollector, 0, crash_of(kPeer, kCollector)},
-                  {kRival, 0, wire::Inherit{7, kRival, 100}},
-                  {kRival, 0, wire::Return{7, kRival, 0}}});
+                  {kSendRival, 0, wire::Inherit{7, kSendRival, 100}},
+                  {kSendRival, 0, wire::Return{7, kSendRival, 0}}});
   CHECK(helper.core->stats().forged == 0);
   CHECK(helper.traced(wire::TraceEvent::kForged).empty());
   CHECK(helper.core->knows_failed(kPeer));  // the crash Warning from its group was taken
@@ -171,12 +180,12 @@ TEST_CASE("the honest messages of the same shapes are not refused") {
 }
 
 TEST_CASE("a bid of INT32_MIN wins nothing: the honest helper is elected after the timeout") {
-  Agent helper(kHelper);
+  Agent helper(kSendHelper);
   helper.step(1, {{kCollector, 0, testing::switch_request(kCollector, 1)}});
-  const wire::Bid* mine = helper.sent_to<wire::Bid>(kRival);
+  const wire::Bid* mine = helper.sent_to<wire::Bid>(kSendRival);
   REQUIRE(mine != nullptr);
   REQUIRE(mine->cost != kDecline);
-  helper.step(2, {{kRival, 1, wire::Bid{1, kCollector, kSwitch, kMin, kRival, 0}}});
+  helper.step(2, {{kSendRival, 1, wire::Bid{1, kCollector, kSwitch, kMin, kSendRival, 0}}});
   CHECK(helper.core->stats().forged == 1);
   bool elected = helper.core->serves(kCollector);
   for (std::uint32_t t = 3; t < 3 + ElectionTable::kTimeoutTicks && !elected; ++t) {
@@ -187,20 +196,20 @@ TEST_CASE("a bid of INT32_MIN wins nothing: the honest helper is elected after t
 }
 
 TEST_CASE("a forged crash Warning fails nobody, a forged Confirm releases no helper") {
-  Agent helper(kHelper);
+  Agent helper(kSendHelper);
   // A collector cannot report a belt member crashed: only the rival (its group) could.
-  helper.step(1, {{kCollector, 0, crash_of(kRival, kCollector)}});
-  CHECK(!helper.core->knows_failed(kRival));
+  helper.step(1, {{kCollector, 0, crash_of(kSendRival, kCollector)}});
+  CHECK(!helper.core->knows_failed(kSendRival));
   CHECK(helper.traced(wire::TraceEvent::kWarningReceived).empty());
   // Elected for collector 0 (the rival declines); a Confirm from collector 4 in 0's name does
   // not release it, 0's own does.
   helper.step(2, {{kCollector, 1, testing::switch_request(kCollector, 1)}});
-  helper.step(3, {{kRival, 2, wire::Bid{1, kCollector, kSwitch, kDecline, kRival, 0}}});
+  helper.step(3, {{kSendRival, 2, wire::Bid{1, kCollector, kSwitch, kDecline, kSendRival, 0}}});
   REQUIRE(helper.core->serves(kCollector));
-  helper.step(4, {{kPeer, 3, confirm_of(kCollector, kHelper)}});
+  helper.step(4, {{kPeer, 3, confirm_of(kCollector, kSendHelper)}});
   CHECK(helper.core->serves(kCollector));
   CHECK(helper.core->stats().forged == 2);
-  helper.step(5, {{kCollector, 4, confirm_of(kCollector, kHelper)}});
+  helper.step(5, {{kCollector, 4, confirm_of(kCollector, kSendHelper)}});
   CHECK(!helper.core->serves(kCollector));
   CHECK(helper.traced(wire::TraceEvent::kConfirmReceived).size() == 1);
 }
@@ -209,25 +218,25 @@ TEST_CASE("the requester takes Replies only from a provider, for a request it ma
   Agent collector(kCollector);
   // Its first step asks for the door's switches.
   collector.step(1, {});
-  const wire::Request* asked = collector.sent_to<wire::Request>(kHelper);
+  const wire::Request* asked = collector.sent_to<wire::Request>(kSendHelper);
   REQUIRE(asked != nullptr);
   const std::uint32_t id = asked->request_id;
   using R = ForgedReason;
   const std::vector<ForgedRow> rows = {
       {"a Reply in another helper's name",
-       {kRival, 1, wire::Reply{kHelper, kCollector, id, kSwitch}},
+       {kSendRival, 1, wire::Reply{kSendHelper, kCollector, id, kSwitch}},
        R::kSender,
-       kHelper},
+       kSendHelper},
       {"a Reply from a group that does not provide the proposition",
        {kOtherBelt, 1, wire::Reply{kOtherBelt, kCollector, id, kSwitch}},
        R::kRole,
        kOtherBelt},
       {"a Reply for a request never made",
-       {kHelper, 1, wire::Reply{kHelper, kCollector, id + 1, kSwitch}},
+       {kSendHelper, 1, wire::Reply{kSendHelper, kCollector, id + 1, kSwitch}},
        R::kRequest,
        kCollector},
       {"a Reply for another requester",
-       {kHelper, 1, wire::Reply{kHelper, kPeer, id, kSwitch}},
+       {kSendHelper, 1, wire::Reply{kSendHelper, kPeer, id, kSwitch}},
        R::kRequest,
        kPeer},
   };
@@ -244,15 +253,16 @@ TEST_CASE("the requester takes Replies only from a provider, for a request it ma
     CHECK(collector.traced(wire::TraceEvent::kReplyReceived).empty());
   }
   // The helper's own Reply counts.
-  collector.step(tick, {{kHelper, tick - 1, wire::Reply{kHelper, kCollector, id, kSwitch}}});
+  collector.step(tick,
+                 {{kSendHelper, tick - 1, wire::Reply{kSendHelper, kCollector, id, kSwitch}}});
   CHECK(collector.core->stats().forged == forged);
   const auto replied = collector.traced(wire::TraceEvent::kReplyReceived);
   REQUIRE(replied.size() == 1);
-  CHECK(replied[0].other == kHelper);
+  CHECK(replied[0].other == kSendHelper);
 }
 
 TEST_CASE("a flood of refused messages is counted whole but traced only up to the step's limit") {
-  Agent helper(kHelper);
+  Agent helper(kSendHelper);
   std::vector<Incoming> flood(kMaxTraces + 10, {kCollector, 0, testing::switch_request(kPeer, 1)});
   helper.step(1, flood);
   CHECK(helper.core->stats().forged == flood.size());

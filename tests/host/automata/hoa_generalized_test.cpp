@@ -17,7 +17,7 @@ using namespace couplet::automata;
 
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string generalized_error_of(const std::string& text) {
   try {
     (void)read_hoa_automaton(text, "t.hoa");
   } catch (const UserError& e) {
@@ -144,6 +144,6 @@ TEST_CASE("what the reader refuses, at the line and column") {
   };
   for (const Row& row : rows) {
     CAPTURE(row.text);
-    CHECK(error_of(row.text).find(row.error) != std::string::npos);
+    CHECK(generalized_error_of(row.text).find(row.error) != std::string::npos);
   }
 }

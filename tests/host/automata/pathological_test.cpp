@@ -10,7 +10,7 @@ using namespace couplet;
 using couplet::testing::cat;
 
 namespace {
-std::string error_of(const std::string& formula) {
+std::string translate_error_of(const std::string& formula) {
   try {
     (void)automata::translate(formula);
   } catch (const UserError& e) {
@@ -31,7 +31,7 @@ TEST_CASE("a formula nested 10,000 deep") {
   for (int i = 0; i < 10000; ++i) xs += "X(";
   xs += 'a';
   xs.append(10000, ')');
-  const std::string e = error_of(xs);
+  const std::string e = translate_error_of(xs);
   CHECK(e.find("nested too deeply") != std::string::npos);
   CHECK(e.find("column") != std::string::npos);
 
@@ -58,12 +58,12 @@ TEST_CASE("60 distinct propositions") {
   CHECK(automata::translate(cat("G(", joined(60, "p", "", " | "), ")")).state_count() == 1);
   CHECK(automata::translate(cat("(", joined(60, "p", "", " | "), ") U q")).state_count() == 2);
   // Needs 2^60 combinations: refused, quickly and clearly.
-  const std::string e = error_of(joined(60, "F p", "", " & "));
+  const std::string e = translate_error_of(joined(60, "F p", "", " & "));
   CHECK(e.find("too large to translate") != std::string::npos);
 }
 
 TEST_CASE("more than 64 propositions is refused with the limit") {
-  const std::string e = error_of(joined(65, "p", "", " | "));
+  const std::string e = translate_error_of(joined(65, "p", "", " | "));
   CHECK(e.find("at most 64") != std::string::npos);
   CHECK(e.find("p64") != std::string::npos);
 }
@@ -82,7 +82,7 @@ TEST_CASE("a 1 MB formula") {
     for (int i = 0; f.size() < 1'000'000; ++i)
       f += cat("(p", std::to_string(i % 60), " U p", std::to_string((i * 7 + 1) % 60), ") & ");
     f += "true";
-    const std::string e = error_of(f);
+    const std::string e = translate_error_of(f);
     CHECK(e.find("too large to translate") != std::string::npos);
   }
   SUBCASE("long X chains within the depth limit translate") {

@@ -206,7 +206,7 @@ automata::Buchi random_nba(std::mt19937& rng, const std::vector<std::string>& pr
   return nba;
 }
 
-Instance random_instance(std::mt19937& rng) {
+Instance random_lasso_instance(std::mt19937& rng) {
   auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
   const int n = pick(2, 7);
   const int prop_count = pick(1, 2);
@@ -253,7 +253,7 @@ Instance random_instance(std::mt19937& rng) {
 // state of a cycle through an accepting state. A Dijkstra for the prefixes, then for every state
 // one over (state, accepting state seen) for its cycle.
 double loop_anywhere_optimum(const build::Product& p, std::uint32_t start, double alpha) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr double kUnreached = std::numeric_limits<double>::infinity();
   const std::size_t n = p.state_count();
   std::vector<std::vector<std::pair<std::uint32_t, double>>> adj(n);
   for (const build::ProductEdge& e : p.edges)
@@ -263,7 +263,7 @@ double loop_anywhere_optimum(const build::Product& p, std::uint32_t start, doubl
     return layers == 1 ? 0 : seen | (p.accepting[v] ? 1u : 0u);
   };
   const auto dijkstra = [&](std::size_t source, std::size_t layers) {
-    std::vector<double> dist(n * layers, kInf);
+    std::vector<double> dist(n * layers, kUnreached);
     using Item = std::pair<double, std::size_t>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
     dist[source] = 0.0;
@@ -283,15 +283,15 @@ double loop_anywhere_optimum(const build::Product& p, std::uint32_t start, doubl
     return dist;
   };
   const std::vector<double> prefix = dijkstra(start, 1);
-  double best = kInf;
+  double best = kUnreached;
   for (std::uint32_t s = 0; s < n; ++s) {
-    if (prefix[s] == kInf) continue;
+    if (prefix[s] == kUnreached) continue;
     const std::vector<double> walk = dijkstra(2 * s + (p.accepting[s] ? 1 : 0), 2);
-    double closing = kInf;  // the last edge returns to s having seen an accepting state
+    double closing = kUnreached;  // the last edge returns to s having seen an accepting state
     for (std::size_t x = 0; x < 2 * n; ++x)
       for (const auto& [v, w] : adj[x / 2])
         if (v == s && layer_of(2, x % 2, v) == 1) closing = std::min(closing, walk[x] + w);
-    if (closing < kInf) best = std::min(best, prefix[s] + alpha * closing);
+    if (closing < kUnreached) best = std::min(best, prefix[s] + alpha * closing);
   }
   return best;
 }
@@ -305,7 +305,7 @@ TEST_CASE("one agent: plan and centralized give the same optimum on 400 random p
   int cheaper_anywhere = 0;  // problems where closing the loop anywhere would cost less
   for (int i = 0; i < 400; ++i) {
     CAPTURE(i);
-    const Instance inst = random_instance(rng);
+    const Instance inst = random_lasso_instance(rng);
     const double alpha = inst.s.run.suffix_weight;
     const build::Fts fts = build::build_fts(inst.s, 0, inst.nba.props);
     const build::Product product = build::build_product(fts, inst.nba);

@@ -9,7 +9,7 @@ using namespace couplet;
 using namespace couplet::ltl;
 
 namespace {
-Formula p(Arena& a, const char* text) {
+Formula pf(Arena& a, const char* text) {
   const ParseResult r = parse(text, a);
   REQUIRE(r.ok());
   return r.formula;
@@ -18,16 +18,16 @@ Formula p(Arena& a, const char* text) {
 
 TEST_CASE("Spot and Spin spellings") {
   Arena a;
-  const Formula f = p(a, "G(a -> F b) & (c U !d)");
+  const Formula f = pf(a, "G(a -> F b) & (c U !d)");
   CHECK(to_string(f, Syntax::kSpot) == "G(a -> Fb) & (c U !d)");
   CHECK(to_string(f, Syntax::kSpin) == "[](a -> <>b) && (c U !d)");
-  CHECK(to_string(p(a, "a R b"), Syntax::kSpin) == "a V b");
-  CHECK(to_string(p(a, "a | X false"), Syntax::kSpot) == "a | X0");
-  CHECK(to_string(p(a, "a & X true"), Syntax::kSpin) == "a && X true");
+  CHECK(to_string(pf(a, "a R b"), Syntax::kSpin) == "a V b");
+  CHECK(to_string(pf(a, "a | X false"), Syntax::kSpot) == "a | X0");
+  CHECK(to_string(pf(a, "a & X true"), Syntax::kSpin) == "a && X true");
   // Spin has neither M nor xor: they are written with U and <->.
-  CHECK(to_string(p(a, "a M b"), Syntax::kSpin) == "b U (a && b)");
-  CHECK(to_string(p(a, "a ^ b"), Syntax::kSpin) == "!(a <-> b)");
-  CHECK(to_string(p(a, "\"odd name\" & \"X\""), Syntax::kSpot) == "\"odd name\" & \"X\"");
+  CHECK(to_string(pf(a, "a M b"), Syntax::kSpin) == "b U (a && b)");
+  CHECK(to_string(pf(a, "a ^ b"), Syntax::kSpin) == "!(a <-> b)");
+  CHECK(to_string(pf(a, "\"odd name\" & \"X\""), Syntax::kSpot) == "\"odd name\" & \"X\"");
 }
 
 TEST_CASE("printing then parsing gives back the same node, in both syntaxes") {

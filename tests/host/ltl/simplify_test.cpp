@@ -17,7 +17,7 @@ using namespace couplet::ltl;
 
 namespace {
 
-struct Row {
+struct SimplifyRow {
   const char* input;
   const char* expected;
 };
@@ -29,8 +29,8 @@ Formula parse_ok(Arena& a, const char* text) {
   return r.formula;
 }
 
-void check_rows(std::initializer_list<Row> rows) {
-  for (const Row& r : rows) {
+void check_rows(std::initializer_list<SimplifyRow> rows) {
+  for (const SimplifyRow& r : rows) {
     SUBCASE(r.input) {
       Arena a;
       const Formula in = parse_ok(a, r.input);
