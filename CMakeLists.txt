@@ -14,6 +14,7 @@ option(COUPLET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(COUPLET_SANITIZE_THREAD "Build with ThreadSanitizer (not with COUPLET_SANITIZE)" OFF)
 option(COUPLET_WERROR "Treat warnings as errors" OFF)
 option(COUPLET_PYTHON "Build the Python module when python3-dev and pybind11-dev are present" ON)
+option(COUPLET_UNITY "Compile the host, the firmware and the tests in batches of sources (unity build)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(COUPLET_WERROR)
@@ -59,6 +60,17 @@ configure_file(shared/core/version.h.in ${CMAKE_BINARY_DIR}/generated/couplet/ve
 add_compile_definitions(BOOST_ASIO_NO_TYPEID)
 function(couplet_firmware_rules target)
   target_compile_options(${target} PRIVATE -fno-exceptions -fno-rtti)
+endfunction()
+
+# Most of a host source's compile time goes to the headers it includes (the standard library,
+# nlohmann/json, Eigen, Asio): a unity build compiles a batch of sources as one file, so those
+# headers are read once per batch instead of once per source. Sources keep their file-local
+# helpers distinct across a folder so that any batching compiles. COUPLET_UNITY=OFF compiles
+# one source at a time (a compiler message then names the source itself).
+function(couplet_unity target batch)
+  if(COUPLET_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})
+  endif()
 endfunction()
 
 include(GNUInstallDirs)

@@ -11,12 +11,29 @@ foreach(f ${COUPLET_TEST_FILES})
 endforeach()
 list(REMOVE_DUPLICATES COUPLET_TEST_DIRS)
 
+# Folders whose files share helper names (each its own data_dir(), load_text(), error_of() in an
+# anonymous namespace): compiled one file at a time even with COUPLET_UNITY.
+set(COUPLET_TEST_ONE_BY_ONE host/scenario)
+
 foreach(d ${COUPLET_TEST_DIRS})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${d})
   string(REPLACE "/" "_" name ${rel})
   set(target test_${name})
   file(GLOB srcs CONFIGURE_DEPENDS ${d}/*_test.cpp)
   add_executable(${target} ${srcs} $<TARGET_OBJECTS:couplet_doctest_main>)
+  if(NOT rel IN_LIST COUPLET_TEST_ONE_BY_ONE)
+    couplet_unity(${target} 8)
+  endif()
+  # One precompiled header for every test program (they share their flags): doctest and the
+  # heavy headers the host's interfaces bring in.
+  if(NOT COUPLET_TEST_PCH)
+    set(COUPLET_TEST_PCH ${target})
+    target_precompile_headers(${target} PRIVATE <doctest/doctest.h> <nlohmann/json.hpp>
+                              <Eigen/Core> <algorithm> <filesystem> <fstream> <map> <set>
+                              <sstream> <string> <vector>)
+  else()
+    target_precompile_headers(${target} REUSE_FROM ${COUPLET_TEST_PCH})
+  endif()
   target_link_libraries(${target} PRIVATE doctest::doctest couplet_host couplet_firmware)
   target_compile_definitions(${target} PRIVATE
     COUPLET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
