@@ -11,9 +11,10 @@ foreach(f ${COUPLET_TEST_FILES})
 endforeach()
 list(REMOVE_DUPLICATES COUPLET_TEST_DIRS)
 
-# Folders whose files share helper names (each its own data_dir(), load_text(), error_of() in an
-# anonymous namespace): compiled one file at a time even with COUPLET_UNITY.
-set(COUPLET_TEST_ONE_BY_ONE host/scenario)
+# Folders whose files share helper names in their anonymous namespaces (each file its own
+# data_dir(), load_text(), error_of(); its own graph capacities kV, kE and static storage):
+# compiled one file at a time even with COUPLET_UNITY.
+set(COUPLET_TEST_ONE_BY_ONE host/scenario shared/planner shared/union)
 
 foreach(d ${COUPLET_TEST_DIRS})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${d})
