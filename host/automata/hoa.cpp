@@ -14,8 +14,9 @@
 namespace couplet::automata {
 
 namespace {
-
-std::string quoted(std::string_view s) {
+// `s` as an HOA string: in double quotes, a backslash before every `"` and `\`.
+// `s` as an HOA string: in double quotes, with `"` and `\\` escaped.
+std::string hoa_string(std::string_view s) {
   std::string out = "\"";
   for (char c : s) {
     if (c == '"' || c == '\\') out += '\\';
@@ -454,7 +455,7 @@ std::string write_hoa(const Buchi& b, std::string_view name) {
   std::string out = "HOA: v1\n";
   if (!name.empty()) {
     out += "name: ";
-    out += quoted(name);
+    out += hoa_string(name);
     out += '\n';
   }
   out += "States: ";
@@ -465,7 +466,7 @@ std::string write_hoa(const Buchi& b, std::string_view name) {
   out += std::to_string(b.props.size());
   for (const auto& p : b.props) {
     out += ' ';
-    out += quoted(p);
+    out += hoa_string(p);
   }
   out += "\nacc-name: Buchi\nAcceptance: 1 Inf(0)\n";
   out += "properties: trans-labels explicit-labels state-acc\n--BODY--\n";
