@@ -25,16 +25,6 @@ foreach(d ${COUPLET_TEST_DIRS})
   if(NOT rel IN_LIST COUPLET_TEST_ONE_BY_ONE)
     couplet_unity(${target} 8)
   endif()
-  # One precompiled header for every test program (they share their flags): doctest and the
-  # heavy headers the host's interfaces bring in.
-  if(NOT COUPLET_TEST_PCH)
-    set(COUPLET_TEST_PCH ${target})
-    target_precompile_headers(${target} PRIVATE <doctest/doctest.h> <nlohmann/json.hpp>
-                              <Eigen/Core> <algorithm> <filesystem> <fstream> <map> <set>
-                              <sstream> <string> <vector>)
-  else()
-    target_precompile_headers(${target} REUSE_FROM ${COUPLET_TEST_PCH})
-  endif()
   target_link_libraries(${target} PRIVATE doctest::doctest couplet_host couplet_firmware)
   target_compile_definitions(${target} PRIVATE
     COUPLET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
