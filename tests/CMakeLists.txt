@@ -13,8 +13,9 @@ list(REMOVE_DUPLICATES COUPLET_TEST_DIRS)
 
 # Folders whose files share helper names in their anonymous namespaces (each file its own
 # data_dir(), load_text(), error_of(); its own graph capacities kV, kE and static storage):
-# compiled one file at a time even with COUPLET_UNITY.
-set(COUPLET_TEST_ONE_BY_ONE host/scenario shared/planner shared/union)
+# compiled one file at a time even with COUPLET_UNITY. Also host/run/unit, where GCC 12 at -O3
+# reports a -Wrestrict false positive on a std::string assignment once its files share a batch.
+set(COUPLET_TEST_ONE_BY_ONE host/scenario shared/planner shared/union host/run/unit)
 
 foreach(d ${COUPLET_TEST_DIRS})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${d})
