@@ -11,12 +11,21 @@ foreach(f ${COUPLET_TEST_FILES})
 endforeach()
 list(REMOVE_DUPLICATES COUPLET_TEST_DIRS)
 
+# Folders whose files share helper names in their anonymous namespaces (each file its own
+# data_dir(), load_text(), error_of(); its own graph capacities kV, kE and static storage):
+# compiled one file at a time even with COUPLET_UNITY. Also host/run/unit, where GCC 12 at -O3
+# reports a -Wrestrict false positive on a std::string assignment once its files share a batch.
+set(COUPLET_TEST_ONE_BY_ONE host/scenario shared/planner shared/union host/run/unit)
+
 foreach(d ${COUPLET_TEST_DIRS})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${d})
   string(REPLACE "/" "_" name ${rel})
   set(target test_${name})
   file(GLOB srcs CONFIGURE_DEPENDS ${d}/*_test.cpp)
   add_executable(${target} ${srcs} $<TARGET_OBJECTS:couplet_doctest_main>)
+  if(NOT rel IN_LIST COUPLET_TEST_ONE_BY_ONE)
+    couplet_unity(${target} 8)
+  endif()
   target_link_libraries(${target} PRIVATE doctest::doctest couplet_host couplet_firmware)
   target_compile_definitions(${target} PRIVATE
     COUPLET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
