@@ -10,7 +10,8 @@
 
 namespace couplet::build {
 
-namespace {
+// Named, not anonymous: HostPlanner::Storage (external linkage) holds these.
+namespace host_planner {
 
 // A plan over vectors: the base-from-member idiom of planner::PlanBuffer, sized at run time.
 struct PlanArrays {
@@ -43,7 +44,7 @@ struct SearchArrays {
   [[nodiscard]] planner::SearchSpace space() { return {dist, prev, heap, position, flags}; }
 };
 
-}  // namespace
+}  // namespace host_planner
 
 struct HostPlanner::Storage {
   std::uint32_t state_count = 0;
@@ -51,9 +52,9 @@ struct HostPlanner::Storage {
   std::vector<planner::StateId> targets;
   std::vector<float> weights;
   std::vector<std::uint8_t> requirement;
-  SearchArrays first, second;
+  host_planner::SearchArrays first, second;
   std::vector<std::uint32_t> scratch;
-  std::unique_ptr<VectorPlan> plan;
+  std::unique_ptr<host_planner::VectorPlan> plan;
   std::vector<planner::StateId> accepting;
 
   [[nodiscard]] planner::GraphView view() const {
@@ -103,7 +104,7 @@ void HostPlanner::load(const Product& p) {
   s.first.resize(n);
   s.second.resize(n);
   s.scratch.resize(n);
-  s.plan = std::make_unique<VectorPlan>(2 * std::size_t{n} + 1);
+  s.plan = std::make_unique<host_planner::VectorPlan>(2 * std::size_t{n} + 1);
   s.accepting.clear();
   for (std::uint32_t i = 0; i < n; ++i)
     if (p.accepting[i]) s.accepting.push_back(i);
