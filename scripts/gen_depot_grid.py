@@ -10,7 +10,6 @@ Both outputs are checked together (`couplet check` loads the scenario with the m
 Standard library only.
 """
 
-import json
 import os
 import sys
 
@@ -121,18 +120,7 @@ def belt_rects():
 def scenario():
     labels = [{"rect": rect, "labels": ["b"]} for rect in belt_rects()]
     labels += [{"cell": [r, c], "labels": [name]} for (r, c), name in NAMED.items()]
-    groups = []
-    for name, task, speed, importance, inherits, color, agents in GROUPS:
-        groups.append({
-            "name": name,
-            "workspace": [{"rect": ZONES[name]}],
-            "task": task,
-            "speed": speed,
-            "importance": importance,
-            "inherits": inherits,
-            "color": color,
-            "agents": [{"id": a, "start": f"r{r}c{c}"} for a, (r, c) in agents],
-        })
+    groups = scenario_facts.zone_groups(GROUPS, ZONES)
     return {
         "name": "depot-grid",
         "description": DESCRIPTION,
@@ -175,22 +163,10 @@ def stats(model, facts):
 
 
 def main(argv):
-    if not argv or argv[0] not in ("map", "config"):
-        print(__doc__.strip(), file=sys.stderr)
-        return 2
     for row in DESIGN:
         assert len(row) == len(DESIGN[0]), "ragged design row"
-    scn = scenario()
-    model, facts = check(scn)
-    if argv[0] == "map":
-        sys.stdout.write(map_text())
-    else:
-        text = scenario_facts.dumps(scn) + "\n"
-        assert json.loads(text) == scn
-        sys.stdout.write(text)
-    if "--stats" in argv:
-        stats(model, facts)
-    return 0
+    return scenario_facts.generator_main(argv, __doc__, scenario, check, map_text,
+                                         lambda checked: stats(*checked))
 
 
 if __name__ == "__main__":

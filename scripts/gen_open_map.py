@@ -9,7 +9,6 @@ cells) and configs/grid-10k.json (one group of two agents on it) for the planner
 Standard library only; the layout is fixed (no randomness), so the output never changes.
 """
 
-import json
 import os
 import sys
 
@@ -103,24 +102,15 @@ def check(scn):
     return model
 
 
+def stats(model):
+    a, b = model.regions_with("a")[0], model.regions_with("b")[0]
+    print(f"regions {len(model.regions)}, edges {model.edge_count}, "
+          f"w cells {len(model.regions_with('w'))}, "
+          f"a-b distance off w {model.groups[0].distances[a][b]:g} m", file=sys.stderr)
+
+
 def main(argv):
-    if not argv or argv[0] not in ("map", "config"):
-        print(__doc__.strip(), file=sys.stderr)
-        return 2
-    scn = scenario()
-    model = check(scn)
-    if argv[0] == "map":
-        sys.stdout.write(map_text())
-    else:
-        text = scenario_facts.dumps(scn) + "\n"
-        assert json.loads(text) == scn
-        sys.stdout.write(text)
-    if "--stats" in argv:
-        a, b = model.regions_with("a")[0], model.regions_with("b")[0]
-        print(f"regions {len(model.regions)}, edges {model.edge_count}, "
-              f"w cells {len(model.regions_with('w'))}, "
-              f"a-b distance off w {model.groups[0].distances[a][b]:g} m", file=sys.stderr)
-    return 0
+    return scenario_facts.generator_main(argv, __doc__, scenario, check, map_text, stats)
 
 
 if __name__ == "__main__":

@@ -11,7 +11,6 @@ Both outputs are checked together (`couplet check` loads the scenario with the m
 Standard library only; the layout is fixed (no randomness), so the output never changes.
 """
 
-import json
 import os
 import sys
 
@@ -109,18 +108,7 @@ def map_text():
 
 def scenario():
     labels = [{"cell": [r, c], "labels": [name]} for (r, c), name in NAMED.items()]
-    groups = []
-    for name, task, speed, importance, inherits, color, agents in GROUPS:
-        groups.append({
-            "name": name,
-            "workspace": [{"rect": ZONES[name]}],
-            "task": task,
-            "speed": speed,
-            "importance": importance,
-            "inherits": inherits,
-            "color": color,
-            "agents": [{"id": a, "start": f"r{r}c{c}"} for a, (r, c) in agents],
-        })
+    groups = scenario_facts.zone_groups(GROUPS, ZONES)
     return {
         "name": "warehouse-large",
         "description": DESCRIPTION,
@@ -186,20 +174,7 @@ def stats(model):
 
 
 def main(argv):
-    if not argv or argv[0] not in ("map", "config"):
-        print(__doc__.strip(), file=sys.stderr)
-        return 2
-    scn = scenario()
-    model = check(scn)
-    if argv[0] == "map":
-        sys.stdout.write(map_text())
-    else:
-        text = scenario_facts.dumps(scn) + "\n"
-        assert json.loads(text) == scn
-        sys.stdout.write(text)
-    if "--stats" in argv:
-        stats(model)
-    return 0
+    return scenario_facts.generator_main(argv, __doc__, scenario, check, map_text, stats)
 
 
 if __name__ == "__main__":

@@ -117,3 +117,40 @@ def dumps(value, width=100, indent=0, lead=0):
         return "{\n" + ",\n".join(items) + "\n" + " " * indent + "}"
     items = [pad + dumps(v, width, indent + 2, len(pad)) for v in value]
     return "[\n" + ",\n".join(items) + "\n" + " " * indent + "]"
+
+
+def zone_groups(groups, zones):
+    """Scenario groups from (name, task, speed, importance, inherits, color, agents) rows, each
+    group's workspace the map rectangle zones[name] and each agent (id, (row, col)) starting on
+    its cell."""
+    return [{
+        "name": name,
+        "workspace": [{"rect": zones[name]}],
+        "task": task,
+        "speed": speed,
+        "importance": importance,
+        "inherits": inherits,
+        "color": color,
+        "agents": [{"id": a, "start": f"r{r}c{c}"} for a, (r, c) in agents],
+    } for name, task, speed, importance, inherits, color, agents in groups]
+
+
+def generator_main(argv, doc, scenario, check, map_text, stats):
+    """A map generator's command line: `map` prints the map, `config` the scenario (in the
+    layout of dumps()), `--stats` adds check(scenario)'s figures through stats() on stderr.
+    check() proves the scenario first, whichever is printed."""
+    import sys
+    if not argv or argv[0] not in ("map", "config"):
+        print(doc.strip(), file=sys.stderr)
+        return 2
+    scn = scenario()
+    checked = check(scn)
+    if argv[0] == "map":
+        sys.stdout.write(map_text())
+    else:
+        text = dumps(scn) + "\n"
+        assert json.loads(text) == scn
+        sys.stdout.write(text)
+    if "--stats" in argv:
+        stats(checked)
+    return 0
