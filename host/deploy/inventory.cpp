@@ -12,6 +12,7 @@
 #include "host/scenario/input_file.h"
 #include "host/scenario/json_text.h"
 #include "host/util/error.h"
+#include "host/util/text.h"
 #include "shared/deploy/deployment.h"
 
 namespace couplet::deploy {
@@ -24,20 +25,7 @@ constexpr const char* kDefaultControl = "127.0.0.1:47099";
 
 // The text of a value for a message: control characters escaped, long strings cut.
 std::string shown(const std::string& s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size() && i < 60; ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    if (c < 0x20 || c == 0x7f) {
-      static const char* hex = "0123456789abcdef";
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  if (s.size() > 60) out += "...";
-  return "'" + out + "'";
+  return quoted_excerpt(s, 60);
 }
 
 std::uint16_t parse_port(const std::string& text, const std::string& where,

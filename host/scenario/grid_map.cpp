@@ -6,6 +6,7 @@
 
 #include "host/scenario/input_file.h"
 #include "host/util/error.h"
+#include "host/util/text.h"
 
 namespace couplet::scenario {
 
@@ -69,21 +70,7 @@ std::vector<Word> words_of(std::string_view s) {
 }
 
 std::string quoted(std::string_view s) {
-  constexpr std::size_t kMax = 40;
-  std::string out = "'";
-  for (std::size_t i = 0; i < s.size() && i < kMax; ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    if (c < 0x20 || c == 0x7f) {
-      static const char* hex = "0123456789abcdef";
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  if (s.size() > kMax) out += "...";
-  return out + "'";
+  return quoted_excerpt(s, 40);
 }
 
 std::string describe_char(char ch) {

@@ -15,6 +15,8 @@ namespace couplet {
 [[nodiscard]] std::string format_seconds(double seconds, int digits = 2);
 // A name made of a prefix and a number: numbered("q", 3) is "q3".
 [[nodiscard]] std::string numbered(std::string_view prefix, std::size_t n);
+// `s` in single quotes for a message: control bytes as \xNN, cut after `max` bytes ("...").
+[[nodiscard]] std::string quoted_excerpt(std::string_view s, std::size_t max);
 // `s` padded with spaces to at least `width` bytes, for aligned columns.
 [[nodiscard]] std::string pad(std::string s, std::size_t width);
 
