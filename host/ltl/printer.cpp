@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "host/util/error.h"
+
 namespace couplet::ltl {
 
 namespace {
@@ -30,6 +32,10 @@ class Printer {
       } else {
         expand(it.f);
       }
+      if (out_.size() > kMaxPrintedBytes)
+        throw UserError(std::string("formula too large to print in ") +
+                        (spin_ ? "Spin's syntax (its a M b repeats b)" : "text") + ": more than " +
+                        std::to_string(kMaxPrintedBytes >> 20) + " MiB");
     }
     return std::move(out_);
   }

@@ -31,7 +31,7 @@ std::optional<Json> read_optional_json(const fs::path& path) {
     Json j = Json::parse(read_text(path));
     if (!j.is_object()) throw UserError(path.string() + ": expected a JSON object");
     return j;
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // syntax, or a number out of range
     throw UserError(path.string() + ": not valid JSON (" + e.what() + ")");
   }
 }

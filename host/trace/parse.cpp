@@ -196,7 +196,7 @@ Event parse_line(std::string_view text, std::size_t line, const std::string& whe
   Json value;
   try {
     value = Json::parse(text);
-  } catch (const Json::parse_error& err) {
+  } catch (const Json::exception& err) {  // syntax, or a number out of range (5e1441)
     throw TraceError(where, line, std::string("not valid JSON (") + err.what() + ")");
   }
   return parse_event(value, line, where);

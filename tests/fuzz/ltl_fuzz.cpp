@@ -10,6 +10,7 @@
 #include "host/ltl/formula.h"
 #include "host/ltl/parser.h"
 #include "host/ltl/printer.h"
+#include "host/util/error.h"
 #include "tests/fuzz/require.h"
 
 using namespace couplet;
@@ -37,7 +38,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   require(spot.ok() && spot.formula == r.formula);
   // Spin's lacks M and ^ (printed through U, && and <->): the print parses, and from there on
   // printing and parsing is a fixed point.
-  const ParseResult spin = parse(to_string(r.formula, Syntax::kSpin), arena);
+  // The rewrite of M repeats an operand, so nested M doubles the text per level: the printer
+  // refuses text beyond kMaxPrintedBytes, and megabytes of it are not read back here (that would
+  // measure the machine's memory, not the parser, which the Spot round trip covers).
+  std::string spin_text;
+  try {
+    spin_text = to_string(r.formula, Syntax::kSpin);
+  } catch (const couplet::UserError& e) {
+    require(std::string_view(e.what()).find("too large to print") != std::string_view::npos);
+    return 0;
+  }
+  if (spin_text.size() > (std::size_t{1} << 20)) return 0;
+  const ParseResult spin = parse(spin_text, arena);
   require(spin.ok());
   const ParseResult spin2 = parse(to_string(spin.formula, Syntax::kSpin), arena);
   require(spin2.ok() && spin2.formula == spin.formula);

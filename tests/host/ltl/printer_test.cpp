@@ -3,6 +3,7 @@
 
 #include "host/ltl/parser.h"
 #include "host/ltl/printer.h"
+#include "host/util/error.h"
 #include "tests/support/random_ltl.h"
 
 using namespace couplet;
@@ -61,4 +62,25 @@ TEST_CASE("a formula of any depth prints without recursion") {
   CHECK(text.size() == 100001);
   CHECK(text.substr(0, 3) == "XXX");
   CHECK(text.back() == 'a');
+}
+
+TEST_CASE("Spin text that would grow past the bound is refused: nested M doubles it per level") {
+  Arena a;
+  std::string text = "b";
+  for (int i = 0; i < 30; ++i) {
+    std::string outer = "a";
+    outer += std::to_string(i);
+    outer += " M (";
+    outer += text;
+    outer += ')';
+    text = std::move(outer);
+  }
+  const Formula f = pf(a, text.c_str());
+  // Spot's syntax writes every node once.
+  CHECK(to_string(f).size() < 400);
+  // Spin's writes a M b as b U (a && b): 2^30 copies of the innermost b.
+  CHECK_THROWS_WITH_AS((void)to_string(f, Syntax::kSpin),
+                       doctest::Contains("too large to print in Spin's syntax"), UserError);
+  // A few levels print.
+  CHECK(to_string(pf(a, "a0 M (a1 M (a2 M b))"), Syntax::kSpin).size() < 200);
 }

@@ -176,6 +176,8 @@ TEST_CASE("an unknown field, an empty line and a line that is no JSON object are
         "t.jsonl:2: an empty line (expected one event per line)");
   CHECK(error_of("[1,2]") == "t.jsonl:1: expected a JSON object (one event per line)");
   CHECK(error_of("{\"tick\":").rfind("t.jsonl:1: not valid JSON", 0) == 0);
+  // A number beyond double's range is the JSON library's out_of_range, not a parse_error.
+  CHECK(error_of("{\"tick\":5e1441}").rfind("t.jsonl:1: not valid JSON", 0) == 0);
 }
 
 }  // namespace couplet
