@@ -31,7 +31,10 @@ if(COUPLET_SANITIZE_THREAD)
   if(COUPLET_SANITIZE)
     message(FATAL_ERROR "COUPLET_SANITIZE_THREAD and COUPLET_SANITIZE exclude each other")
   endif()
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  # -Wno-tsan: Boost.Asio's fenced blocks (std::atomic_thread_fence after a handler) are the only
+  # fences in the program and TSan does not model fences; GCC warns once per handler type. The
+  # handlers' hand-over is also ordered by the scheduler's mutex, which TSan does see.
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -Wno-tsan)
   add_link_options(-fsanitize=thread)
 endif()
 

@@ -4,8 +4,8 @@
 #      libFuzzer harness for a bounded time, tests/fuzz/);
 #   2. every test suite again under AddressSanitizer and UndefinedBehaviorSanitizer (a build at
 #      -O1 -g1; the process suites start its sanitized `couplet` and `couplet-agent`);
-#   3. with COUPLET_TSAN=1, the suites that start processes or threads under ThreadSanitizer (a
-#      third build of just those suites and the two binaries they start).
+#   3. the suites that start processes or threads under ThreadSanitizer (a third build of just
+#      those suites and the two binaries they start). COUPLET_TSAN=0 leaves it out.
 # Every pass runs even when an earlier one has failing tests; the script then fails at the end.
 # Arguments go to the first pass's ctest. COUPLET_BUILD_DIR, COUPLET_ASAN_DIR, COUPLET_TSAN_DIR
 # name the build folders (default build, build-asan, build-tsan).
@@ -62,7 +62,7 @@ stamp "ASan+UBSan pass" "$t0" "$t1"
 # (whole runs, agents and meshes as processes; their test threads) and firmware_net (the agent's
 # network loop), with the TSan `couplet` and `couplet-agent` they start. Reports in our code are
 # fixed, not suppressed; tests/tsan.supp holds only third-party false positives, each with why.
-if [ "${COUPLET_TSAN:-0}" != 0 ]; then
+if [ "${COUPLET_TSAN:-1}" != 0 ]; then
   t0=$SECONDS
   TSAN_DIR=${COUPLET_TSAN_DIR:-build-tsan}
   tsan_suites=(firmware_net)
@@ -83,7 +83,7 @@ if [ "${COUPLET_TSAN:-0}" != 0 ]; then
     failed+=(TSan)
   stamp "TSan pass" "$t0" "$t1"
 else
-  echo "test: TSan pass left out (COUPLET_TSAN=1 runs it)"
+  echo "test: TSan pass left out (COUPLET_TSAN=0)"
 fi
 echo "test: all passes took $((SECONDS - started)) s"
 if [ ${#failed[@]} -gt 0 ]; then

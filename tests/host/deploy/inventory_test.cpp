@@ -382,13 +382,18 @@ TEST_CASE("a short couplet run on an IPv6 loopback inventory boots, runs and ver
   CHECK(testing::read_file(dir + "/logs/c1.log")
             .find("listening on port " + std::to_string(ports[1]) + " at [::1] ") !=
         std::string::npos);
-  // IPv6 sockets allocate nothing after boot either (the warmed socket state is reused).
+  // IPv6 sockets allocate nothing after boot either (the warmed socket state is reused). A
+  // sanitized agent counts nothing (the sanitizer's allocator) and says so with a null.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  const std::string count = "\"allocations_after_boot\": null,";
+#else
+  const std::string count = "\"allocations_after_boot\": 0,";
+#endif
   const std::string summary = testing::read_file(dir + "/summary.json");
-  std::size_t zero = 0;
-  for (auto at = summary.find("\"allocations_after_boot\": 0,"); at != std::string::npos;
-       at = summary.find("\"allocations_after_boot\": 0,", at + 1))
-    ++zero;
-  CHECK(zero == 2);
+  std::size_t agents = 0;
+  for (auto at = summary.find(count); at != std::string::npos; at = summary.find(count, at + 1))
+    ++agents;
+  CHECK(agents == 2);
   // Where the agents listen is no part of the trace: the same bytes as on fresh 127.0.0.1 ports.
   const std::string plain = fresh_dir("run-plain");
   const auto p = testing::couplet("run configs/depot-small.json -o " + plain +
