@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <filesystem>
 #include <set>
 #include <thread>
@@ -169,11 +170,14 @@ TEST_CASE("hostile peers are refused or dropped and the mission runs as without 
   std::vector<bool> closed;
   std::vector<std::thread> host_attacks;
   std::atomic<int> host_closed{0};
+  std::atomic<bool> running{true};
   opt.on_tick = [&](std::uint32_t tick, const run::RunView& v) {
-    if (tick == 50) {
-      // Had the host not hung up on them while running, they would still be waiting now.
-      for (auto& t : host_attacks) t.join();
-      host_attacks.clear();
+    if (tick > 20 && host_closed < 2) {
+      // The host serves its control port between ticks, on this thread: a short pause per tick
+      // lets the attacking threads connect and send on a busy machine (lockstep time does not
+      // move meanwhile, so the trace is the clean run's).
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      return;
     }
     if (tick != 5 && tick != 20) return;
     const std::uint16_t c1 = v.agent_ports[0], b1 = v.agent_ports[1];
@@ -201,13 +205,15 @@ TEST_CASE("hostile peers are refused or dropped and the mission runs as without 
     }
     // Garbage at the host's control port, from another thread: the host serves it while the
     // run goes on (this hook runs on the host's own thread).
-    host_attacks.emplace_back([port = v.control_port, &host_closed] {
+    host_attacks.emplace_back([port = v.control_port, &host_closed, &running] {
       testing::RawClient s(port);
       s.send(testing::garbage(500, 3));
-      host_closed += s.closed_within(5000) ? 1 : 0;
+      // Counted only when the host hung up while the run went on (after it, everyone is closed).
+      if (s.closed_within(5000) && running) ++host_closed;
     });
   };
   const auto r = run::run_deployment(dep.scenario, dep.models, dep.binaries, opt);
+  running = false;
   for (auto& t : host_attacks) t.join();
   print_errors(r);
   REQUIRE(r.ok);
