@@ -9,7 +9,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <set>
+#include <utility>
 
 #include "host/util/error.h"
 #include "shared/core/crc32.h"
@@ -139,27 +141,58 @@ DeploymentInfo read_deployment(const std::vector<deploy::AgentBinary>& binaries)
   return info;
 }
 
+namespace {
+
+// The kernel's ephemeral range (ip_local_port_range), where outgoing connections get their
+// local ports; [32768, 60999] when it cannot be read.
+std::pair<int, int> ephemeral_range() {
+  std::ifstream in("/proc/sys/net/ipv4/ip_local_port_range");
+  int low = 0, high = 0;
+  if (in >> low >> high && low > 0 && low <= high && high <= 65535) return {low, high};
+  return {32768, 60999};
+}
+
+// A socket bound to 127.0.0.1:port, or -1 when the port is taken.
+int bind_loopback(std::uint16_t port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) return -1;
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  addr.sin_port = htons(port);
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+}  // namespace
+
 std::vector<std::uint16_t> pick_free_ports(std::size_t n) {
+  // Below the ephemeral range: the agents' and tests' own outgoing connections (every dial takes
+  // an ephemeral local port) can then never take a listening port between this pick and the
+  // agent's bind. Where to start in that range is random, so runs side by side rarely meet.
+  const int low = ephemeral_range().first;
+  const int first = 10000, last = low - 1;
   std::vector<int> fds;
   std::vector<std::uint16_t> ports;
-  // Keep every socket open until all are read, so the kernel hands out different ports.
-  for (std::size_t i = 0; i < n; ++i) {
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    if (fd < 0) break;
-    fds.push_back(fd);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    addr.sin_port = 0;
-    socklen_t len = sizeof addr;
-    if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
-        ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) != 0)
-      break;
-    ports.push_back(ntohs(addr.sin_port));
+  if (last - first + 1 >= static_cast<int>(4 * n)) {
+    const int span = last - first + 1;
+    std::random_device seed;
+    int at = std::uniform_int_distribution<int>(0, span - 1)(seed);
+    for (int tried = 0; tried < span && ports.size() < n; ++tried, at = (at + 1) % span) {
+      const auto port = static_cast<std::uint16_t>(first + at);
+      const int fd = bind_loopback(port);  // kept open until all are picked: all different
+      if (fd < 0) continue;
+      fds.push_back(fd);
+      ports.push_back(port);
+    }
   }
   for (int fd : fds) ::close(fd);
   if (ports.size() != n)
-    throw UserError("cannot find " + std::to_string(n) + " free TCP ports on 127.0.0.1");
+    throw UserError("cannot find " + std::to_string(n) + " free TCP ports on 127.0.0.1 below " +
+                    std::to_string(low));
   return ports;
 }
 

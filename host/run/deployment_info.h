@@ -40,8 +40,9 @@ struct DeploymentInfo {
 // records name.
 [[nodiscard]] DeploymentInfo read_deployment(const std::vector<deploy::AgentBinary>& binaries);
 
-// Free TCP ports on 127.0.0.1 (bound to port 0, read back, closed), all different. Another process
-// could take one before the agents bind it; the run then fails at boot with a clear message.
+// Free TCP ports on 127.0.0.1, all different, below the kernel's ephemeral range (so no outgoing
+// connection can take one before the agents bind it), from a random start. Another listener
+// could still take one first; the run then fails at boot with a clear message.
 [[nodiscard]] std::vector<std::uint16_t> pick_free_ports(std::size_t n);
 
 // Rewrites every binary's record in place: peer i listens on 127.0.0.1:agent_ports[i], the host
